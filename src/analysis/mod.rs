@@ -1,0 +1,56 @@
+//! Measurements on simulation output: Fourier modes, fits, error norms.
+//! Depends on the particle data, never on the integrator.
+
+/// Least-squares straight line `y = a x + b`; returns `(a, b)`.
+pub fn linear_fit(x: &[f64], y: &[f64]) -> (f64, f64) {
+    let n = x.len() as f64;
+    let mx = x.iter().sum::<f64>() / n;
+    let my = y.iter().sum::<f64>() / n;
+    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let sxx: f64 = x.iter().map(|a| (a - mx) * (a - mx)).sum();
+    let a = sxy / sxx;
+    (a, my - a * mx)
+}
+
+/// Complex Fourier coefficient `(1/N) sum_i f_i exp(-i k x_i)` as (re, im).
+pub fn fourier_mode(x: &[f64], f: &[f64], k: f64) -> (f64, f64) {
+    let n = x.len() as f64;
+    let (mut re, mut im) = (0.0, 0.0);
+    for (xi, fi) in x.iter().zip(f) {
+        re += fi * (k * xi).cos();
+        im -= fi * (k * xi).sin();
+    }
+    (re / n, im / n)
+}
+
+/// Unwrap a sequence of phases (radians) so that successive values differ
+/// by less than pi.
+pub fn unwrap_phase(phases: &[f64]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(phases.len());
+    let mut offset = 0.0;
+    for (i, &p) in phases.iter().enumerate() {
+        if i > 0 {
+            let prev = phases[i - 1];
+            let d = p - prev;
+            if d > std::f64::consts::PI {
+                offset -= 2.0 * std::f64::consts::PI;
+            } else if d < -std::f64::consts::PI {
+                offset += 2.0 * std::f64::consts::PI;
+            }
+        }
+        out.push(p + offset);
+    }
+    out
+}
+
+/// Mean absolute difference.
+pub fn l1_error(values: &[f64], exact: &[f64]) -> f64 {
+    values.iter().zip(exact).map(|(a, b)| (a - b).abs()).sum::<f64>() / values.len() as f64
+}
+
+/// Slope of log(err) against log(resolution): the convergence order.
+pub fn convergence_order(resolutions: &[f64], errors: &[f64]) -> f64 {
+    let lx: Vec<f64> = resolutions.iter().map(|r| r.ln()).collect();
+    let ly: Vec<f64> = errors.iter().map(|e| e.ln()).collect();
+    -linear_fit(&lx, &ly).0
+}

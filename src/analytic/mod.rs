@@ -1,0 +1,4 @@
+//! Exact and analytic solutions. Imports nothing of the engine, so that an
+//! engine bug cannot leak into its own reference.
+
+pub mod isothermal_riemann;

@@ -1,0 +1,350 @@
+//! Experiment files: the YAML schema, its defaults and its validation.
+//!
+//! Every struct denies unknown keys. Parse errors carry serde-saphyr's
+//! location and snippet; validation errors name the file, the key, the value
+//! and what is allowed. `dustsph config --example` prints a commented
+//! default.
+
+use crate::physics::viscosity::ArtificialViscosity;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// A configuration error: where, which key, which value, what is allowed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ConfigError {
+    /// The file could not be read.
+    Io {
+        /// File.
+        file: PathBuf,
+        /// OS message.
+        message: String,
+    },
+    /// YAML syntax, an unknown key, a missing key or a wrong type.
+    Parse {
+        /// File.
+        file: PathBuf,
+        /// serde-saphyr's message, with location.
+        message: String,
+    },
+    /// A value outside its allowed range.
+    Invalid {
+        /// File.
+        file: PathBuf,
+        /// Dotted key path, e.g. `physics.eta`.
+        key: String,
+        /// The value found.
+        value: String,
+        /// What is allowed.
+        allowed: String,
+    },
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ConfigError::Io { file, message } => write!(f, "{}: cannot read: {message}", file.display()),
+            ConfigError::Parse { file, message } => write!(f, "{}: {message}", file.display()),
+            ConfigError::Invalid { file, key, value, allowed } => {
+                write!(f, "{}: key `{key}` has value {value}; allowed: {allowed}", file.display())
+            }
+        }
+    }
+}
+
+impl std::error::Error for ConfigError {}
+
+fn d_true() -> bool {
+    true
+}
+fn d_eta() -> f64 {
+    1.2
+}
+fn d_htol() -> f64 {
+    1e-4
+}
+fn d_courant() -> f64 {
+    0.3
+}
+fn d_force() -> f64 {
+    0.25
+}
+fn d_star_dt() -> f64 {
+    0.05
+}
+fn d_r0() -> f64 {
+    1.0
+}
+fn d_seed() -> u64 {
+    1
+}
+fn d_visc() -> ArtificialViscosity {
+    ArtificialViscosity { alpha: 0.1, beta: 0.0 }
+}
+fn d_cyl() -> crate::eos::RadiusKind {
+    crate::eos::RadiusKind::Cylindrical
+}
+
+/// One experiment: a setup, its physics, how long to run, what to write.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Experiment {
+    /// Short name, used for output files.
+    pub name: String,
+    /// Free text.
+    #[serde(default)]
+    pub description: String,
+    /// Seed of every random number drawn by the setup.
+    #[serde(default = "d_seed")]
+    pub seed: u64,
+    /// Initial conditions.
+    pub setup: SetupConfig,
+    /// Physics.
+    pub physics: PhysicsConfig,
+    /// Integration.
+    pub integrator: IntegratorConfig,
+}
+
+/// The initial conditions.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum SetupConfig {
+    /// Travelling sound wave in a periodic box (see [`crate::setup::soundwave`]).
+    SoundWave {
+        /// Lattice cells per wavelength.
+        particles_per_wavelength: usize,
+        /// Lattice cells across y and z.
+        cross_section: usize,
+        /// Relative density amplitude.
+        amplitude: f64,
+        /// Background density.
+        density: f64,
+    },
+    /// Isothermal shock tube (see [`crate::setup::shocktube`]).
+    ShockTube {
+        /// Left-state lattice cells per unit length.
+        resolution: usize,
+        /// Left-state lattice cells across y and z (even).
+        cross_section: usize,
+        /// Left density; the right density is 1/8 of it.
+        rho_left: f64,
+    },
+    /// Gas disk around the star (see [`crate::setup::disk`]).
+    Disk {
+        /// Number of gas particles.
+        n_gas: usize,
+        /// Inner radius, code units (100 AU).
+        r_in: f64,
+        /// Outer radius, code units.
+        r_out: f64,
+        /// Sigma ∝ R^-sigma_index.
+        sigma_index: f64,
+        /// Gas mass, Msun.
+        disk_mass: f64,
+        /// Pressure-corrected v_phi (the paper: false).
+        #[serde(default)]
+        pressure_corrected: bool,
+    },
+}
+
+/// Equation of state.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum EosConfig {
+    /// Constant sound speed.
+    Isothermal {
+        /// Sound speed, code units.
+        sound_speed: f64,
+    },
+    /// c_s = c0 (r / r0)^-q.
+    LocallyIsothermal {
+        /// Sound speed at r0.
+        c0: f64,
+        /// Index q.
+        q: f64,
+        /// Reference radius (default 1).
+        #[serde(default = "d_r0")]
+        r0: f64,
+        /// spherical or cylindrical (default).
+        #[serde(default = "d_cyl")]
+        radius: crate::eos::RadiusKind,
+    },
+}
+
+/// The central star.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StarConfig {
+    /// Mass, Msun.
+    pub mass: f64,
+    /// Accretion radius, code units.
+    pub accretion_radius: f64,
+    /// A fixed star does not move.
+    #[serde(default)]
+    pub fixed: bool,
+}
+
+/// Physics switches and parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PhysicsConfig {
+    /// Equation of state.
+    pub eos: EosConfig,
+    /// Monaghan (1992) viscosity (default alpha 0.1, beta 0: the paper).
+    #[serde(default = "d_visc")]
+    pub viscosity: ArtificialViscosity,
+    /// h = eta n^(-1/3) (default 1.2).
+    #[serde(default = "d_eta")]
+    pub eta: f64,
+    /// Relative tolerance of the h solve (default 1e-4).
+    #[serde(default = "d_htol")]
+    pub h_tolerance: f64,
+    /// grad-h correction terms (default true).
+    #[serde(default = "d_true")]
+    pub grad_h: bool,
+    /// Central star (none for test boxes).
+    #[serde(default)]
+    pub star: Option<StarConfig>,
+}
+
+/// Time integration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IntegratorConfig {
+    /// End time, code units.
+    pub t_end: f64,
+    /// Courant factor (default 0.3).
+    #[serde(default = "d_courant")]
+    pub courant: f64,
+    /// Force-condition factor (default 0.25).
+    #[serde(default = "d_force")]
+    pub force_factor: f64,
+    /// Star sub-cycle step as a fraction of 1/Omega_K (default 0.05).
+    #[serde(default = "d_star_dt")]
+    pub star_dt_factor: f64,
+    /// Largest timestep (default none).
+    #[serde(default)]
+    pub dt_max: Option<f64>,
+}
+
+struct Check<'a> {
+    file: &'a Path,
+}
+
+impl Check<'_> {
+    fn range(&self, key: &str, v: f64, lo: f64, hi: f64, lo_open: bool) -> Result<(), ConfigError> {
+        let ok = v.is_finite() && (if lo_open { v > lo } else { v >= lo }) && v <= hi;
+        if ok {
+            Ok(())
+        } else {
+            Err(ConfigError::Invalid {
+                file: self.file.to_path_buf(),
+                key: key.into(),
+                value: format!("{v}"),
+                allowed: format!("a finite number in {}{lo}, {hi}]", if lo_open { "(" } else { "[" }),
+            })
+        }
+    }
+    fn count(&self, key: &str, v: usize, lo: usize, hi: usize) -> Result<(), ConfigError> {
+        if (lo..=hi).contains(&v) {
+            Ok(())
+        } else {
+            Err(ConfigError::Invalid {
+                file: self.file.to_path_buf(),
+                key: key.into(),
+                value: format!("{v}"),
+                allowed: format!("an integer in [{lo}, {hi}]"),
+            })
+        }
+    }
+    fn fail(&self, key: &str, value: String, allowed: &str) -> ConfigError {
+        ConfigError::Invalid { file: self.file.to_path_buf(), key: key.into(), value, allowed: allowed.into() }
+    }
+}
+
+impl Experiment {
+    /// Read, parse and validate an experiment file.
+    pub fn load(path: &Path) -> Result<Self, ConfigError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| ConfigError::Io { file: path.to_path_buf(), message: e.to_string() })?;
+        Self::from_yaml(&text, path)
+    }
+
+    /// Parse and validate YAML text; `path` names it in errors.
+    pub fn from_yaml(text: &str, path: &Path) -> Result<Self, ConfigError> {
+        let e: Experiment = serde_saphyr::from_str(text)
+            .map_err(|e| ConfigError::Parse { file: path.to_path_buf(), message: e.to_string() })?;
+        e.validate(path)?;
+        Ok(e)
+    }
+
+    /// The fully resolved config (defaults filled in) as YAML.
+    pub fn to_yaml(&self) -> String {
+        serde_saphyr::to_string(self).unwrap_or_else(|e| format!("# could not serialise: {e}"))
+    }
+
+    /// Check every value against its allowed range.
+    pub fn validate(&self, path: &Path) -> Result<(), ConfigError> {
+        let c = Check { file: path };
+        let inf = f64::INFINITY;
+        match self.setup {
+            SetupConfig::SoundWave { particles_per_wavelength, cross_section, amplitude, density } => {
+                c.count("setup.particles_per_wavelength", particles_per_wavelength, 4, 4096)?;
+                c.count("setup.cross_section", cross_section, 6, 4096)?;
+                c.range("setup.amplitude", amplitude, 0.0, 0.5, true)?;
+                c.range("setup.density", density, 0.0, inf, true)?;
+            }
+            SetupConfig::ShockTube { resolution, cross_section, rho_left } => {
+                c.count("setup.resolution", resolution, 8, 8192)?;
+                c.count("setup.cross_section", cross_section, 12, 4096)?;
+                if cross_section % 2 != 0 {
+                    return Err(c.fail("setup.cross_section", cross_section.to_string(), "an even integer"));
+                }
+                if resolution % 2 != 0 {
+                    return Err(c.fail("setup.resolution", resolution.to_string(), "an even integer"));
+                }
+                c.range("setup.rho_left", rho_left, 0.0, inf, true)?;
+            }
+            SetupConfig::Disk { n_gas, r_in, r_out, sigma_index, disk_mass, .. } => {
+                c.count("setup.n_gas", n_gas, 100, 100_000_000)?;
+                c.range("setup.r_in", r_in, 0.0, inf, true)?;
+                c.range("setup.r_out", r_out, r_in, inf, true)?;
+                c.range("setup.sigma_index", sigma_index, -5.0, 1.999, false)?;
+                c.range("setup.disk_mass", disk_mass, 0.0, inf, true)?;
+                let Some(star) = self.physics.star else {
+                    return Err(c.fail("physics.star", "none".into(), "a star (mass, accretion_radius) for a disk setup"));
+                };
+                if !matches!(self.physics.eos, EosConfig::LocallyIsothermal { .. }) {
+                    return Err(c.fail("physics.eos.kind", "isothermal".into(), "locally_isothermal for a disk setup"));
+                }
+                c.range("physics.star.accretion_radius", star.accretion_radius, 0.0, r_in, false)?;
+            }
+        }
+        let p = &self.physics;
+        match p.eos {
+            EosConfig::Isothermal { sound_speed } => c.range("physics.eos.sound_speed", sound_speed, 0.0, inf, true)?,
+            EosConfig::LocallyIsothermal { c0, q, r0, .. } => {
+                c.range("physics.eos.c0", c0, 0.0, inf, true)?;
+                c.range("physics.eos.q", q, -2.0, 2.0, false)?;
+                c.range("physics.eos.r0", r0, 0.0, inf, true)?;
+            }
+        }
+        c.range("physics.viscosity.alpha", p.viscosity.alpha, 0.0, 10.0, false)?;
+        c.range("physics.viscosity.beta", p.viscosity.beta, 0.0, 20.0, false)?;
+        c.range("physics.eta", p.eta, 0.8, 3.0, false)?;
+        c.range("physics.h_tolerance", p.h_tolerance, 0.0, 0.1, true)?;
+        if let Some(s) = p.star {
+            c.range("physics.star.mass", s.mass, 0.0, inf, true)?;
+            c.range("physics.star.accretion_radius", s.accretion_radius, 0.0, inf, false)?;
+        }
+        let i = &self.integrator;
+        c.range("integrator.t_end", i.t_end, 0.0, inf, false)?;
+        c.range("integrator.courant", i.courant, 0.0, 1.0, true)?;
+        c.range("integrator.force_factor", i.force_factor, 0.0, 1.0, true)?;
+        c.range("integrator.star_dt_factor", i.star_dt_factor, 0.0, 1.0, true)?;
+        if let Some(d) = i.dt_max {
+            c.range("integrator.dt_max", d, 0.0, inf, true)?;
+        }
+        Ok(())
+    }
+}

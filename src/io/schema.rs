@@ -1,0 +1,95 @@
+//! The snapshot schema: one table of every per-particle field written, with
+//! its HDF5 name, unit and description (SWIFT's `io_make_output_field`).
+//! The writer loops over this table; nothing else names a dataset.
+
+use crate::particles::Particles;
+use crate::units;
+
+/// One column of particle data, for a subset of particles.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Column {
+    /// Scalars.
+    F64(Vec<f64>),
+    /// 3-vectors.
+    Vec3(Vec<[f64; 3]>),
+    /// Unsigned integers.
+    U64(Vec<u64>),
+}
+
+/// One entry of the schema.
+pub struct Field {
+    /// Dataset name (GADGET names where a convention exists).
+    pub name: &'static str,
+    /// Unit in code units, as text.
+    pub unit: &'static str,
+    /// Factor converting the code value to cgs.
+    pub cgs: fn() -> f64,
+    /// What the field is.
+    pub description: &'static str,
+    /// Extract the column for the given particle indices.
+    pub extract: fn(&Particles, &[usize]) -> Column,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// Every per-particle field in a snapshot.
+pub const SCHEMA: &[Field] = &[
+    Field {
+        name: "Coordinates",
+        unit: "100 AU",
+        cgs: || units::LENGTH_CM,
+        description: "Particle positions",
+        extract: |p, ix| Column::Vec3(ix.iter().map(|&i| p.pos[i].into()).collect()),
+    },
+    Field {
+        name: "Velocities",
+        unit: "100 AU / (1000/(2 pi) yr)",
+        cgs: units::velocity_cm_s,
+        description: "Particle velocities",
+        extract: |p, ix| Column::Vec3(ix.iter().map(|&i| p.vel[i].into()).collect()),
+    },
+    Field {
+        name: "Masses",
+        unit: "Msun",
+        cgs: || units::MASS_G,
+        description: "Particle masses",
+        extract: |p, ix| Column::F64(ix.iter().map(|&i| p.mass[i]).collect()),
+    },
+    Field {
+        name: "SmoothingLength",
+        unit: "100 AU",
+        cgs: || units::LENGTH_CM,
+        description: "Smoothing length h (kernel support 2h), h = eta n^(-1/3)",
+        extract: |p, ix| Column::F64(ix.iter().map(|&i| p.h[i]).collect()),
+    },
+    Field {
+        name: "Density",
+        unit: "Msun / (100 AU)^3",
+        cgs: units::density_g_cm3,
+        description: "SPH mass density of the particle's own phase",
+        extract: |p, ix| Column::F64(ix.iter().map(|&i| p.rho[i]).collect()),
+    },
+    Field {
+        name: "NumberDensity",
+        unit: "(100 AU)^-3",
+        cgs: || units::LENGTH_CM.powi(-3),
+        description: "SPH number density that sets h",
+        extract: |p, ix| Column::F64(ix.iter().map(|&i| p.number_density[i]).collect()),
+    },
+    Field {
+        name: "SoundSpeed",
+        unit: "100 AU / (1000/(2 pi) yr)",
+        cgs: units::velocity_cm_s,
+        description: "Isothermal sound speed at the particle",
+        extract: |p, ix| Column::F64(ix.iter().map(|&i| p.sound_speed[i]).collect()),
+    },
+    Field {
+        name: "ParticleIDs",
+        unit: "dimensionless",
+        cgs: one,
+        description: "Persistent particle identifiers",
+        extract: |p, ix| Column::U64(ix.iter().map(|&i| p.id[i]).collect()),
+    },
+];

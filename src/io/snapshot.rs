@@ -1,0 +1,206 @@
+//! HDF5 snapshots in the GADGET/SWIFT layout, readable by h5py, yt and
+//! pynbody.
+//!
+//! - `/Header` attributes: `Time`, `NumPart_ThisFile`, `NumPart_Total`,
+//!   `NumPart_Total_HighWord`, `MassTable`, `BoxSize`, `NumFilesPerSnapshot`,
+//!   `Redshift`, `Omega0`, `OmegaLambda`, `HubbleParam`, `Flag_*`.
+//! - `/Units`: the code units in cgs (SWIFT's names).
+//! - `/PartType0` gas, `/PartType3` dust: one dataset per [`SCHEMA`] row,
+//!   each with `Unit`, `CGSConversionFactor` and `Description` attributes.
+//! - `/Provenance`: the resolved config, git commit and dirty flag, crate
+//!   version, seed, command line and thread count.
+//! - `/Star`: the central star and what it accreted.
+//!
+//! Files are written to a temporary name and renamed into place.
+
+use super::atomic;
+use super::schema::{Column, SCHEMA};
+use crate::config::Experiment;
+use crate::particles::Phase;
+use crate::simulation::Simulation;
+use crate::units;
+use hdf5::types::VarLenUnicode;
+use std::path::Path;
+
+/// Where and how a snapshot was made.
+#[derive(Debug, Clone, Default)]
+pub struct Provenance {
+    /// The command line.
+    pub command_line: String,
+}
+
+impl Provenance {
+    /// Provenance of the current process.
+    pub fn current() -> Self {
+        Provenance { command_line: std::env::args().collect::<Vec<_>>().join(" ") }
+    }
+}
+
+/// GADGET part type of a phase.
+pub fn part_type(phase: Phase) -> usize {
+    match phase {
+        Phase::Gas => 0,
+        Phase::Dust => 3,
+    }
+}
+
+fn vstr(s: &str) -> hdf5::Result<VarLenUnicode> {
+    s.parse::<VarLenUnicode>().map_err(|e| hdf5::Error::from(e.to_string().as_str()))
+}
+
+fn attr_str(loc: &hdf5::Location, name: &str, value: &str) -> hdf5::Result<()> {
+    loc.new_attr::<VarLenUnicode>().create(name)?.write_scalar(&vstr(value)?)
+}
+
+fn attr_f64(loc: &hdf5::Location, name: &str, value: f64) -> hdf5::Result<()> {
+    loc.new_attr::<f64>().create(name)?.write_scalar(&value)
+}
+
+fn attr_arr<T: hdf5::H5Type + Copy>(loc: &hdf5::Location, name: &str, value: &[T]) -> hdf5::Result<()> {
+    loc.new_attr_builder().with_data(value).create(name).map(|_| ())
+}
+
+fn write_file(path: &Path, sim: &Simulation, exp: &Experiment, prov: &Provenance) -> hdf5::Result<()> {
+    let f = hdf5::File::create(path)?;
+    let p = &sim.particles;
+    let mut counts = [0u32; 6];
+    let mut idx: [Vec<usize>; 6] = Default::default();
+    for i in 0..p.len() {
+        let t = part_type(p.phase[i]);
+        counts[t] += 1;
+        idx[t].push(i);
+    }
+    let header = f.create_group("Header")?;
+    attr_f64(&header, "Time", sim.time)?;
+    attr_arr(&header, "NumPart_ThisFile", &counts)?;
+    attr_arr(&header, "NumPart_Total", &counts)?;
+    attr_arr(&header, "NumPart_Total_HighWord", &[0u32; 6])?;
+    attr_arr(&header, "MassTable", &[0.0f64; 6])?;
+    let boxsize: Vec<f64> = (0..3)
+        .map(|d| if sim.domain.periodic[d] { sim.domain.length(d) } else { 0.0 })
+        .collect();
+    attr_arr(&header, "BoxSize", &boxsize)?;
+    header.new_attr::<i32>().create("NumFilesPerSnapshot")?.write_scalar(&1)?;
+    header.new_attr::<i32>().create("Dimension")?.write_scalar(&3)?;
+    for (k, v) in [("Redshift", 0.0), ("Omega0", 0.0), ("OmegaLambda", 0.0), ("HubbleParam", 1.0)] {
+        attr_f64(&header, k, v)?;
+    }
+    for k in ["Flag_Sfr", "Flag_Cooling", "Flag_Feedback", "Flag_StellarAge", "Flag_Metals", "Flag_DoublePrecision"] {
+        let v: i32 = if k == "Flag_DoublePrecision" { 1 } else { 0 };
+        header.new_attr::<i32>().create(k)?.write_scalar(&v)?;
+    }
+    attr_str(&header, "Code", "dustsph")?;
+
+    let u = f.create_group("Units")?;
+    attr_f64(&u, "Unit length in cgs (U_L)", units::LENGTH_CM)?;
+    attr_f64(&u, "Unit mass in cgs (U_M)", units::MASS_G)?;
+    attr_f64(&u, "Unit time in cgs (U_t)", units::time_s())?;
+    attr_f64(&u, "Unit current in cgs (U_I)", 1.0)?;
+    attr_f64(&u, "Unit temperature in cgs (U_T)", 1.0)?;
+
+    for t in [0usize, 3] {
+        if counts[t] == 0 {
+            continue;
+        }
+        let g = f.create_group(&format!("PartType{t}"))?;
+        for field in SCHEMA {
+            let ds = match (field.extract)(p, &idx[t]) {
+                Column::F64(v) => g.new_dataset_builder().with_data(&v).create(field.name)?,
+                Column::U64(v) => g.new_dataset_builder().with_data(&v).create(field.name)?,
+                Column::Vec3(v) => {
+                    let flat: Vec<f64> = v.iter().flat_map(|a| a.iter().copied()).collect();
+                    let arr = ndarray::Array2::from_shape_vec((v.len(), 3), flat)
+                        .map_err(|e| hdf5::Error::from(e.to_string().as_str()))?;
+                    g.new_dataset_builder().with_data(&arr).create(field.name)?
+                }
+            };
+            attr_str(&ds, "Unit", field.unit)?;
+            attr_f64(&ds, "CGSConversionFactor", (field.cgs)())?;
+            attr_str(&ds, "Description", field.description)?;
+        }
+    }
+
+    if let Some(s) = sim.star {
+        let g = f.create_group("Star")?;
+        attr_arr(&g, "Position", s.pos.as_slice())?;
+        attr_arr(&g, "Velocity", s.vel.as_slice())?;
+        attr_f64(&g, "Mass", s.mass)?;
+        attr_f64(&g, "AccretionRadius", s.accretion_radius)?;
+        attr_f64(&g, "AccretedMass", s.accreted.mass)?;
+        g.new_attr::<u64>().create("AccretedCount")?.write_scalar(&s.accreted.count)?;
+        attr_arr(&g, "AccretedMomentum", s.accreted.momentum.as_slice())?;
+        attr_arr(&g, "AccretedSpin", s.accreted.spin.as_slice())?;
+    }
+
+    let pg = f.create_group("Provenance")?;
+    attr_str(&pg, "Config", &exp.to_yaml())?;
+    attr_str(&pg, "GitCommit", env!("DUSTSPH_GIT_COMMIT"))?;
+    attr_str(&pg, "GitDirty", env!("DUSTSPH_GIT_DIRTY"))?;
+    attr_str(&pg, "CrateVersion", env!("CARGO_PKG_VERSION"))?;
+    pg.new_attr::<u64>().create("Seed")?.write_scalar(&exp.seed)?;
+    attr_str(&pg, "CommandLine", &prov.command_line)?;
+    pg.new_attr::<u64>().create("Threads")?.write_scalar(&(rayon::current_num_threads() as u64))?;
+    pg.new_attr::<u64>().create("Step")?.write_scalar(&sim.step)?;
+    f.close()?;
+    Ok(())
+}
+
+/// Write a snapshot atomically.
+pub fn write(path: &Path, sim: &Simulation, exp: &Experiment, prov: &Provenance) -> Result<(), String> {
+    atomic::write_with(path, |tmp| write_file(tmp, sim, exp, prov))
+}
+
+fn read_str(loc: &hdf5::Location, name: &str) -> String {
+    loc.attr(name)
+        .and_then(|a| a.read_scalar::<VarLenUnicode>())
+        .map(|s| s.as_str().to_string())
+        .unwrap_or_else(|_| "?".into())
+}
+
+/// A human-readable summary of a snapshot.
+pub fn inspect(path: &Path) -> Result<String, String> {
+    let go = || -> hdf5::Result<String> {
+        let f = hdf5::File::open(path)?;
+        let h = f.group("Header")?;
+        let time: f64 = h.attr("Time")?.read_scalar()?;
+        let counts: Vec<u32> = h.attr("NumPart_ThisFile")?.read_raw()?;
+        let mut s = String::new();
+        s += &format!("snapshot  {}\n", path.display());
+        s += &format!("time      {time:.6e} code units = {:.3} yr\n", units::code_to_years(time));
+        for (t, name) in [(0usize, "gas"), (3, "dust")] {
+            if counts[t] == 0 {
+                continue;
+            }
+            let g = f.group(&format!("PartType{t}"))?;
+            let m: Vec<f64> = g.dataset("Masses")?.read_raw()?;
+            let rho: Vec<f64> = g.dataset("Density")?.read_raw()?;
+            let h: Vec<f64> = g.dataset("SmoothingLength")?.read_raw()?;
+            let mm = |v: &[f64]| v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+            let (r0, r1) = mm(&rho);
+            let (h0, h1) = mm(&h);
+            s += &format!(
+                "PartType{t} ({name}): {} particles, mass {:.6e} Msun, density [{r0:.3e}, {r1:.3e}], h [{h0:.3e}, {h1:.3e}]\n",
+                counts[t],
+                m.iter().sum::<f64>()
+            );
+            let names = g.member_names()?;
+            s += &format!("  datasets: {}\n", names.join(", "));
+        }
+        if let Ok(st) = f.group("Star") {
+            let m: f64 = st.attr("Mass")?.read_scalar()?;
+            let am: f64 = st.attr("AccretedMass")?.read_scalar()?;
+            s += &format!("star      mass {m:.6e} Msun, accreted {am:.6e} Msun\n");
+        }
+        let pg = f.group("Provenance")?;
+        s += &format!(
+            "provenance commit {} (dirty: {}), dustsph {}, threads {}\n  command: {}\n",
+            read_str(&pg, "GitCommit"),
+            read_str(&pg, "GitDirty"),
+            read_str(&pg, "CrateVersion"),
+            pg.attr("Threads").and_then(|a| a.read_scalar::<u64>()).unwrap_or(0),
+            read_str(&pg, "CommandLine")
+        );
+        Ok(s)
+    };
+    go().map_err(|e| format!("{}: {e}", path.display()))
+}

@@ -1,0 +1,39 @@
+//! The cubic spline (M4) kernel of Monaghan & Lattanzio (1985).
+//!
+//! `f(q) = 1 - 3/2 q^2 + 3/4 q^3` for `0 <= q < 1`, `1/4 (2 - q)^3` for
+//! `1 <= q < 2`, zero beyond; normalised in 3D by `1/pi`. Support radius 2h.
+
+use super::Kernel;
+
+/// The M4 cubic spline.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CubicSpline;
+
+impl Kernel for CubicSpline {
+    const SUPPORT_Q: f64 = 2.0;
+    const NORM_3D: f64 = std::f64::consts::FRAC_1_PI;
+
+    #[inline]
+    fn f(q: f64) -> f64 {
+        if q < 1.0 {
+            1.0 - 1.5 * q * q + 0.75 * q * q * q
+        } else if q < 2.0 {
+            let t = 2.0 - q;
+            0.25 * t * t * t
+        } else {
+            0.0
+        }
+    }
+
+    #[inline]
+    fn df_dq(q: f64) -> f64 {
+        if q < 1.0 {
+            -3.0 * q + 2.25 * q * q
+        } else if q < 2.0 {
+            let t = 2.0 - q;
+            -0.75 * t * t
+        } else {
+            0.0
+        }
+    }
+}

@@ -1,0 +1,76 @@
+//! The `dustsph` command line: thin wrappers over the library.
+
+use clap::{Parser, Subcommand};
+use dustsph::config::Experiment;
+use dustsph::io::snapshot::{self, Provenance};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "dustsph", version, about = "Two-fluid gas + dust SPH for protoplanetary disks (Barriere-Fouchet et al. 2005)")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run an experiment file and write its final snapshot into --out.
+    Run {
+        /// Experiment YAML file.
+        experiment: PathBuf,
+        /// Output directory.
+        #[arg(long, default_value = "runs")]
+        out: PathBuf,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Check an experiment file and print it with every default filled in.
+    Check {
+        /// Experiment YAML file.
+        experiment: PathBuf,
+    },
+    /// Summarise a snapshot.
+    Inspect {
+        /// HDF5 snapshot.
+        snapshot: PathBuf,
+    },
+    /// Benchmark density + force evaluations on the paper's disk.
+    Bench {
+        /// Particle counts.
+        #[arg(long, value_delimiter = ',', default_value = "25000,160000")]
+        sizes: Vec<usize>,
+        /// Evaluations per size.
+        #[arg(long, default_value_t = 5)]
+        evaluations: usize,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result: Result<(), String> = match cli.command {
+        Command::Run { experiment, out, quiet } => Experiment::load(&experiment)
+            .map_err(|e| e.to_string())
+            .and_then(|exp| dustsph::runner::run(&exp, &out, &Provenance::current(), quiet))
+            .map(|s| println!("finished: {} steps, t = {:.6e}, snapshot {}", s.steps, s.time, s.snapshot.display())),
+        Command::Check { experiment } => Experiment::load(&experiment)
+            .map(|e| print!("{}", e.to_yaml()))
+            .map_err(|e| e.to_string()),
+        Command::Inspect { snapshot } => snapshot::inspect(&snapshot).map(|s| print!("{s}")),
+        Command::Bench { sizes, evaluations } => {
+            for n in sizes {
+                let r = dustsph::bench::run_disk(n, evaluations);
+                println!("{}", dustsph::bench::report(&r));
+            }
+            Ok(())
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

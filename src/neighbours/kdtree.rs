@@ -1,0 +1,274 @@
+//! Balanced k-d tree with per-node bounding boxes and maximum h.
+//!
+//! Built by median splits along the widest axis down to leaves of at most
+//! [`LEAF_SIZE`] particles. The build is sequential and deterministic; the
+//! queries are read-only and may run from many threads at once.
+
+use crate::domain::Domain;
+use crate::particles::Vec3;
+
+/// Maximum number of particles in a leaf.
+pub const LEAF_SIZE: usize = 12;
+
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    lo: [f64; 3],
+    hi: [f64; 3],
+    hmax: f64,
+    start: u32,
+    end: u32,
+    /// Index of the left child; 0 for a leaf (the root is never a child).
+    left: u32,
+    right: u32,
+}
+
+/// A k-d tree over a snapshot of positions and smoothing lengths.
+#[derive(Debug, Clone)]
+pub struct KdTree {
+    nodes: Vec<Node>,
+    /// Particle indices in tree order.
+    order: Vec<u32>,
+    /// Positions in tree order.
+    pts: Vec<[f64; 3]>,
+    /// Smoothing lengths in tree order.
+    hs: Vec<f64>,
+    domain: Domain,
+}
+
+#[inline]
+fn axis_gap(x: f64, lo: f64, hi: f64) -> f64 {
+    if x < lo {
+        lo - x
+    } else if x > hi {
+        x - hi
+    } else {
+        0.0
+    }
+}
+
+impl KdTree {
+    /// Build a tree over `pos` with smoothing lengths `h`.
+    pub fn build(pos: &[Vec3], h: &[f64], domain: Domain) -> Self {
+        let n = pos.len();
+        assert!(n < u32::MAX as usize, "too many particles for u32 indices");
+        let mut order: Vec<u32> = (0..n as u32).collect();
+        let mut nodes = Vec::with_capacity(2 * n / LEAF_SIZE + 2);
+        if n > 0 {
+            Self::build_rec(pos, &mut order, 0, &mut nodes);
+        }
+        let pts = order.iter().map(|&i| pos[i as usize].into()).collect();
+        let hs = order.iter().map(|&i| h[i as usize]).collect();
+        let mut t = KdTree { nodes, order, pts, hs, domain };
+        t.refresh_bounds();
+        t
+    }
+
+    fn build_rec(pos: &[Vec3], order: &mut [u32], offset: usize, nodes: &mut Vec<Node>) -> u32 {
+        let me = nodes.len();
+        nodes.push(Node {
+            lo: [0.0; 3],
+            hi: [0.0; 3],
+            hmax: 0.0,
+            start: offset as u32,
+            end: (offset + order.len()) as u32,
+            left: 0,
+            right: 0,
+        });
+        if order.len() > LEAF_SIZE {
+            let mut lo = [f64::INFINITY; 3];
+            let mut hi = [f64::NEG_INFINITY; 3];
+            for &i in order.iter() {
+                let p = pos[i as usize];
+                for d in 0..3 {
+                    lo[d] = lo[d].min(p[d]);
+                    hi[d] = hi[d].max(p[d]);
+                }
+            }
+            let axis = (0..3)
+                .max_by(|&a, &b| (hi[a] - lo[a]).total_cmp(&(hi[b] - lo[b])))
+                .unwrap_or(0);
+            let mid = order.len() / 2;
+            order.select_nth_unstable_by(mid, |&a, &b| {
+                pos[a as usize][axis]
+                    .total_cmp(&pos[b as usize][axis])
+                    .then(a.cmp(&b))
+            });
+            let (l, r) = order.split_at_mut(mid);
+            let left = Self::build_rec(pos, l, offset, nodes);
+            let right = Self::build_rec(pos, r, offset + mid, nodes);
+            nodes[me].left = left;
+            nodes[me].right = right;
+        }
+        me as u32
+    }
+
+    /// Recompute node boxes and h_max bottom-up (children follow parents).
+    fn refresh_bounds(&mut self) {
+        for k in (0..self.nodes.len()).rev() {
+            let nd = self.nodes[k];
+            let (lo, hi, hmax) = if nd.left == 0 {
+                let mut lo = [f64::INFINITY; 3];
+                let mut hi = [f64::NEG_INFINITY; 3];
+                let mut hmax: f64 = 0.0;
+                for s in nd.start as usize..nd.end as usize {
+                    for d in 0..3 {
+                        lo[d] = lo[d].min(self.pts[s][d]);
+                        hi[d] = hi[d].max(self.pts[s][d]);
+                    }
+                    hmax = hmax.max(self.hs[s]);
+                }
+                (lo, hi, hmax)
+            } else {
+                let a = self.nodes[nd.left as usize];
+                let b = self.nodes[nd.right as usize];
+                let mut lo = [0.0; 3];
+                let mut hi = [0.0; 3];
+                for d in 0..3 {
+                    lo[d] = a.lo[d].min(b.lo[d]);
+                    hi[d] = a.hi[d].max(b.hi[d]);
+                }
+                (lo, hi, a.hmax.max(b.hmax))
+            };
+            let nd = &mut self.nodes[k];
+            nd.lo = lo;
+            nd.hi = hi;
+            nd.hmax = hmax;
+        }
+    }
+
+    /// Replace the smoothing lengths (same particles, same positions) and
+    /// update the per-node h_max.
+    pub fn update_h(&mut self, h: &[f64]) {
+        for (s, &i) in self.order.iter().enumerate() {
+            self.hs[s] = h[i as usize];
+        }
+        self.refresh_bounds();
+    }
+
+    /// Particle indices in tree order (spatially coherent).
+    pub fn order(&self) -> &[u32] {
+        &self.order
+    }
+
+    #[inline]
+    fn box_dist2(&self, x: &[f64; 3], nd: &Node) -> f64 {
+        let mut s = 0.0;
+        for d in 0..3 {
+            let mut g = axis_gap(x[d], nd.lo[d], nd.hi[d]);
+            if self.domain.periodic[d] && g > 0.0 {
+                let l = self.domain.length(d);
+                g = g
+                    .min(axis_gap(x[d] + l, nd.lo[d], nd.hi[d]))
+                    .min(axis_gap(x[d] - l, nd.lo[d], nd.hi[d]));
+            }
+            s += g * g;
+        }
+        s
+    }
+
+    #[inline]
+    fn sep(&self, x: &[f64; 3], s: usize) -> [f64; 3] {
+        let p = &self.pts[s];
+        let mut dx = [x[0] - p[0], x[1] - p[1], x[2] - p[2]];
+        for (d, v) in dx.iter_mut().enumerate() {
+            if self.domain.periodic[d] {
+                let l = self.domain.length(d);
+                if *v > 0.5 * l {
+                    *v -= l;
+                } else if *v < -0.5 * l {
+                    *v += l;
+                }
+            }
+        }
+        dx
+    }
+
+    /// Call `f(j, x - x_j, r^2)` for every particle j with `|x - x_j| < radius`.
+    /// The separation is the minimum image. Visit order is deterministic.
+    #[inline]
+    pub fn for_each_within<F: FnMut(usize, [f64; 3], f64)>(&self, x: Vec3, radius: f64, mut f: F) {
+        if self.nodes.is_empty() {
+            return;
+        }
+        let x: [f64; 3] = x.into();
+        let r2 = radius * radius;
+        let mut stack = [0u32; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let nd = &self.nodes[stack[top] as usize];
+            if self.box_dist2(&x, nd) >= r2 {
+                continue;
+            }
+            if nd.left == 0 {
+                for s in nd.start as usize..nd.end as usize {
+                    let dx = self.sep(&x, s);
+                    let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+                    if d2 < r2 {
+                        f(self.order[s] as usize, dx, d2);
+                    }
+                }
+            } else {
+                stack[top] = nd.right;
+                stack[top + 1] = nd.left;
+                top += 2;
+            }
+        }
+    }
+
+    /// Call `f(j, x - x_j, r^2)` for every particle j with
+    /// `|x - x_j| < support_q * max(h, h_j)`. Visit order is deterministic.
+    #[inline]
+    pub fn for_each_symmetric<F: FnMut(usize, [f64; 3], f64)>(
+        &self,
+        x: Vec3,
+        h: f64,
+        support_q: f64,
+        mut f: F,
+    ) {
+        if self.nodes.is_empty() {
+            return;
+        }
+        let x: [f64; 3] = x.into();
+        let mut stack = [0u32; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let nd = &self.nodes[stack[top] as usize];
+            let rn = support_q * h.max(nd.hmax);
+            if self.box_dist2(&x, nd) >= rn * rn {
+                continue;
+            }
+            if nd.left == 0 {
+                for s in nd.start as usize..nd.end as usize {
+                    let dx = self.sep(&x, s);
+                    let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+                    let r = support_q * h.max(self.hs[s]);
+                    if d2 < r * r {
+                        f(self.order[s] as usize, dx, d2);
+                    }
+                }
+            } else {
+                stack[top] = nd.right;
+                stack[top + 1] = nd.left;
+                top += 2;
+            }
+        }
+    }
+
+    /// Indices within `radius` of `x`, ascending (convenience for tests).
+    pub fn gather(&self, x: Vec3, radius: f64) -> Vec<u32> {
+        let mut v = Vec::new();
+        self.for_each_within(x, radius, |j, _, _| v.push(j as u32));
+        v.sort_unstable();
+        v
+    }
+
+    /// Indices j with `|x - x_j| < support_q max(h, h_j)`, ascending.
+    pub fn symmetric(&self, x: Vec3, h: f64, support_q: f64) -> Vec<u32> {
+        let mut v = Vec::new();
+        self.for_each_symmetric(x, h, support_q, |j, _, _| v.push(j as u32));
+        v.sort_unstable();
+        v
+    }
+}

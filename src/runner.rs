@@ -1,0 +1,139 @@
+//! From an experiment file to a finished run: build the initial conditions
+//! and the simulation, step it with a progress bar, write the snapshot.
+
+use crate::config::{EosConfig, Experiment, SetupConfig};
+use crate::eos::Eos;
+use crate::io::snapshot::{self, Provenance};
+use crate::particles::Vec3;
+use crate::setup::{disk::Disk, shocktube::ShockTube, soundwave::SoundWave, InitialConditions};
+use crate::simulation::{AccretionAccount, Observer, Params, RunError, Simulation, Star};
+use std::path::{Path, PathBuf};
+
+/// The engine's equation of state for a config.
+pub fn eos_of(e: &EosConfig) -> Eos {
+    match *e {
+        EosConfig::Isothermal { sound_speed } => Eos::Isothermal { sound_speed },
+        EosConfig::LocallyIsothermal { c0, q, r0, radius } => Eos::LocallyIsothermal { c0, q, r0, radius },
+    }
+}
+
+/// The engine's numerical parameters for a config.
+pub fn params_of(exp: &Experiment) -> Params {
+    let p = &exp.physics;
+    let i = &exp.integrator;
+    Params {
+        eta: p.eta,
+        h_tolerance: p.h_tolerance,
+        grad_h: p.grad_h,
+        viscosity: p.viscosity,
+        courant: i.courant,
+        force_factor: i.force_factor,
+        star_dt_factor: i.star_dt_factor,
+        dt_max: i.dt_max.unwrap_or(f64::INFINITY),
+    }
+}
+
+/// The disk setup of an experiment (None unless `setup.kind: disk`).
+pub fn disk_of(exp: &Experiment) -> Option<Disk> {
+    let SetupConfig::Disk { n_gas, r_in, r_out, sigma_index, disk_mass, pressure_corrected } = exp.setup else {
+        return None;
+    };
+    let EosConfig::LocallyIsothermal { c0, q, r0, .. } = exp.physics.eos else { return None };
+    let star = exp.physics.star?;
+    Some(Disk {
+        n_gas,
+        r_in,
+        r_out,
+        sigma_index,
+        disk_mass,
+        star_mass: star.mass,
+        c0,
+        q,
+        r0,
+        pressure_corrected,
+        seed: exp.seed,
+        eta: exp.physics.eta,
+    })
+}
+
+/// Initial conditions of an experiment.
+pub fn initial_conditions(exp: &Experiment) -> InitialConditions {
+    match exp.setup {
+        SetupConfig::SoundWave { particles_per_wavelength, cross_section, amplitude, density } => {
+            let c = match exp.physics.eos {
+                EosConfig::Isothermal { sound_speed } => sound_speed,
+                EosConfig::LocallyIsothermal { c0, .. } => c0,
+            };
+            SoundWave { particles_per_wavelength, cross_section, amplitude, density, sound_speed: c, eta: exp.physics.eta }
+                .build()
+        }
+        SetupConfig::ShockTube { resolution, cross_section, rho_left } => {
+            ShockTube { resolution, cross_section, rho_left, eta: exp.physics.eta }.build()
+        }
+        SetupConfig::Disk { .. } => disk_of(exp).expect("validated disk config").build(),
+    }
+}
+
+/// Build and initialise the simulation of an experiment.
+pub fn build(exp: &Experiment) -> Result<Simulation, RunError> {
+    let ic = initial_conditions(exp);
+    let star = exp.physics.star.map(|s| Star {
+        pos: Vec3::zeros(),
+        vel: Vec3::zeros(),
+        mass: s.mass,
+        accretion_radius: s.accretion_radius,
+        fixed: s.fixed,
+        accreted: AccretionAccount::default(),
+    });
+    let mut sim = Simulation::new(ic.particles, ic.domain, eos_of(&exp.physics.eos), params_of(exp), star);
+    sim.initialise()?;
+    Ok(sim)
+}
+
+struct Progress {
+    bar: indicatif::ProgressBar,
+    t_end: f64,
+}
+
+impl Observer for Progress {
+    fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
+        self.bar.set_position((1000.0 * sim.time / self.t_end) as u64);
+        self.bar.set_message(format!("step {} t={:.4e} dt={:.2e}", sim.step, sim.time, sim.dt_next));
+        Ok(())
+    }
+}
+
+/// What a finished run reports.
+#[derive(Debug, Clone)]
+pub struct RunSummary {
+    /// Final snapshot path.
+    pub snapshot: PathBuf,
+    /// Steps taken.
+    pub steps: u64,
+    /// Final time.
+    pub time: f64,
+}
+
+/// Run an experiment to its end and write the final snapshot into `out`.
+pub fn run(exp: &Experiment, out: &Path, provenance: &Provenance, quiet: bool) -> Result<RunSummary, String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
+    let mut sim = build(exp).map_err(|e| e.to_string())?;
+    let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(1000) };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {percent}% {msg}")
+            .expect("template")
+            .progress_chars("=> "),
+    );
+    let mut progress = Progress { bar, t_end: exp.integrator.t_end };
+    let result = sim.run_until(exp.integrator.t_end, &mut [&mut progress]);
+    progress.bar.finish_and_clear();
+    let name = if result.is_ok() { format!("{}_final.h5", exp.name) } else { format!("{}_last_good.h5", exp.name) };
+    let path = out.join(name);
+    if let Err(e) = result {
+        // The state that failed the check is not good; the initial state is
+        // always written so that nothing is lost.
+        return Err(format!("{e}; run stopped at t = {:.6e}", sim.time));
+    }
+    snapshot::write(&path, &sim, exp, provenance).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(RunSummary { snapshot: path, steps: sim.step, time: sim.time })
+}

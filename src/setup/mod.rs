@@ -1,0 +1,19 @@
+//! Initial conditions. One setup per file; each returns particles and the
+//! domain they live in.
+
+pub mod disk;
+pub mod lattice;
+pub mod shocktube;
+pub mod soundwave;
+
+use crate::domain::Domain;
+use crate::particles::Particles;
+
+/// Particles plus the domain they were laid out in.
+#[derive(Debug, Clone)]
+pub struct InitialConditions {
+    /// The particles.
+    pub particles: Particles,
+    /// The domain.
+    pub domain: Domain,
+}

@@ -1,0 +1,563 @@
+//! The simulation loop: owns the threads, calls the physics, notifies
+//! observers.
+//!
+//! One step (global timestep, kick-drift-kick, operator split):
+//! 1. half kick with the hydrodynamic acceleration;
+//! 2. `n_sub` sub-cycles of star gravity: half kick, drift, half kick
+//!    (`n_sub` from the Keplerian step of the innermost particle);
+//! 3. accretion onto the star;
+//! 4. density and h (gather), then the hydrodynamic force (symmetric);
+//! 5. half kick with the new hydrodynamic acceleration.
+//!
+//! Every per-particle loop is a gather: particle i sums over its own
+//! neighbours and writes only its own slot, so the result is bitwise
+//! independent of the number of rayon threads. Reductions over particles
+//! (the star's pull) use fixed chunks summed in order.
+
+use crate::domain::Domain;
+use crate::eos::Eos;
+use crate::integrator::{leapfrog, timestep};
+use crate::kernel::{CubicSpline, Kernel};
+use crate::neighbours::KdTree;
+use crate::particles::{Particles, Phase, Vec3};
+use crate::physics::{density, gravity, hydro, viscosity};
+use rayon::prelude::*;
+use std::fmt;
+
+/// The kernel used throughout.
+pub type K = CubicSpline;
+
+/// Numerical parameters of the hydrodynamics and the integrator.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Params {
+    /// h = eta n^(-1/3).
+    pub eta: f64,
+    /// Relative tolerance of the h solve.
+    pub h_tolerance: f64,
+    /// Use the grad-h correction factors Omega.
+    pub grad_h: bool,
+    /// Artificial viscosity.
+    pub viscosity: viscosity::ArtificialViscosity,
+    /// Courant factor.
+    pub courant: f64,
+    /// Force-condition factor.
+    pub force_factor: f64,
+    /// Star-gravity sub-cycle factor (fraction of 1/Omega_K).
+    pub star_dt_factor: f64,
+    /// Largest allowed timestep.
+    pub dt_max: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            eta: 1.2,
+            h_tolerance: 1e-4,
+            grad_h: true,
+            viscosity: viscosity::ArtificialViscosity { alpha: 0.1, beta: 0.0 },
+            courant: 0.3,
+            force_factor: 0.25,
+            star_dt_factor: 0.05,
+            dt_max: f64::INFINITY,
+        }
+    }
+}
+
+/// What the star has swallowed.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct AccretionAccount {
+    /// Number of particles accreted.
+    pub count: u64,
+    /// Mass accreted.
+    pub mass: f64,
+    /// Linear momentum accreted (now part of the star's momentum).
+    pub momentum: Vec3,
+    /// Angular momentum lost from the orbit of the star + particle pair on
+    /// merging: the star's spin, which keeps the total conserved.
+    pub spin: Vec3,
+}
+
+/// The central star: a point mass with an accretion radius.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Star {
+    /// Position.
+    pub pos: Vec3,
+    /// Velocity.
+    pub vel: Vec3,
+    /// Mass (G M, since G = 1).
+    pub mass: f64,
+    /// Particles closer than this are accreted.
+    pub accretion_radius: f64,
+    /// A fixed star neither moves nor feels the disk.
+    pub fixed: bool,
+    /// Accreted mass, momentum and spin.
+    pub accreted: AccretionAccount,
+}
+
+/// Why a run stopped early.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RunError {
+    /// A quantity became NaN or infinite.
+    NonFinite {
+        /// Persistent id of the particle.
+        particle_id: u64,
+        /// Which quantity.
+        quantity: &'static str,
+        /// Step number at which it was found.
+        step: u64,
+        /// Simulation time.
+        time: f64,
+    },
+    /// The smoothing-length iteration did not converge.
+    HNotConverged {
+        /// Persistent id of the particle.
+        particle_id: u64,
+        /// Step number.
+        step: u64,
+    },
+    /// The timestep collapsed to zero or below.
+    TimestepCollapse {
+        /// The timestep.
+        dt: f64,
+        /// Step number.
+        step: u64,
+    },
+    /// An observer (snapshot writer, ...) failed.
+    Observer(String),
+}
+
+impl fmt::Display for RunError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RunError::NonFinite { particle_id, quantity, step, time } => write!(
+                f,
+                "non-finite {quantity} on particle id {particle_id} at step {step} (t = {time:.6e}); stopping"
+            ),
+            RunError::HNotConverged { particle_id, step } => write!(
+                f,
+                "smoothing length of particle id {particle_id} did not converge at step {step}"
+            ),
+            RunError::TimestepCollapse { dt, step } => {
+                write!(f, "timestep collapsed to {dt:e} at step {step}")
+            }
+            RunError::Observer(s) => write!(f, "observer failed: {s}"),
+        }
+    }
+}
+
+impl std::error::Error for RunError {}
+
+/// Called after every step.
+pub trait Observer {
+    /// Inspect the state; an error stops the run.
+    fn observe(&mut self, sim: &Simulation) -> Result<(), String>;
+}
+
+/// Counters of the last force evaluation.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct PassStats {
+    /// Mean neighbour count inside 2h (density pass).
+    pub mean_neighbours: f64,
+    /// Sub-cycles of star gravity in the last step.
+    pub star_subcycles: u64,
+}
+
+/// A running simulation.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    /// The particles.
+    pub particles: Particles,
+    /// The domain (open or periodic box).
+    pub domain: Domain,
+    /// Equation of state.
+    pub eos: Eos,
+    /// Numerical parameters.
+    pub params: Params,
+    /// The central star, if any.
+    pub star: Option<Star>,
+    /// Current time.
+    pub time: f64,
+    /// Steps taken.
+    pub step: u64,
+    /// Timestep wanted for the next step.
+    pub dt_next: f64,
+    /// Counters of the last force evaluation.
+    pub stats: PassStats,
+    vel_pred: Vec<Vec3>,
+}
+
+const CHUNK: usize = 4096;
+
+/// Sum of `f(i)` for i in 0..n, in fixed chunks so that the result does not
+/// depend on the thread count.
+fn det_sum_vec3<F: Fn(usize) -> Vec3 + Sync>(n: usize, f: F) -> Vec3 {
+    let parts: Vec<Vec3> = (0..n.div_ceil(CHUNK))
+        .into_par_iter()
+        .map(|c| {
+            let mut s = Vec3::zeros();
+            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
+                s += f(i);
+            }
+            s
+        })
+        .collect();
+    parts.iter().fold(Vec3::zeros(), |a, b| a + b)
+}
+
+impl Simulation {
+    /// A simulation at t = 0; call [`Simulation::initialise`] before stepping.
+    pub fn new(particles: Particles, domain: Domain, eos: Eos, params: Params, star: Option<Star>) -> Self {
+        let n = particles.len();
+        Simulation {
+            particles,
+            domain,
+            eos,
+            params,
+            star,
+            time: 0.0,
+            step: 0,
+            dt_next: 0.0,
+            stats: PassStats::default(),
+            vel_pred: vec![Vec3::zeros(); n],
+        }
+    }
+
+    /// Compute densities, forces and the first timestep.
+    pub fn initialise(&mut self) -> Result<(), RunError> {
+        self.vel_pred = self.particles.vel.clone();
+        self.compute_hydro()?;
+        self.compute_ext();
+        self.check_finite()
+    }
+
+    /// Density (with the h solve) and the hydrodynamic force, using the
+    /// predicted velocities for viscosity. Sets `dt_next`.
+    pub fn compute_hydro(&mut self) -> Result<(), RunError> {
+        let mut tree = KdTree::build(&self.particles.pos, &self.particles.h, self.domain);
+        self.density_pass(&tree)?;
+        tree.update_h(&self.particles.h);
+        self.force_pass(&tree);
+        Ok(())
+    }
+
+    fn density_pass(&mut self, tree: &KdTree) -> Result<(), RunError> {
+        let p = &self.particles;
+        let eta = self.params.eta;
+        let tol = self.params.h_tolerance;
+        let grad_h = self.params.grad_h;
+        let sq = K::SUPPORT_Q;
+        let out: Vec<Result<(f64, density::DensitySums, f64), u64>> = (0..p.len())
+            .into_par_iter()
+            .map_init(Vec::<(u32, f64)>::new, |cand, i| {
+                let xi = p.pos[i];
+                let phase_i = p.phase[i];
+                let mut h = p.h[i];
+                let mut radius = 0.0;
+                let (mut lo, mut hi) = (0.0f64, f64::INFINITY);
+                for _ in 0..200 {
+                    if sq * h > radius {
+                        radius = 1.25 * sq * h;
+                        cand.clear();
+                        tree.for_each_within(xi, radius, |j, _, r2| cand.push((j as u32, r2.sqrt())));
+                    }
+                    let mut s = density::DensitySums::default();
+                    let support = sq * h;
+                    for &(j, r) in cand.iter() {
+                        if r < support {
+                            let j = j as usize;
+                            let w = K::w(r, h);
+                            s.number_density += w;
+                            s.dn_dh += K::dw_dh(r, h);
+                            s.neighbours += 1;
+                            if p.phase[j] == phase_i {
+                                s.rho += p.mass[j] * w;
+                            }
+                        }
+                    }
+                    // keep a bracket of the root: f < 0 below it, f > 0 above
+                    if s.number_density < density::target_number_density(eta, h) {
+                        lo = lo.max(h);
+                    } else {
+                        hi = hi.min(h);
+                    }
+                    let mut h_new = density::newton_h_step(h, &s, eta);
+                    if !(h_new > lo && h_new < hi) {
+                        h_new = if hi.is_finite() { (lo * hi).sqrt() } else { 2.0 * h };
+                    }
+                    if ((h_new - h) / h).abs() < tol {
+                        let omega = if grad_h { density::grad_h_omega(h, &s) } else { 1.0 };
+                        return Ok((h, s, omega));
+                    }
+                    h = h_new;
+                }
+                Err(p.id[i])
+            })
+            .collect();
+        let mut nsum = 0u64;
+        for (i, r) in out.into_iter().enumerate() {
+            match r {
+                Ok((h, s, omega)) => {
+                    self.particles.h[i] = h;
+                    self.particles.rho[i] = s.rho;
+                    self.particles.number_density[i] = s.number_density;
+                    self.particles.omega[i] = omega;
+                    nsum += s.neighbours as u64;
+                }
+                Err(id) => return Err(RunError::HNotConverged { particle_id: id, step: self.step }),
+            }
+        }
+        self.stats.mean_neighbours = nsum as f64 / self.particles.len().max(1) as f64;
+        Ok(())
+    }
+
+    fn force_pass(&mut self, tree: &KdTree) {
+        let eos = self.eos;
+        let p = &mut self.particles;
+        p.sound_speed
+            .par_iter_mut()
+            .zip(p.pos.par_iter())
+            .for_each(|(c, x)| *c = eos.sound_speed(x));
+        let pf: Vec<f64> = (0..p.len())
+            .into_par_iter()
+            .map(|i| {
+                let pr = Eos::pressure(p.sound_speed[i], p.rho[i]);
+                hydro::pressure_factor(pr, p.rho[i], p.omega[i])
+            })
+            .collect();
+        let p = &self.particles;
+        let visc = self.params.viscosity;
+        let vel = &self.vel_pred;
+        let (courant, ff) = (self.params.courant, self.params.force_factor);
+        let res: Vec<(Vec3, f64)> = (0..p.len())
+            .into_par_iter()
+            .map(|i| {
+                if p.phase[i] != Phase::Gas {
+                    return (Vec3::zeros(), f64::INFINITY);
+                }
+                let (xi, hi, ci, rhoi, vi) = (p.pos[i], p.h[i], p.sound_speed[i], p.rho[i], vel[i]);
+                let pfi = pf[i];
+                let mut acc = [0.0f64; 3];
+                let mut mu_max: f64 = 0.0;
+                tree.for_each_symmetric(xi, hi, K::SUPPORT_Q, |j, dx, r2| {
+                    if j == i || r2 == 0.0 || p.phase[j] != Phase::Gas {
+                        return;
+                    }
+                    let r = r2.sqrt();
+                    let hj = p.h[j];
+                    let dwi = K::dw_dr(r, hi);
+                    let dwj = K::dw_dr(r, hj);
+                    let mj = p.mass[j];
+                    let mut s = hydro::pressure_pair(mj, pfi, pf[j], dwi, dwj);
+                    let dv = vi - vel[j];
+                    let vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
+                    let (pi, mu) = viscosity::monaghan_1992_pi(
+                        &visc,
+                        vdotr,
+                        r2,
+                        0.5 * (hi + hj),
+                        0.5 * (ci + p.sound_speed[j]),
+                        0.5 * (rhoi + p.rho[j]),
+                    );
+                    mu_max = mu_max.max(mu.abs());
+                    s -= mj * pi * 0.5 * (dwi + dwj);
+                    let f = s / r;
+                    acc[0] += f * dx[0];
+                    acc[1] += f * dx[1];
+                    acc[2] += f * dx[2];
+                });
+                let a = Vec3::new(acc[0], acc[1], acc[2]);
+                let vsig = viscosity::signal_speed(&visc, ci, mu_max);
+                let dt = timestep::courant_dt(courant, hi, vsig).min(timestep::force_dt(ff, hi, a.norm()));
+                (a, dt)
+            })
+            .collect();
+        let p = &mut self.particles;
+        for (i, (a, dt)) in res.into_iter().enumerate() {
+            p.acc_hydro[i] = a;
+            p.dt_wanted[i] = dt;
+        }
+        self.dt_next = p.dt_wanted.iter().copied().fold(self.params.dt_max, f64::min);
+    }
+
+    /// Star gravity on every particle at the current positions.
+    fn compute_ext(&mut self) {
+        let Some(star) = self.star else { return };
+        let p = &mut self.particles;
+        p.acc_ext
+            .par_iter_mut()
+            .zip(p.pos.par_iter())
+            .for_each(|(a, x)| *a = gravity::point_mass_acceleration(x - star.pos, star.mass));
+    }
+
+    /// Acceleration of the star from the particles: `-sum m_j a_j / M`,
+    /// exactly the reaction of the star's pull on them.
+    fn star_acceleration(&self) -> Vec3 {
+        let Some(star) = self.star else { return Vec3::zeros() };
+        let p = &self.particles;
+        -det_sum_vec3(p.len(), |i| p.acc_ext[i] * p.mass[i]) / star.mass
+    }
+
+    fn star_subcycle_dt(&self, dt: f64) -> (u64, f64) {
+        let Some(star) = self.star else { return (1, dt) };
+        let f = self.params.star_dt_factor;
+        let dt_ext = self
+            .particles
+            .pos
+            .par_iter()
+            .map(|x| timestep::kepler_dt(f, (x - star.pos).norm(), star.mass))
+            .reduce(|| f64::INFINITY, f64::min);
+        let n = (dt / dt_ext).ceil().max(1.0);
+        (n as u64, dt / n)
+    }
+
+    fn kick_ext(&mut self, dt: f64) {
+        if self.star.is_none() {
+            return;
+        }
+        let a_star = self.star_acceleration();
+        leapfrog::kick(&mut self.particles.vel, &self.particles.acc_ext, dt);
+        if let Some(s) = self.star.as_mut() {
+            if !s.fixed {
+                s.vel += a_star * dt;
+            }
+        }
+    }
+
+    fn drift(&mut self, dt: f64) {
+        leapfrog::drift(&mut self.particles.pos, &self.particles.vel, dt, &self.domain);
+        if let Some(s) = self.star.as_mut() {
+            if !s.fixed {
+                s.pos += s.vel * dt;
+            }
+        }
+    }
+
+    /// Remove particles inside the accretion radius, adding their mass and
+    /// momentum to the star (in index order, so deterministically).
+    fn accrete(&mut self) {
+        let Some(mut star) = self.star else { return };
+        let r2acc = star.accretion_radius * star.accretion_radius;
+        let p = &self.particles;
+        let keep: Vec<bool> = p.pos.iter().map(|x| (x - star.pos).norm_squared() >= r2acc).collect();
+        if keep.iter().all(|&k| k) {
+            return;
+        }
+        for i in (0..p.len()).filter(|&i| !keep[i]) {
+            let (m, x, v) = (p.mass[i], p.pos[i], p.vel[i]);
+            let l_before = star.pos.cross(&star.vel) * star.mass + x.cross(&v) * m;
+            let mt = star.mass + m;
+            let new_pos = (star.pos * star.mass + x * m) / mt;
+            let new_vel = (star.vel * star.mass + v * m) / mt;
+            if !star.fixed {
+                star.pos = new_pos;
+                star.vel = new_vel;
+                star.accreted.spin += l_before - star.pos.cross(&star.vel) * mt;
+            } else {
+                star.accreted.spin += x.cross(&v) * m;
+            }
+            star.mass = mt;
+            star.accreted.count += 1;
+            star.accreted.mass += m;
+            star.accreted.momentum += v * m;
+        }
+        self.star = Some(star);
+        self.particles.retain_mask(&keep);
+        let mut k = keep.iter();
+        self.vel_pred.retain(|_| *k.next().expect("mask"));
+    }
+
+    /// Advance one step of length `dt`.
+    pub fn advance(&mut self, dt: f64) -> Result<(), RunError> {
+        if !(dt > 0.0) || !dt.is_finite() {
+            return Err(RunError::TimestepCollapse { dt, step: self.step });
+        }
+        let half = 0.5 * dt;
+        leapfrog::kick(&mut self.particles.vel, &self.particles.acc_hydro, half);
+        let (n_sub, ds) = self.star_subcycle_dt(dt);
+        self.stats.star_subcycles = n_sub;
+        for _ in 0..n_sub {
+            self.kick_ext(0.5 * ds);
+            self.drift(ds);
+            self.compute_ext();
+            self.kick_ext(0.5 * ds);
+        }
+        self.accrete();
+        self.check_finite()?;
+        leapfrog::predict(&mut self.vel_pred, &self.particles.vel, &self.particles.acc_hydro, half);
+        self.compute_hydro()?;
+        leapfrog::kick(&mut self.particles.vel, &self.particles.acc_hydro, half);
+        self.time += dt;
+        self.step += 1;
+        self.check_finite()
+    }
+
+    /// Run until `t_end`, calling each observer after every step.
+    pub fn run_until(&mut self, t_end: f64, observers: &mut [&mut dyn Observer]) -> Result<(), RunError> {
+        while self.time < t_end * (1.0 - 1e-14) {
+            let dt = self.dt_next.min(t_end - self.time);
+            self.advance(dt)?;
+            for o in observers.iter_mut() {
+                o.observe(self).map_err(RunError::Observer)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// First non-finite quantity, by particle index.
+    pub fn check_finite(&self) -> Result<(), RunError> {
+        let p = &self.particles;
+        let bad = |v: &Vec3| !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite());
+        let found = (0..p.len()).into_par_iter().find_first(|&i| {
+            bad(&p.pos[i]) || bad(&p.vel[i]) || bad(&p.acc_hydro[i]) || !p.rho[i].is_finite() || !p.h[i].is_finite()
+        });
+        if let Some(i) = found {
+            let quantity = if bad(&p.pos[i]) {
+                "position"
+            } else if bad(&p.vel[i]) {
+                "velocity"
+            } else if bad(&p.acc_hydro[i]) {
+                "acceleration"
+            } else if !p.rho[i].is_finite() {
+                "density"
+            } else {
+                "smoothing length"
+            };
+            return Err(RunError::NonFinite { particle_id: p.id[i], quantity, step: self.step, time: self.time });
+        }
+        Ok(())
+    }
+
+    /// Total linear momentum of particles and star (the star's momentum
+    /// includes everything it accreted).
+    pub fn total_momentum(&self) -> Vec3 {
+        let p = &self.particles;
+        let mut s = Vec3::zeros();
+        for i in 0..p.len() {
+            s += p.vel[i] * p.mass[i];
+        }
+        if let Some(st) = self.star {
+            s += st.vel * st.mass;
+        }
+        s
+    }
+
+    /// Total angular momentum about the origin: particles, the star's
+    /// orbit and the spin it gained by accretion.
+    pub fn total_angular_momentum(&self) -> Vec3 {
+        let p = &self.particles;
+        let mut s = Vec3::zeros();
+        for i in 0..p.len() {
+            s += p.pos[i].cross(&p.vel[i]) * p.mass[i];
+        }
+        if let Some(st) = self.star {
+            s += st.pos.cross(&st.vel) * st.mass + st.accreted.spin;
+        }
+        s
+    }
+
+    /// Kinetic energy of the particles.
+    pub fn kinetic_energy(&self) -> f64 {
+        let p = &self.particles;
+        (0..p.len()).map(|i| 0.5 * p.mass[i] * p.vel[i].norm_squared()).sum()
+    }
+}
