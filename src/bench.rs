@@ -59,7 +59,12 @@ impl BenchResult {
 pub fn run_disk(n: usize, evaluations: usize) -> BenchResult {
     let disk = paper_disk(n, 7);
     let ic = disk.build();
-    let eos = crate::eos::Eos::LocallyIsothermal { c0: disk.c0, q: disk.q, r0: 1.0, radius: crate::eos::RadiusKind::Cylindrical };
+    let eos = crate::eos::Eos::LocallyIsothermal {
+        c0: disk.c0,
+        q: disk.q,
+        r0: 1.0,
+        radius: crate::eos::RadiusKind::Cylindrical,
+    };
     let star = Star {
         pos: Vec3::zeros(),
         vel: Vec3::zeros(),
@@ -75,7 +80,13 @@ pub fn run_disk(n: usize, evaluations: usize) -> BenchResult {
         sim.compute_hydro().expect("hydro evaluation");
     }
     let wall_s = t0.elapsed().as_secs_f64();
-    BenchResult { n, evaluations, wall_s, threads: rayon::current_num_threads(), mean_neighbours: sim.stats.mean_neighbours }
+    BenchResult {
+        n,
+        evaluations,
+        wall_s,
+        threads: rayon::current_num_threads(),
+        mean_neighbours: sim.stats.mean_neighbours,
+    }
 }
 
 /// Human-readable line for a result.

@@ -30,7 +30,11 @@ impl Domain {
 
     /// A box periodic along all three axes.
     pub fn periodic_box(lo: [f64; 3], hi: [f64; 3]) -> Self {
-        Domain { lo, hi, periodic: [true; 3] }
+        Domain {
+            lo,
+            hi,
+            periodic: [true; 3],
+        }
     }
 
     /// Box length along axis `d` (infinite for an open axis).

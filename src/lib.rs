@@ -28,3 +28,4 @@ pub mod runner;
 pub mod setup;
 pub mod simulation;
 pub mod units;
+pub mod verification;

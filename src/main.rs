@@ -7,7 +7,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "dustsph", version, about = "Two-fluid gas + dust SPH for protoplanetary disks (Barriere-Fouchet et al. 2005)")]
+#[command(
+    name = "dustsph",
+    version,
+    about = "Two-fluid gas + dust SPH for protoplanetary disks (Barriere-Fouchet et al. 2005)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -31,6 +35,11 @@ enum Command {
         /// Experiment YAML file.
         experiment: PathBuf,
     },
+    /// Run a verification experiment and print its error against the exact answer.
+    Verify {
+        /// Experiment YAML file (sound_wave, shock_tube or an orbiting disk).
+        experiment: PathBuf,
+    },
     /// Summarise a snapshot.
     Inspect {
         /// HDF5 snapshot.
@@ -50,13 +59,27 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: Result<(), String> = match cli.command {
-        Command::Run { experiment, out, quiet } => Experiment::load(&experiment)
+        Command::Run {
+            experiment,
+            out,
+            quiet,
+        } => Experiment::load(&experiment)
             .map_err(|e| e.to_string())
             .and_then(|exp| dustsph::runner::run(&exp, &out, &Provenance::current(), quiet))
-            .map(|s| println!("finished: {} steps, t = {:.6e}, snapshot {}", s.steps, s.time, s.snapshot.display())),
+            .map(|s| {
+                println!(
+                    "finished: {} steps, t = {:.6e}, snapshot {}",
+                    s.steps,
+                    s.time,
+                    s.snapshot.display()
+                )
+            }),
         Command::Check { experiment } => Experiment::load(&experiment)
             .map(|e| print!("{}", e.to_yaml()))
             .map_err(|e| e.to_string()),
+        Command::Verify { experiment } => Experiment::load(&experiment)
+            .map_err(|e| e.to_string())
+            .and_then(|exp| dustsph::verification::report(&exp).map(|s| println!("{s}"))),
         Command::Inspect { snapshot } => snapshot::inspect(&snapshot).map(|s| print!("{s}")),
         Command::Bench { sizes, evaluations } => {
             for n in sizes {

@@ -13,7 +13,9 @@ use std::path::{Path, PathBuf};
 pub fn eos_of(e: &EosConfig) -> Eos {
     match *e {
         EosConfig::Isothermal { sound_speed } => Eos::Isothermal { sound_speed },
-        EosConfig::LocallyIsothermal { c0, q, r0, radius } => Eos::LocallyIsothermal { c0, q, r0, radius },
+        EosConfig::LocallyIsothermal { c0, q, r0, radius } => {
+            Eos::LocallyIsothermal { c0, q, r0, radius }
+        }
     }
 }
 
@@ -35,10 +37,20 @@ pub fn params_of(exp: &Experiment) -> Params {
 
 /// The disk setup of an experiment (None unless `setup.kind: disk`).
 pub fn disk_of(exp: &Experiment) -> Option<Disk> {
-    let SetupConfig::Disk { n_gas, r_in, r_out, sigma_index, disk_mass, pressure_corrected } = exp.setup else {
+    let SetupConfig::Disk {
+        n_gas,
+        r_in,
+        r_out,
+        sigma_index,
+        disk_mass,
+        pressure_corrected,
+    } = exp.setup
+    else {
         return None;
     };
-    let EosConfig::LocallyIsothermal { c0, q, r0, .. } = exp.physics.eos else { return None };
+    let EosConfig::LocallyIsothermal { c0, q, r0, .. } = exp.physics.eos else {
+        return None;
+    };
     let star = exp.physics.star?;
     Some(Disk {
         n_gas,
@@ -59,17 +71,41 @@ pub fn disk_of(exp: &Experiment) -> Option<Disk> {
 /// Initial conditions of an experiment.
 pub fn initial_conditions(exp: &Experiment) -> InitialConditions {
     match exp.setup {
-        SetupConfig::SoundWave { particles_per_wavelength, cross_section, amplitude, density } => {
+        SetupConfig::SoundWave {
+            cells_per_wavelength,
+            lattice,
+            cross_section,
+            amplitude,
+            density,
+        } => {
             let c = match exp.physics.eos {
                 EosConfig::Isothermal { sound_speed } => sound_speed,
                 EosConfig::LocallyIsothermal { c0, .. } => c0,
             };
-            SoundWave { particles_per_wavelength, cross_section, amplitude, density, sound_speed: c, eta: exp.physics.eta }
-                .build()
+            SoundWave {
+                cells_per_wavelength,
+                lattice,
+                cross_section,
+                amplitude,
+                density,
+                sound_speed: c,
+                eta: exp.physics.eta,
+            }
+            .build()
         }
-        SetupConfig::ShockTube { resolution, cross_section, rho_left } => {
-            ShockTube { resolution, cross_section, rho_left, eta: exp.physics.eta }.build()
+        SetupConfig::ShockTube {
+            resolution,
+            cross_section,
+            rho_left,
+            lattice,
+        } => ShockTube {
+            resolution,
+            cross_section,
+            rho_left,
+            eta: exp.physics.eta,
+            lattice,
         }
+        .build(),
         SetupConfig::Disk { .. } => disk_of(exp).expect("validated disk config").build(),
     }
 }
@@ -85,7 +121,13 @@ pub fn build(exp: &Experiment) -> Result<Simulation, RunError> {
         fixed: s.fixed,
         accreted: AccretionAccount::default(),
     });
-    let mut sim = Simulation::new(ic.particles, ic.domain, eos_of(&exp.physics.eos), params_of(exp), star);
+    let mut sim = Simulation::new(
+        ic.particles,
+        ic.domain,
+        eos_of(&exp.physics.eos),
+        params_of(exp),
+        star,
+    );
     sim.initialise()?;
     Ok(sim)
 }
@@ -97,8 +139,12 @@ struct Progress {
 
 impl Observer for Progress {
     fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
-        self.bar.set_position((1000.0 * sim.time / self.t_end) as u64);
-        self.bar.set_message(format!("step {} t={:.4e} dt={:.2e}", sim.step, sim.time, sim.dt_next));
+        self.bar
+            .set_position((1000.0 * sim.time / self.t_end) as u64);
+        self.bar.set_message(format!(
+            "step {} t={:.4e} dt={:.2e}",
+            sim.step, sim.time, sim.dt_next
+        ));
         Ok(())
     }
 }
@@ -115,25 +161,46 @@ pub struct RunSummary {
 }
 
 /// Run an experiment to its end and write the final snapshot into `out`.
-pub fn run(exp: &Experiment, out: &Path, provenance: &Provenance, quiet: bool) -> Result<RunSummary, String> {
+pub fn run(
+    exp: &Experiment,
+    out: &Path,
+    provenance: &Provenance,
+    quiet: bool,
+) -> Result<RunSummary, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
     let mut sim = build(exp).map_err(|e| e.to_string())?;
-    let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(1000) };
+    let bar = if quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(1000)
+    };
     bar.set_style(
         indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {percent}% {msg}")
             .expect("template")
             .progress_chars("=> "),
     );
-    let mut progress = Progress { bar, t_end: exp.integrator.t_end };
+    let mut progress = Progress {
+        bar,
+        t_end: exp.integrator.t_end,
+    };
     let result = sim.run_until(exp.integrator.t_end, &mut [&mut progress]);
     progress.bar.finish_and_clear();
-    let name = if result.is_ok() { format!("{}_final.h5", exp.name) } else { format!("{}_last_good.h5", exp.name) };
+    let name = if result.is_ok() {
+        format!("{}_final.h5", exp.name)
+    } else {
+        format!("{}_last_good.h5", exp.name)
+    };
     let path = out.join(name);
     if let Err(e) = result {
         // The state that failed the check is not good; the initial state is
         // always written so that nothing is lost.
         return Err(format!("{e}; run stopped at t = {:.6e}", sim.time));
     }
-    snapshot::write(&path, &sim, exp, provenance).map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(RunSummary { snapshot: path, steps: sim.step, time: sim.time })
+    snapshot::write(&path, &sim, exp, provenance)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(RunSummary {
+        snapshot: path,
+        steps: sim.step,
+        time: sim.time,
+    })
 }

@@ -54,7 +54,10 @@ impl Default for Params {
             eta: 1.2,
             h_tolerance: 1e-4,
             grad_h: true,
-            viscosity: viscosity::ArtificialViscosity { alpha: 0.1, beta: 0.0 },
+            viscosity: viscosity::ArtificialViscosity {
+                alpha: 0.1,
+                beta: 0.0,
+            },
             courant: 0.3,
             force_factor: 0.25,
             star_dt_factor: 0.05,
@@ -206,7 +209,13 @@ fn det_sum_vec3<F: Fn(usize) -> Vec3 + Sync>(n: usize, f: F) -> Vec3 {
 
 impl Simulation {
     /// A simulation at t = 0; call [`Simulation::initialise`] before stepping.
-    pub fn new(particles: Particles, domain: Domain, eos: Eos, params: Params, star: Option<Star>) -> Self {
+    pub fn new(
+        particles: Particles,
+        domain: Domain,
+        eos: Eos,
+        params: Params,
+        star: Option<Star>,
+    ) -> Self {
         let n = particles.len();
         Simulation {
             particles,
@@ -258,7 +267,9 @@ impl Simulation {
                     if sq * h > radius {
                         radius = 1.25 * sq * h;
                         cand.clear();
-                        tree.for_each_within(xi, radius, |j, _, r2| cand.push((j as u32, r2.sqrt())));
+                        tree.for_each_within(xi, radius, |j, _, r2| {
+                            cand.push((j as u32, r2.sqrt()))
+                        });
                     }
                     let mut s = density::DensitySums::default();
                     let support = sq * h;
@@ -281,11 +292,20 @@ impl Simulation {
                         hi = hi.min(h);
                     }
                     let mut h_new = density::newton_h_step(h, &s, eta);
-                    if !(h_new > lo && h_new < hi) {
-                        h_new = if hi.is_finite() { (lo * hi).sqrt() } else { 2.0 * h };
+                    if ((h_new - h) / h).abs() >= tol && !(h_new > lo && h_new < hi) {
+                        // Newton left the bracket: bisect (geometrically)
+                        h_new = match (lo > 0.0, hi.is_finite()) {
+                            (true, true) => (lo * hi).sqrt(),
+                            (false, true) => 0.5 * hi,
+                            _ => 2.0 * lo,
+                        };
                     }
                     if ((h_new - h) / h).abs() < tol {
-                        let omega = if grad_h { density::grad_h_omega(h, &s) } else { 1.0 };
+                        let omega = if grad_h {
+                            density::grad_h_omega(h, &s)
+                        } else {
+                            1.0
+                        };
                         return Ok((h, s, omega));
                     }
                     h = h_new;
@@ -303,7 +323,12 @@ impl Simulation {
                     self.particles.omega[i] = omega;
                     nsum += s.neighbours as u64;
                 }
-                Err(id) => return Err(RunError::HNotConverged { particle_id: id, step: self.step }),
+                Err(id) => {
+                    return Err(RunError::HNotConverged {
+                        particle_id: id,
+                        step: self.step,
+                    })
+                }
             }
         }
         self.stats.mean_neighbours = nsum as f64 / self.particles.len().max(1) as f64;
@@ -367,7 +392,11 @@ impl Simulation {
                 });
                 let a = Vec3::new(acc[0], acc[1], acc[2]);
                 let vsig = viscosity::signal_speed(&visc, ci, mu_max);
-                let dt = timestep::courant_dt(courant, hi, vsig).min(timestep::force_dt(ff, hi, a.norm()));
+                let dt = timestep::courant_dt(courant, hi, vsig).min(timestep::force_dt(
+                    ff,
+                    hi,
+                    a.norm(),
+                ));
                 (a, dt)
             })
             .collect();
@@ -376,7 +405,11 @@ impl Simulation {
             p.acc_hydro[i] = a;
             p.dt_wanted[i] = dt;
         }
-        self.dt_next = p.dt_wanted.iter().copied().fold(self.params.dt_max, f64::min);
+        self.dt_next = p
+            .dt_wanted
+            .iter()
+            .copied()
+            .fold(self.params.dt_max, f64::min);
     }
 
     /// Star gravity on every particle at the current positions.
@@ -392,13 +425,17 @@ impl Simulation {
     /// Acceleration of the star from the particles: `-sum m_j a_j / M`,
     /// exactly the reaction of the star's pull on them.
     fn star_acceleration(&self) -> Vec3 {
-        let Some(star) = self.star else { return Vec3::zeros() };
+        let Some(star) = self.star else {
+            return Vec3::zeros();
+        };
         let p = &self.particles;
         -det_sum_vec3(p.len(), |i| p.acc_ext[i] * p.mass[i]) / star.mass
     }
 
     fn star_subcycle_dt(&self, dt: f64) -> (u64, f64) {
-        let Some(star) = self.star else { return (1, dt) };
+        let Some(star) = self.star else {
+            return (1, dt);
+        };
         let f = self.params.star_dt_factor;
         let dt_ext = self
             .particles
@@ -424,7 +461,12 @@ impl Simulation {
     }
 
     fn drift(&mut self, dt: f64) {
-        leapfrog::drift(&mut self.particles.pos, &self.particles.vel, dt, &self.domain);
+        leapfrog::drift(
+            &mut self.particles.pos,
+            &self.particles.vel,
+            dt,
+            &self.domain,
+        );
         if let Some(s) = self.star.as_mut() {
             if !s.fixed {
                 s.pos += s.vel * dt;
@@ -438,7 +480,11 @@ impl Simulation {
         let Some(mut star) = self.star else { return };
         let r2acc = star.accretion_radius * star.accretion_radius;
         let p = &self.particles;
-        let keep: Vec<bool> = p.pos.iter().map(|x| (x - star.pos).norm_squared() >= r2acc).collect();
+        let keep: Vec<bool> = p
+            .pos
+            .iter()
+            .map(|x| (x - star.pos).norm_squared() >= r2acc)
+            .collect();
         if keep.iter().all(|&k| k) {
             return;
         }
@@ -468,8 +514,11 @@ impl Simulation {
 
     /// Advance one step of length `dt`.
     pub fn advance(&mut self, dt: f64) -> Result<(), RunError> {
-        if !(dt > 0.0) || !dt.is_finite() {
-            return Err(RunError::TimestepCollapse { dt, step: self.step });
+        if dt.is_nan() || dt <= 0.0 || dt.is_infinite() {
+            return Err(RunError::TimestepCollapse {
+                dt,
+                step: self.step,
+            });
         }
         let half = 0.5 * dt;
         leapfrog::kick(&mut self.particles.vel, &self.particles.acc_hydro, half);
@@ -483,7 +532,12 @@ impl Simulation {
         }
         self.accrete();
         self.check_finite()?;
-        leapfrog::predict(&mut self.vel_pred, &self.particles.vel, &self.particles.acc_hydro, half);
+        leapfrog::predict(
+            &mut self.vel_pred,
+            &self.particles.vel,
+            &self.particles.acc_hydro,
+            half,
+        );
         self.compute_hydro()?;
         leapfrog::kick(&mut self.particles.vel, &self.particles.acc_hydro, half);
         self.time += dt;
@@ -492,7 +546,11 @@ impl Simulation {
     }
 
     /// Run until `t_end`, calling each observer after every step.
-    pub fn run_until(&mut self, t_end: f64, observers: &mut [&mut dyn Observer]) -> Result<(), RunError> {
+    pub fn run_until(
+        &mut self,
+        t_end: f64,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<(), RunError> {
         while self.time < t_end * (1.0 - 1e-14) {
             let dt = self.dt_next.min(t_end - self.time);
             self.advance(dt)?;
@@ -508,7 +566,11 @@ impl Simulation {
         let p = &self.particles;
         let bad = |v: &Vec3| !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite());
         let found = (0..p.len()).into_par_iter().find_first(|&i| {
-            bad(&p.pos[i]) || bad(&p.vel[i]) || bad(&p.acc_hydro[i]) || !p.rho[i].is_finite() || !p.h[i].is_finite()
+            bad(&p.pos[i])
+                || bad(&p.vel[i])
+                || bad(&p.acc_hydro[i])
+                || !p.rho[i].is_finite()
+                || !p.h[i].is_finite()
         });
         if let Some(i) = found {
             let quantity = if bad(&p.pos[i]) {
@@ -522,7 +584,12 @@ impl Simulation {
             } else {
                 "smoothing length"
             };
-            return Err(RunError::NonFinite { particle_id: p.id[i], quantity, step: self.step, time: self.time });
+            return Err(RunError::NonFinite {
+                particle_id: p.id[i],
+                quantity,
+                step: self.step,
+                time: self.time,
+            });
         }
         Ok(())
     }
@@ -558,6 +625,8 @@ impl Simulation {
     /// Kinetic energy of the particles.
     pub fn kinetic_energy(&self) -> f64 {
         let p = &self.particles;
-        (0..p.len()).map(|i| 0.5 * p.mass[i] * p.vel[i].norm_squared()).sum()
+        (0..p.len())
+            .map(|i| 0.5 * p.mass[i] * p.vel[i].norm_squared())
+            .sum()
     }
 }

@@ -45,7 +45,12 @@ pub fn unwrap_phase(phases: &[f64]) -> Vec<f64> {
 
 /// Mean absolute difference.
 pub fn l1_error(values: &[f64], exact: &[f64]) -> f64 {
-    values.iter().zip(exact).map(|(a, b)| (a - b).abs()).sum::<f64>() / values.len() as f64
+    values
+        .iter()
+        .zip(exact)
+        .map(|(a, b)| (a - b).abs())
+        .sum::<f64>()
+        / values.len() as f64
 }
 
 /// Slope of log(err) against log(resolution): the convergence order.

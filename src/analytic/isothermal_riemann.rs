@@ -44,7 +44,10 @@ impl IsothermalRiemann {
     /// monotone), to relative precision 1e-14.
     pub fn solve(left: State, right: State, c: f64) -> Self {
         let g = |r: f64| wave_jump(r, left.rho, c) + wave_jump(r, right.rho, c) + right.u - left.u;
-        let (mut lo, mut hi) = (left.rho.min(right.rho) * 1e-12, left.rho.max(right.rho) * 1e12);
+        let (mut lo, mut hi) = (
+            left.rho.min(right.rho) * 1e-12,
+            left.rho.max(right.rho) * 1e12,
+        );
         for _ in 0..400 {
             let mid = (lo * hi).sqrt();
             if g(mid) > 0.0 {
@@ -57,8 +60,15 @@ impl IsothermalRiemann {
             }
         }
         let rho_star = (lo * hi).sqrt();
-        let u_star = 0.5 * (left.u + right.u) + 0.5 * (wave_jump(rho_star, right.rho, c) - wave_jump(rho_star, left.rho, c));
-        IsothermalRiemann { left, right, c, rho_star, u_star }
+        let u_star = 0.5 * (left.u + right.u)
+            + 0.5 * (wave_jump(rho_star, right.rho, c) - wave_jump(rho_star, left.rho, c));
+        IsothermalRiemann {
+            left,
+            right,
+            c,
+            rho_star,
+            u_star,
+        }
     }
 
     /// Density and velocity at similarity coordinate `xi = (x - x0) / t`.
@@ -70,30 +80,48 @@ impl IsothermalRiemann {
                 if xi < s {
                     l
                 } else {
-                    State { rho: self.rho_star, u: self.u_star }
+                    State {
+                        rho: self.rho_star,
+                        u: self.u_star,
+                    }
                 }
             } else if xi < l.u - c {
                 l
             } else if xi > self.u_star - c {
-                State { rho: self.rho_star, u: self.u_star }
+                State {
+                    rho: self.rho_star,
+                    u: self.u_star,
+                }
             } else {
                 let u = xi + c;
-                State { rho: l.rho * ((l.u - u) / c).exp(), u }
+                State {
+                    rho: l.rho * ((l.u - u) / c).exp(),
+                    u,
+                }
             }
         } else if self.rho_star > r.rho {
             let s = r.u + c * (self.rho_star / r.rho).sqrt();
             if xi > s {
                 r
             } else {
-                State { rho: self.rho_star, u: self.u_star }
+                State {
+                    rho: self.rho_star,
+                    u: self.u_star,
+                }
             }
         } else if xi > r.u + c {
             r
         } else if xi < self.u_star + c {
-            State { rho: self.rho_star, u: self.u_star }
+            State {
+                rho: self.rho_star,
+                u: self.u_star,
+            }
         } else {
             let u = xi - c;
-            State { rho: r.rho * ((u - r.u) / c).exp(), u }
+            State {
+                rho: r.rho * ((u - r.u) / c).exp(),
+                u,
+            }
         }
     }
 }
@@ -104,7 +132,11 @@ mod tests {
 
     #[test]
     fn star_state_satisfies_isothermal_rankine_hugoniot() {
-        let s = IsothermalRiemann::solve(State { rho: 1.0, u: 0.0 }, State { rho: 0.125, u: 0.0 }, 1.0);
+        let s = IsothermalRiemann::solve(
+            State { rho: 1.0, u: 0.0 },
+            State { rho: 0.125, u: 0.0 },
+            1.0,
+        );
         // right shock: mass and momentum fluxes balance in the shock frame
         let shock = 0.0 + (s.rho_star / 0.125f64).sqrt();
         let j1 = 0.125 * (0.0 - shock);
@@ -119,7 +151,8 @@ mod tests {
 
     #[test]
     fn symmetric_collision_has_zero_star_velocity() {
-        let s = IsothermalRiemann::solve(State { rho: 1.0, u: 1.0 }, State { rho: 1.0, u: -1.0 }, 1.0);
+        let s =
+            IsothermalRiemann::solve(State { rho: 1.0, u: 1.0 }, State { rho: 1.0, u: -1.0 }, 1.0);
         assert!(s.u_star.abs() < 1e-12);
         assert!(s.rho_star > 1.0);
     }

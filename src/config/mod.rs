@@ -6,6 +6,7 @@
 //! default.
 
 use crate::physics::viscosity::ArtificialViscosity;
+use crate::setup::lattice::Lattice;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -43,10 +44,21 @@ pub enum ConfigError {
 impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ConfigError::Io { file, message } => write!(f, "{}: cannot read: {message}", file.display()),
+            ConfigError::Io { file, message } => {
+                write!(f, "{}: cannot read: {message}", file.display())
+            }
             ConfigError::Parse { file, message } => write!(f, "{}: {message}", file.display()),
-            ConfigError::Invalid { file, key, value, allowed } => {
-                write!(f, "{}: key `{key}` has value {value}; allowed: {allowed}", file.display())
+            ConfigError::Invalid {
+                file,
+                key,
+                value,
+                allowed,
+            } => {
+                write!(
+                    f,
+                    "{}: key `{key}` has value {value}; allowed: {allowed}",
+                    file.display()
+                )
             }
         }
     }
@@ -79,7 +91,13 @@ fn d_seed() -> u64 {
     1
 }
 fn d_visc() -> ArtificialViscosity {
-    ArtificialViscosity { alpha: 0.1, beta: 0.0 }
+    ArtificialViscosity {
+        alpha: 0.1,
+        beta: 0.0,
+    }
+}
+fn d_lattice() -> Lattice {
+    Lattice::Bcc
 }
 fn d_cyl() -> crate::eos::RadiusKind {
     crate::eos::RadiusKind::Cylindrical
@@ -112,7 +130,10 @@ pub enum SetupConfig {
     /// Travelling sound wave in a periodic box (see [`crate::setup::soundwave`]).
     SoundWave {
         /// Lattice cells per wavelength.
-        particles_per_wavelength: usize,
+        cells_per_wavelength: usize,
+        /// Lattice type (default bcc).
+        #[serde(default = "d_lattice")]
+        lattice: Lattice,
         /// Lattice cells across y and z.
         cross_section: usize,
         /// Relative density amplitude.
@@ -128,6 +149,9 @@ pub enum SetupConfig {
         cross_section: usize,
         /// Left density; the right density is 1/8 of it.
         rho_left: f64,
+        /// Lattice type (default bcc).
+        #[serde(default = "d_lattice")]
+        lattice: Lattice,
     },
     /// Gas disk around the star (see [`crate::setup::disk`]).
     Disk {
@@ -241,7 +265,10 @@ impl Check<'_> {
                 file: self.file.to_path_buf(),
                 key: key.into(),
                 value: format!("{v}"),
-                allowed: format!("a finite number in {}{lo}, {hi}]", if lo_open { "(" } else { "[" }),
+                allowed: format!(
+                    "a finite number in {}{lo}, {hi}]",
+                    if lo_open { "(" } else { "[" }
+                ),
             })
         }
     }
@@ -258,22 +285,31 @@ impl Check<'_> {
         }
     }
     fn fail(&self, key: &str, value: String, allowed: &str) -> ConfigError {
-        ConfigError::Invalid { file: self.file.to_path_buf(), key: key.into(), value, allowed: allowed.into() }
+        ConfigError::Invalid {
+            file: self.file.to_path_buf(),
+            key: key.into(),
+            value,
+            allowed: allowed.into(),
+        }
     }
 }
 
 impl Experiment {
     /// Read, parse and validate an experiment file.
     pub fn load(path: &Path) -> Result<Self, ConfigError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| ConfigError::Io { file: path.to_path_buf(), message: e.to_string() })?;
+        let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Io {
+            file: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
         Self::from_yaml(&text, path)
     }
 
     /// Parse and validate YAML text; `path` names it in errors.
     pub fn from_yaml(text: &str, path: &Path) -> Result<Self, ConfigError> {
-        let e: Experiment = serde_saphyr::from_str(text)
-            .map_err(|e| ConfigError::Parse { file: path.to_path_buf(), message: e.to_string() })?;
+        let e: Experiment = serde_saphyr::from_str(text).map_err(|e| ConfigError::Parse {
+            file: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
         e.validate(path)?;
         Ok(e)
     }
@@ -288,60 +324,120 @@ impl Experiment {
         let c = Check { file: path };
         let inf = f64::INFINITY;
         match self.setup {
-            SetupConfig::SoundWave { particles_per_wavelength, cross_section, amplitude, density } => {
-                c.count("setup.particles_per_wavelength", particles_per_wavelength, 4, 4096)?;
+            SetupConfig::SoundWave {
+                cells_per_wavelength,
+                cross_section,
+                amplitude,
+                density,
+                ..
+            } => {
+                c.count("setup.cells_per_wavelength", cells_per_wavelength, 4, 4096)?;
                 c.count("setup.cross_section", cross_section, 6, 4096)?;
                 c.range("setup.amplitude", amplitude, 0.0, 0.5, true)?;
                 c.range("setup.density", density, 0.0, inf, true)?;
             }
-            SetupConfig::ShockTube { resolution, cross_section, rho_left } => {
+            SetupConfig::ShockTube {
+                resolution,
+                cross_section,
+                rho_left,
+                ..
+            } => {
                 c.count("setup.resolution", resolution, 8, 8192)?;
                 c.count("setup.cross_section", cross_section, 12, 4096)?;
                 if cross_section % 2 != 0 {
-                    return Err(c.fail("setup.cross_section", cross_section.to_string(), "an even integer"));
+                    return Err(c.fail(
+                        "setup.cross_section",
+                        cross_section.to_string(),
+                        "an even integer",
+                    ));
                 }
                 if resolution % 2 != 0 {
-                    return Err(c.fail("setup.resolution", resolution.to_string(), "an even integer"));
+                    return Err(c.fail(
+                        "setup.resolution",
+                        resolution.to_string(),
+                        "an even integer",
+                    ));
                 }
                 c.range("setup.rho_left", rho_left, 0.0, inf, true)?;
             }
-            SetupConfig::Disk { n_gas, r_in, r_out, sigma_index, disk_mass, .. } => {
+            SetupConfig::Disk {
+                n_gas,
+                r_in,
+                r_out,
+                sigma_index,
+                disk_mass,
+                ..
+            } => {
                 c.count("setup.n_gas", n_gas, 100, 100_000_000)?;
                 c.range("setup.r_in", r_in, 0.0, inf, true)?;
                 c.range("setup.r_out", r_out, r_in, inf, true)?;
                 c.range("setup.sigma_index", sigma_index, -5.0, 1.999, false)?;
                 c.range("setup.disk_mass", disk_mass, 0.0, inf, true)?;
                 let Some(star) = self.physics.star else {
-                    return Err(c.fail("physics.star", "none".into(), "a star (mass, accretion_radius) for a disk setup"));
+                    return Err(c.fail(
+                        "physics.star",
+                        "none".into(),
+                        "a star (mass, accretion_radius) for a disk setup",
+                    ));
                 };
                 if !matches!(self.physics.eos, EosConfig::LocallyIsothermal { .. }) {
-                    return Err(c.fail("physics.eos.kind", "isothermal".into(), "locally_isothermal for a disk setup"));
+                    return Err(c.fail(
+                        "physics.eos.kind",
+                        "isothermal".into(),
+                        "locally_isothermal for a disk setup",
+                    ));
                 }
-                c.range("physics.star.accretion_radius", star.accretion_radius, 0.0, r_in, false)?;
+                c.range(
+                    "physics.star.accretion_radius",
+                    star.accretion_radius,
+                    0.0,
+                    r_in,
+                    false,
+                )?;
             }
         }
         let p = &self.physics;
         match p.eos {
-            EosConfig::Isothermal { sound_speed } => c.range("physics.eos.sound_speed", sound_speed, 0.0, inf, true)?,
+            EosConfig::Isothermal { sound_speed } => {
+                c.range("physics.eos.sound_speed", sound_speed, 0.0, inf, true)?
+            }
             EosConfig::LocallyIsothermal { c0, q, r0, .. } => {
                 c.range("physics.eos.c0", c0, 0.0, inf, true)?;
                 c.range("physics.eos.q", q, -2.0, 2.0, false)?;
                 c.range("physics.eos.r0", r0, 0.0, inf, true)?;
             }
         }
-        c.range("physics.viscosity.alpha", p.viscosity.alpha, 0.0, 10.0, false)?;
+        c.range(
+            "physics.viscosity.alpha",
+            p.viscosity.alpha,
+            0.0,
+            10.0,
+            false,
+        )?;
         c.range("physics.viscosity.beta", p.viscosity.beta, 0.0, 20.0, false)?;
         c.range("physics.eta", p.eta, 0.8, 3.0, false)?;
         c.range("physics.h_tolerance", p.h_tolerance, 0.0, 0.1, true)?;
         if let Some(s) = p.star {
             c.range("physics.star.mass", s.mass, 0.0, inf, true)?;
-            c.range("physics.star.accretion_radius", s.accretion_radius, 0.0, inf, false)?;
+            c.range(
+                "physics.star.accretion_radius",
+                s.accretion_radius,
+                0.0,
+                inf,
+                false,
+            )?;
         }
         let i = &self.integrator;
         c.range("integrator.t_end", i.t_end, 0.0, inf, false)?;
         c.range("integrator.courant", i.courant, 0.0, 1.0, true)?;
         c.range("integrator.force_factor", i.force_factor, 0.0, 1.0, true)?;
-        c.range("integrator.star_dt_factor", i.star_dt_factor, 0.0, 1.0, true)?;
+        c.range(
+            "integrator.star_dt_factor",
+            i.star_dt_factor,
+            0.0,
+            1.0,
+            true,
+        )?;
         if let Some(d) = i.dt_max {
             c.range("integrator.dt_max", d, 0.0, inf, true)?;
         }

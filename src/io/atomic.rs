@@ -6,19 +6,26 @@ use std::path::{Path, PathBuf};
 
 /// The temporary path used while writing `path`.
 pub fn temp_path(path: &Path) -> PathBuf {
-    let mut name = path.file_name().map(|n| n.to_os_string()).unwrap_or_default();
+    let mut name = path
+        .file_name()
+        .map(|n| n.to_os_string())
+        .unwrap_or_default();
     name.push(format!(".{}.tmp", std::process::id()));
     path.with_file_name(name)
 }
 
 /// Write with `f` into a temporary file, then rename onto `path`.
-pub fn write_with<E: std::fmt::Display>(path: &Path, f: impl FnOnce(&Path) -> Result<(), E>) -> Result<(), String> {
+pub fn write_with<E: std::fmt::Display>(
+    path: &Path,
+    f: impl FnOnce(&Path) -> Result<(), E>,
+) -> Result<(), String> {
     let tmp = temp_path(path);
     if let Err(e) = f(&tmp) {
         let _ = std::fs::remove_file(&tmp);
         return Err(e.to_string());
     }
-    std::fs::rename(&tmp, path).map_err(|e| format!("rename {} -> {}: {e}", tmp.display(), path.display()))
+    std::fs::rename(&tmp, path)
+        .map_err(|e| format!("rename {} -> {}: {e}", tmp.display(), path.display()))
 }
 
 /// Write bytes atomically.

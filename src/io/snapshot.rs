@@ -32,7 +32,9 @@ pub struct Provenance {
 impl Provenance {
     /// Provenance of the current process.
     pub fn current() -> Self {
-        Provenance { command_line: std::env::args().collect::<Vec<_>>().join(" ") }
+        Provenance {
+            command_line: std::env::args().collect::<Vec<_>>().join(" "),
+        }
     }
 }
 
@@ -45,22 +47,37 @@ pub fn part_type(phase: Phase) -> usize {
 }
 
 fn vstr(s: &str) -> hdf5::Result<VarLenUnicode> {
-    s.parse::<VarLenUnicode>().map_err(|e| hdf5::Error::from(e.to_string().as_str()))
+    s.parse::<VarLenUnicode>()
+        .map_err(|e| hdf5::Error::from(e.to_string().as_str()))
 }
 
 fn attr_str(loc: &hdf5::Location, name: &str, value: &str) -> hdf5::Result<()> {
-    loc.new_attr::<VarLenUnicode>().create(name)?.write_scalar(&vstr(value)?)
+    loc.new_attr::<VarLenUnicode>()
+        .create(name)?
+        .write_scalar(&vstr(value)?)
 }
 
 fn attr_f64(loc: &hdf5::Location, name: &str, value: f64) -> hdf5::Result<()> {
     loc.new_attr::<f64>().create(name)?.write_scalar(&value)
 }
 
-fn attr_arr<T: hdf5::H5Type + Copy>(loc: &hdf5::Location, name: &str, value: &[T]) -> hdf5::Result<()> {
-    loc.new_attr_builder().with_data(value).create(name).map(|_| ())
+fn attr_arr<T: hdf5::H5Type + Copy>(
+    loc: &hdf5::Location,
+    name: &str,
+    value: &[T],
+) -> hdf5::Result<()> {
+    loc.new_attr_builder()
+        .with_data(value)
+        .create(name)
+        .map(|_| ())
 }
 
-fn write_file(path: &Path, sim: &Simulation, exp: &Experiment, prov: &Provenance) -> hdf5::Result<()> {
+fn write_file(
+    path: &Path,
+    sim: &Simulation,
+    exp: &Experiment,
+    prov: &Provenance,
+) -> hdf5::Result<()> {
     let f = hdf5::File::create(path)?;
     let p = &sim.particles;
     let mut counts = [0u32; 6];
@@ -77,15 +94,39 @@ fn write_file(path: &Path, sim: &Simulation, exp: &Experiment, prov: &Provenance
     attr_arr(&header, "NumPart_Total_HighWord", &[0u32; 6])?;
     attr_arr(&header, "MassTable", &[0.0f64; 6])?;
     let boxsize: Vec<f64> = (0..3)
-        .map(|d| if sim.domain.periodic[d] { sim.domain.length(d) } else { 0.0 })
+        .map(|d| {
+            if sim.domain.periodic[d] {
+                sim.domain.length(d)
+            } else {
+                0.0
+            }
+        })
         .collect();
     attr_arr(&header, "BoxSize", &boxsize)?;
-    header.new_attr::<i32>().create("NumFilesPerSnapshot")?.write_scalar(&1)?;
-    header.new_attr::<i32>().create("Dimension")?.write_scalar(&3)?;
-    for (k, v) in [("Redshift", 0.0), ("Omega0", 0.0), ("OmegaLambda", 0.0), ("HubbleParam", 1.0)] {
+    header
+        .new_attr::<i32>()
+        .create("NumFilesPerSnapshot")?
+        .write_scalar(&1)?;
+    header
+        .new_attr::<i32>()
+        .create("Dimension")?
+        .write_scalar(&3)?;
+    for (k, v) in [
+        ("Redshift", 0.0),
+        ("Omega0", 0.0),
+        ("OmegaLambda", 0.0),
+        ("HubbleParam", 1.0),
+    ] {
         attr_f64(&header, k, v)?;
     }
-    for k in ["Flag_Sfr", "Flag_Cooling", "Flag_Feedback", "Flag_StellarAge", "Flag_Metals", "Flag_DoublePrecision"] {
+    for k in [
+        "Flag_Sfr",
+        "Flag_Cooling",
+        "Flag_Feedback",
+        "Flag_StellarAge",
+        "Flag_Metals",
+        "Flag_DoublePrecision",
+    ] {
         let v: i32 = if k == "Flag_DoublePrecision" { 1 } else { 0 };
         header.new_attr::<i32>().create(k)?.write_scalar(&v)?;
     }
@@ -127,7 +168,9 @@ fn write_file(path: &Path, sim: &Simulation, exp: &Experiment, prov: &Provenance
         attr_f64(&g, "Mass", s.mass)?;
         attr_f64(&g, "AccretionRadius", s.accretion_radius)?;
         attr_f64(&g, "AccretedMass", s.accreted.mass)?;
-        g.new_attr::<u64>().create("AccretedCount")?.write_scalar(&s.accreted.count)?;
+        g.new_attr::<u64>()
+            .create("AccretedCount")?
+            .write_scalar(&s.accreted.count)?;
         attr_arr(&g, "AccretedMomentum", s.accreted.momentum.as_slice())?;
         attr_arr(&g, "AccretedSpin", s.accreted.spin.as_slice())?;
     }
@@ -137,16 +180,27 @@ fn write_file(path: &Path, sim: &Simulation, exp: &Experiment, prov: &Provenance
     attr_str(&pg, "GitCommit", env!("DUSTSPH_GIT_COMMIT"))?;
     attr_str(&pg, "GitDirty", env!("DUSTSPH_GIT_DIRTY"))?;
     attr_str(&pg, "CrateVersion", env!("CARGO_PKG_VERSION"))?;
-    pg.new_attr::<u64>().create("Seed")?.write_scalar(&exp.seed)?;
+    pg.new_attr::<u64>()
+        .create("Seed")?
+        .write_scalar(&exp.seed)?;
     attr_str(&pg, "CommandLine", &prov.command_line)?;
-    pg.new_attr::<u64>().create("Threads")?.write_scalar(&(rayon::current_num_threads() as u64))?;
-    pg.new_attr::<u64>().create("Step")?.write_scalar(&sim.step)?;
+    pg.new_attr::<u64>()
+        .create("Threads")?
+        .write_scalar(&(rayon::current_num_threads() as u64))?;
+    pg.new_attr::<u64>()
+        .create("Step")?
+        .write_scalar(&sim.step)?;
     f.close()?;
     Ok(())
 }
 
 /// Write a snapshot atomically.
-pub fn write(path: &Path, sim: &Simulation, exp: &Experiment, prov: &Provenance) -> Result<(), String> {
+pub fn write(
+    path: &Path,
+    sim: &Simulation,
+    exp: &Experiment,
+    prov: &Provenance,
+) -> Result<(), String> {
     atomic::write_with(path, |tmp| write_file(tmp, sim, exp, prov))
 }
 
@@ -166,7 +220,10 @@ pub fn inspect(path: &Path) -> Result<String, String> {
         let counts: Vec<u32> = h.attr("NumPart_ThisFile")?.read_raw()?;
         let mut s = String::new();
         s += &format!("snapshot  {}\n", path.display());
-        s += &format!("time      {time:.6e} code units = {:.3} yr\n", units::code_to_years(time));
+        s += &format!(
+            "time      {time:.6e} code units = {:.3} yr\n",
+            units::code_to_years(time)
+        );
         for (t, name) in [(0usize, "gas"), (3, "dust")] {
             if counts[t] == 0 {
                 continue;
@@ -175,7 +232,12 @@ pub fn inspect(path: &Path) -> Result<String, String> {
             let m: Vec<f64> = g.dataset("Masses")?.read_raw()?;
             let rho: Vec<f64> = g.dataset("Density")?.read_raw()?;
             let h: Vec<f64> = g.dataset("SmoothingLength")?.read_raw()?;
-            let mm = |v: &[f64]| v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+            let mm = |v: &[f64]| {
+                v.iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                        (a.min(x), b.max(x))
+                    })
+            };
             let (r0, r1) = mm(&rho);
             let (h0, h1) = mm(&h);
             s += &format!(
@@ -197,7 +259,9 @@ pub fn inspect(path: &Path) -> Result<String, String> {
             read_str(&pg, "GitCommit"),
             read_str(&pg, "GitDirty"),
             read_str(&pg, "CrateVersion"),
-            pg.attr("Threads").and_then(|a| a.read_scalar::<u64>()).unwrap_or(0),
+            pg.attr("Threads")
+                .and_then(|a| a.read_scalar::<u64>())
+                .unwrap_or(0),
             read_str(&pg, "CommandLine")
         );
         Ok(s)

@@ -58,7 +58,13 @@ impl KdTree {
         }
         let pts = order.iter().map(|&i| pos[i as usize].into()).collect();
         let hs = order.iter().map(|&i| h[i as usize]).collect();
-        let mut t = KdTree { nodes, order, pts, hs, domain };
+        let mut t = KdTree {
+            nodes,
+            order,
+            pts,
+            hs,
+            domain,
+        };
         t.refresh_bounds();
         t
     }
@@ -151,15 +157,18 @@ impl KdTree {
     }
 
     #[inline]
+    #[allow(clippy::needless_range_loop)] // d indexes four arrays at once
     fn box_dist2(&self, x: &[f64; 3], nd: &Node) -> f64 {
         let mut s = 0.0;
         for d in 0..3 {
             let mut g = axis_gap(x[d], nd.lo[d], nd.hi[d]);
             if self.domain.periodic[d] && g > 0.0 {
                 let l = self.domain.length(d);
-                g = g
-                    .min(axis_gap(x[d] + l, nd.lo[d], nd.hi[d]))
-                    .min(axis_gap(x[d] - l, nd.lo[d], nd.hi[d]));
+                g = g.min(axis_gap(x[d] + l, nd.lo[d], nd.hi[d])).min(axis_gap(
+                    x[d] - l,
+                    nd.lo[d],
+                    nd.hi[d],
+                ));
             }
             s += g * g;
         }

@@ -61,7 +61,10 @@ impl Disk {
 
     /// Sample the disk.
     pub fn build(&self) -> InitialConditions {
-        assert!((self.sigma_index - 2.0).abs() > 1e-12, "sigma_index = 2 is not supported");
+        assert!(
+            (self.sigma_index - 2.0).abs() > 1e-12,
+            "sigma_index = 2 is not supported"
+        );
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let e = 2.0 - self.sigma_index;
         let (a, b) = (self.r_in.powf(e), self.r_out.powf(e));
@@ -88,6 +91,9 @@ impl Disk {
             let h = self.eta * (m / rho).cbrt();
             p.push(Phase::Gas, pos, vel, m, h);
         }
-        InitialConditions { particles: p, domain: Domain::open() }
+        InitialConditions {
+            particles: p,
+            domain: Domain::open(),
+        }
     }
 }

@@ -5,7 +5,8 @@
 //! Periodicity makes a second, mirrored interface at x = ±1 whose waves do
 //! not reach |x| < 0.5 before t = 0.25 for c_s = 1.
 
-use super::{lattice, InitialConditions};
+use super::lattice::Lattice;
+use super::InitialConditions;
 use crate::domain::Domain;
 use crate::particles::{Particles, Phase, Vec3};
 
@@ -20,6 +21,8 @@ pub struct ShockTube {
     pub rho_left: f64,
     /// h = eta dx initially.
     pub eta: f64,
+    /// Lattice type.
+    pub lattice: Lattice,
 }
 
 impl ShockTube {
@@ -31,18 +34,25 @@ impl ShockTube {
         let n = self.resolution;
         let dx = 1.0 / n as f64;
         let ny = self.cross_section;
-        assert!(ny % 2 == 0, "cross_section must be even");
+        assert!(ny.is_multiple_of(2), "cross_section must be even");
         let l = ny as f64 * dx;
         let domain = Domain::periodic_box([-1.0, 0.0, 0.0], [1.0, l, l]);
-        let mass = self.rho_left * dx * dx * dx;
+        let mass = self.rho_left * dx * dx * dx / self.lattice.per_cell() as f64;
+        let h = self.eta * dx / (self.lattice.per_cell() as f64).cbrt();
         let mut p = Particles::default();
-        for x in lattice::cubic([-1.0, 0.0, 0.0], [n, ny, ny], dx) {
-            p.push(Phase::Gas, x, Vec3::zeros(), mass, self.eta * dx);
+        for x in self.lattice.points([-1.0, 0.0, 0.0], [n, ny, ny], dx) {
+            p.push(Phase::Gas, domain.wrap(x), Vec3::zeros(), mass, h);
         }
-        for x in lattice::cubic([0.0, 0.0, 0.0], [n / 2, ny / 2, ny / 2], 2.0 * dx) {
-            p.push(Phase::Gas, x, Vec3::zeros(), mass, 2.0 * self.eta * dx);
+        for x in self
+            .lattice
+            .points([0.0, 0.0, 0.0], [n / 2, ny / 2, ny / 2], 2.0 * dx)
+        {
+            p.push(Phase::Gas, domain.wrap(x), Vec3::zeros(), mass, 2.0 * h);
         }
-        InitialConditions { particles: p, domain }
+        InitialConditions {
+            particles: p,
+            domain,
+        }
     }
 
     /// Right-state density.

@@ -1,0 +1,41 @@
+# dustsph: the two commands a new user needs are `make reproduce` and `make test`.
+# Both first run `deps`, which installs the system libraries when missing.
+
+CARGO ?= cargo
+SUDO := $(shell [ "$$(id -u)" = "0" ] || echo sudo)
+OUT ?= reports
+
+.PHONY: deps reproduce test bench verify clean
+
+deps:
+	@if pkg-config --exists hdf5 2>/dev/null; then \
+	  echo "deps: libhdf5 found ($$(pkg-config --modversion hdf5))"; \
+	elif command -v apt-get >/dev/null 2>&1; then \
+	  echo "deps: installing libhdf5-dev and pkg-config through apt"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq libhdf5-dev pkg-config; \
+	else \
+	  echo "deps: HDF5 not found and apt-get is missing: install the HDF5 C library with headers (package libhdf5-dev or hdf5-devel) and pkg-config, then rerun"; \
+	  exit 1; \
+	fi
+	@command -v $(CARGO) >/dev/null 2>&1 || { echo "deps: cargo not found: install the Rust toolchain (rustup) first"; exit 1; }
+
+# The default reproduction profile: every verification experiment, finishing in minutes.
+reproduce: deps
+	$(CARGO) build --release
+	mkdir -p $(OUT)/runs
+	@for f in experiments/verification/*.yaml; do \
+	  echo "== $$f"; ./target/release/dustsph verify $$f | tee -a $(OUT)/verification.txt || exit 1; \
+	done
+	@echo "reproduce: results in $(OUT)/verification.txt"
+
+test: deps
+	$(CARGO) fmt --check
+	$(CARGO) clippy --all-targets --release -- -D warnings
+	$(CARGO) test --release
+
+bench: deps
+	$(CARGO) build --release
+	./target/release/dustsph bench --sizes 25000,160000 --evaluations 5
+
+clean:
+	$(CARGO) clean

@@ -1,0 +1,201 @@
+//! Measurements of the verification experiments against their exact
+//! answers. Tests assert on these numbers; `dustsph verify` prints them.
+
+use crate::analysis;
+use crate::analytic::isothermal_riemann::{IsothermalRiemann, State};
+use crate::config::{EosConfig, Experiment, SetupConfig};
+use crate::particles::Vec3;
+use crate::runner;
+use crate::setup::soundwave::SoundWave;
+use crate::simulation::{Observer, RunError, Simulation};
+
+/// Result of the sound-wave test.
+#[derive(Debug, Clone, Copy)]
+pub struct SoundWaveResult {
+    /// Measured phase speed.
+    pub speed: f64,
+    /// Exact speed (the isothermal sound speed).
+    pub exact: f64,
+    /// |speed - exact| / exact.
+    pub relative_error: f64,
+    /// The speed the discrete SPH system should give: c_s times the square
+    /// root of the ratio of the SPH acceleration of the initial
+    /// displacement to the continuum one (the lattice-sum "stiffness").
+    pub discrete_speed: f64,
+}
+
+struct PhaseRecorder {
+    t: Vec<f64>,
+    phase: Vec<f64>,
+}
+
+impl PhaseRecorder {
+    fn record(&mut self, sim: &Simulation) {
+        let p = &sim.particles;
+        let x: Vec<f64> = p.pos.iter().map(|v| v[0]).collect();
+        let vx: Vec<f64> = p.vel.iter().map(|v| v[0]).collect();
+        let (re, im) = analysis::fourier_mode(&x, &vx, SoundWave::K);
+        self.t.push(sim.time);
+        self.phase.push(im.atan2(re));
+    }
+}
+
+impl Observer for PhaseRecorder {
+    fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
+        self.record(sim);
+        Ok(())
+    }
+}
+
+/// Run the sound wave and fit the phase of the v_x mode: for a wave
+/// `sin(k(x - c t))` the phase falls as `-k c t`.
+pub fn sound_wave(exp: &Experiment) -> Result<SoundWaveResult, RunError> {
+    let EosConfig::Isothermal { sound_speed } = exp.physics.eos else {
+        return Err(RunError::Observer(
+            "sound wave needs an isothermal EOS".into(),
+        ));
+    };
+    let SetupConfig::SoundWave { amplitude, .. } = exp.setup else {
+        return Err(RunError::Observer("not a sound wave".into()));
+    };
+    let mut sim = runner::build(exp)?;
+    let x: Vec<f64> = sim.particles.pos.iter().map(|v| v[0]).collect();
+    let ax: Vec<f64> = sim.particles.acc_hydro.iter().map(|v| v[0]).collect();
+    let (re, im) = analysis::fourier_mode(&x, &ax, SoundWave::K);
+    // continuum: a_x = -c^2 d(delta rho/rho)/dx = -c^2 A k cos(kx): mode amplitude c^2 A k / 2
+    let stiffness =
+        2.0 * (re * re + im * im).sqrt() / (sound_speed * sound_speed * amplitude * SoundWave::K);
+    let mut rec = PhaseRecorder {
+        t: vec![],
+        phase: vec![],
+    };
+    rec.record(&sim);
+    sim.run_until(exp.integrator.t_end, &mut [&mut rec])?;
+    let ph = analysis::unwrap_phase(&rec.phase);
+    let (slope, _) = analysis::linear_fit(&rec.t, &ph);
+    let speed = -slope / SoundWave::K;
+    Ok(SoundWaveResult {
+        speed,
+        exact: sound_speed,
+        relative_error: (speed - sound_speed).abs() / sound_speed,
+        discrete_speed: sound_speed * stiffness.sqrt(),
+    })
+}
+
+/// Result of the shock-tube test.
+#[derive(Debug, Clone, Copy)]
+pub struct ShockTubeResult {
+    /// Mean |rho - rho_exact| over particles with |x| < 0.4, divided by
+    /// the left density.
+    pub l1_density: f64,
+    /// Mean |v_x - u_exact| over the same particles, divided by c_s.
+    pub l1_velocity: f64,
+    /// Particles compared.
+    pub compared: usize,
+}
+
+/// Run the shock tube and compare with the exact isothermal solution.
+pub fn shock_tube(exp: &Experiment) -> Result<ShockTubeResult, RunError> {
+    let SetupConfig::ShockTube { rho_left, .. } = exp.setup else {
+        return Err(RunError::Observer("not a shock tube".into()));
+    };
+    let EosConfig::Isothermal { sound_speed: c } = exp.physics.eos else {
+        return Err(RunError::Observer(
+            "shock tube needs an isothermal EOS".into(),
+        ));
+    };
+    let mut sim = runner::build(exp)?;
+    sim.run_until(exp.integrator.t_end, &mut [])?;
+    let exact = IsothermalRiemann::solve(
+        State {
+            rho: rho_left,
+            u: 0.0,
+        },
+        State {
+            rho: rho_left / crate::setup::shocktube::ShockTube::RATIO,
+            u: 0.0,
+        },
+        c,
+    );
+    let t = sim.time;
+    let p = &sim.particles;
+    let (mut dr, mut du, mut n) = (0.0, 0.0, 0usize);
+    for i in 0..p.len() {
+        let x = p.pos[i][0];
+        if x.abs() < 0.4 {
+            let s = exact.sample(x / t);
+            dr += (p.rho[i] - s.rho).abs();
+            du += (p.vel[i][0] - s.u).abs();
+            n += 1;
+        }
+    }
+    Ok(ShockTubeResult {
+        l1_density: dr / n as f64 / rho_left,
+        l1_velocity: du / n as f64 / c,
+        compared: n,
+    })
+}
+
+/// Result of the orbiting-gas conservation test.
+#[derive(Debug, Clone, Copy)]
+pub struct OrbitResult {
+    /// |L(t_end) - L(0)| / |L(0)|, totals including the star.
+    pub angular_momentum_drift: f64,
+    /// |P(t_end) - P(0)| / sum_i m_i |v_i| (round-off scale).
+    pub momentum_drift: f64,
+    /// Particles accreted.
+    pub accreted: u64,
+    /// Steps taken.
+    pub steps: u64,
+}
+
+/// Run gas around the star and measure conservation.
+pub fn orbit(exp: &Experiment) -> Result<OrbitResult, RunError> {
+    let mut sim = runner::build(exp)?;
+    let l0 = sim.total_angular_momentum();
+    let p0 = sim.total_momentum();
+    let scale: f64 = (0..sim.particles.len())
+        .map(|i| sim.particles.mass[i] * sim.particles.vel[i].norm())
+        .sum();
+    sim.run_until(exp.integrator.t_end, &mut [])?;
+    let dl: Vec3 = sim.total_angular_momentum() - l0;
+    let dp: Vec3 = sim.total_momentum() - p0;
+    Ok(OrbitResult {
+        angular_momentum_drift: dl.norm() / l0.norm(),
+        momentum_drift: dp.norm() / scale,
+        accreted: sim.star.map_or(0, |s| s.accreted.count),
+        steps: sim.step,
+    })
+}
+
+/// Run the verification that matches the experiment's setup and describe
+/// the result in one line.
+pub fn report(exp: &Experiment) -> Result<String, String> {
+    let e = |e: RunError| e.to_string();
+    Ok(match exp.setup {
+        SetupConfig::SoundWave {
+            cells_per_wavelength,
+            ..
+        } => {
+            let r = sound_wave(exp).map_err(e)?;
+            format!(
+                "sound wave, {cells_per_wavelength} lattice cells/wavelength: speed {:.6} vs exact {:.6}, relative error {:.3e}; discrete-SPH speed {:.6}",
+                r.speed, r.exact, r.relative_error, r.discrete_speed
+            )
+        }
+        SetupConfig::ShockTube { resolution, .. } => {
+            let r = shock_tube(exp).map_err(e)?;
+            format!(
+                "shock tube, resolution {resolution}: L1(rho)/rho_L {:.4e}, L1(v)/c_s {:.4e} over {} particles",
+                r.l1_density, r.l1_velocity, r.compared
+            )
+        }
+        SetupConfig::Disk { .. } => {
+            let r = orbit(exp).map_err(e)?;
+            format!(
+                "orbit: {} steps, {} accreted, |dL|/|L| {:.3e}, |dP|/sum m|v| {:.3e}",
+                r.steps, r.accreted, r.angular_momentum_drift, r.momentum_drift
+            )
+        }
+    })
+}

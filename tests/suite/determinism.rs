@@ -1,0 +1,50 @@
+//! The same run on 1 and 2 threads ends bitwise identical.
+use crate::common::experiment;
+use dustsph::runner;
+use dustsph::simulation::Simulation;
+
+fn run_on(threads: usize, rel: &str, t_end: f64) -> Simulation {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        let e = experiment(rel);
+        let mut sim = runner::build(&e).unwrap();
+        sim.run_until(t_end, &mut []).unwrap();
+        sim
+    })
+}
+
+fn bits(sim: &Simulation) -> Vec<u64> {
+    let p = &sim.particles;
+    let mut v = vec![];
+    for i in 0..p.len() {
+        v.extend(p.pos[i].iter().chain(p.vel[i].iter()).map(|x| x.to_bits()));
+        v.push(p.h[i].to_bits());
+        v.push(p.rho[i].to_bits());
+        v.push(p.id[i]);
+    }
+    if let Some(s) = sim.star {
+        v.extend(s.pos.iter().chain(s.vel.iter()).map(|x| x.to_bits()));
+        v.push(s.mass.to_bits());
+    }
+    v
+}
+
+#[test]
+fn disk_run_is_bitwise_identical_on_one_and_two_threads() {
+    let a = run_on(1, "experiments/verification/orbit.yaml", 3.0);
+    let b = run_on(2, "experiments/verification/orbit.yaml", 3.0);
+    assert!(a.step > 10);
+    assert_eq!(a.step, b.step);
+    assert!(bits(&a) == bits(&b), "1- and 2-thread runs differ");
+}
+
+#[test]
+fn periodic_shock_tube_is_bitwise_identical_on_one_and_two_threads() {
+    let a = run_on(1, "experiments/verification/shocktube.yaml", 0.02);
+    let b = run_on(2, "experiments/verification/shocktube.yaml", 0.02);
+    assert_eq!(a.step, b.step);
+    assert!(bits(&a) == bits(&b), "1- and 2-thread runs differ");
+}

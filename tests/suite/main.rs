@@ -1,0 +1,17 @@
+//! The verification suite: every claim the engine makes, against an exact
+//! or analytic answer, with tolerances from reference/tolerances.yaml.
+//! One test binary (one link) for speed of the build.
+
+mod common;
+
+mod config_errors;
+mod determinism;
+mod kernel;
+mod neighbours;
+mod orbit;
+mod robustness;
+mod shock_tube;
+mod snapshot_io;
+mod sound_wave;
+mod tolerances_audit;
+mod uniform_density;
