@@ -41,6 +41,10 @@ pub struct BenchResult {
     pub threads: usize,
     /// Mean neighbours inside 2h.
     pub mean_neighbours: f64,
+    /// Wall seconds in density passes.
+    pub density_s: f64,
+    /// Wall seconds in force passes.
+    pub force_s: f64,
 }
 
 impl BenchResult {
@@ -76,8 +80,11 @@ pub fn run_disk(n: usize, evaluations: usize) -> BenchResult {
     let mut sim = Simulation::new(ic.particles, ic.domain, eos, Params::default(), Some(star));
     sim.initialise().expect("disk initialises");
     let t0 = Instant::now();
+    let (mut density_s, mut force_s) = (0.0, 0.0);
     for _ in 0..evaluations {
         sim.compute_hydro().expect("hydro evaluation");
+        density_s += sim.stats.density_s;
+        force_s += sim.stats.force_s;
     }
     let wall_s = t0.elapsed().as_secs_f64();
     BenchResult {
@@ -86,16 +93,21 @@ pub fn run_disk(n: usize, evaluations: usize) -> BenchResult {
         wall_s,
         threads: rayon::current_num_threads(),
         mean_neighbours: sim.stats.mean_neighbours,
+        density_s,
+        force_s,
     }
 }
 
 /// Human-readable line for a result.
 pub fn report(r: &BenchResult) -> String {
     format!(
-        "disk N={:>7}  evaluations={:>3}  wall={:>7.3} s  threads={}  mean neighbours={:>5.1}  {:>10.0} particle-updates/s  {:>7.0} ns thread-time per particle update",
+        "disk N={:>7}  evaluations={:>3}  wall={:>7.3} s (density {:.3} s, force {:.3} s, tree+reorder {:.3} s)  threads={}  mean neighbours={:>5.1}  {:>10.0} particle-updates/s  {:>7.0} ns thread-time per particle update",
         r.n,
         r.evaluations,
         r.wall_s,
+        r.density_s,
+        r.force_s,
+        r.wall_s - r.density_s - r.force_s,
         r.threads,
         r.mean_neighbours,
         r.updates_per_s(),

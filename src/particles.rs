@@ -112,6 +112,27 @@ impl Particles {
         filt(&mut self.id, keep);
     }
 
+    /// Reorder every array so that new index `k` holds old particle
+    /// `order[k]` (e.g. the neighbour tree's order, for memory locality).
+    pub fn permute(&mut self, order: &[u32]) {
+        fn perm<T: Clone>(v: &mut Vec<T>, order: &[u32]) {
+            *v = order.iter().map(|&i| v[i as usize].clone()).collect();
+        }
+        perm(&mut self.pos, order);
+        perm(&mut self.vel, order);
+        perm(&mut self.acc_hydro, order);
+        perm(&mut self.acc_ext, order);
+        perm(&mut self.mass, order);
+        perm(&mut self.h, order);
+        perm(&mut self.rho, order);
+        perm(&mut self.number_density, order);
+        perm(&mut self.omega, order);
+        perm(&mut self.sound_speed, order);
+        perm(&mut self.dt_wanted, order);
+        perm(&mut self.phase, order);
+        perm(&mut self.id, order);
+    }
+
     /// Number of particles of the given phase.
     pub fn count(&self, phase: Phase) -> usize {
         self.phase.iter().filter(|&&p| p == phase).count()

@@ -163,6 +163,10 @@ pub struct PassStats {
     pub mean_neighbours: f64,
     /// Sub-cycles of star gravity in the last step.
     pub star_subcycles: u64,
+    /// Wall seconds of the last density pass (h solve included).
+    pub density_s: f64,
+    /// Wall seconds of the last force pass.
+    pub force_s: f64,
 }
 
 /// A running simulation.
@@ -190,6 +194,9 @@ pub struct Simulation {
 }
 
 const CHUNK: usize = 4096;
+
+/// Outcome of one particle's h solve: (h, sums, Omega) or its id.
+type HSolve = Result<(f64, density::DensitySums, f64), u64>;
 
 /// Sum of `f(i)` for i in 0..n, in fixed chunks so that the result does not
 /// depend on the thread count.
@@ -243,78 +250,123 @@ impl Simulation {
     /// predicted velocities for viscosity. Sets `dt_next`.
     pub fn compute_hydro(&mut self) -> Result<(), RunError> {
         let mut tree = KdTree::build(&self.particles.pos, &self.particles.h, self.domain);
+        // Keep the particle arrays in tree order, so that neighbours are
+        // close in memory. Deterministic: the tree build is.
+        let order = tree.order().to_vec();
+        self.particles.permute(&order);
+        self.vel_pred = order.iter().map(|&i| self.vel_pred[i as usize]).collect();
+        tree.relabel_to_tree_order();
+        let t0 = std::time::Instant::now();
         self.density_pass(&tree)?;
+        let t1 = t0.elapsed().as_secs_f64();
         tree.update_h(&self.particles.h);
+        let t2 = t0.elapsed().as_secs_f64();
         self.force_pass(&tree);
+        self.stats.density_s = t1;
+        self.stats.force_s = t0.elapsed().as_secs_f64() - t2;
         Ok(())
+    }
+
+    /// Newton-Raphson (with a bisection fallback) for particle i's h, given
+    /// the candidates `cand` (index, distance) complete within `radius`.
+    fn solve_h(
+        &self,
+        i: usize,
+        tree: &KdTree,
+        cand: &mut Vec<(u32, f64)>,
+        mut radius: f64,
+    ) -> HSolve {
+        let p = &self.particles;
+        let (eta, tol, grad_h) = (self.params.eta, self.params.h_tolerance, self.params.grad_h);
+        let sq = K::SUPPORT_Q;
+        let xi = p.pos[i];
+        let phase_i = p.phase[i];
+        let mut h = p.h[i];
+        let (mut lo, mut hi) = (0.0f64, f64::INFINITY);
+        for _ in 0..200 {
+            if sq * h > radius {
+                radius = 1.25 * sq * h;
+                cand.clear();
+                tree.for_each_within(xi, radius, |j, _, r2| cand.push((j as u32, r2.sqrt())));
+            }
+            let mut s = density::DensitySums::default();
+            let support = sq * h;
+            for &(j, r) in cand.iter() {
+                if r < support {
+                    let j = j as usize;
+                    let w = K::w(r, h);
+                    s.number_density += w;
+                    s.dn_dh += K::dw_dh(r, h);
+                    s.neighbours += 1;
+                    if p.phase[j] == phase_i {
+                        s.rho += p.mass[j] * w;
+                    }
+                }
+            }
+            // keep a bracket of the root: g < 0 below it, g > 0 above
+            if s.number_density < density::target_number_density(eta, h) {
+                lo = lo.max(h);
+            } else {
+                hi = hi.min(h);
+            }
+            let mut h_new = density::newton_h_step(h, &s, eta);
+            if ((h_new - h) / h).abs() >= tol && !(h_new > lo && h_new < hi) {
+                // Newton left the bracket: bisect (geometrically)
+                h_new = match (lo > 0.0, hi.is_finite()) {
+                    (true, true) => (lo * hi).sqrt(),
+                    (false, true) => 0.5 * hi,
+                    _ => 2.0 * lo,
+                };
+            }
+            if ((h_new - h) / h).abs() < tol {
+                let omega = if grad_h {
+                    density::grad_h_omega(h, &s)
+                } else {
+                    1.0
+                };
+                return Ok((h, s, omega));
+            }
+            h = h_new;
+        }
+        Err(p.id[i])
     }
 
     fn density_pass(&mut self, tree: &KdTree) -> Result<(), RunError> {
         let p = &self.particles;
-        let eta = self.params.eta;
-        let tol = self.params.h_tolerance;
-        let grad_h = self.params.grad_h;
+        let domain = self.domain;
         let sq = K::SUPPORT_Q;
-        let out: Vec<Result<(f64, density::DensitySums, f64), u64>> = (0..p.len())
-            .into_par_iter()
-            .map_init(Vec::<(u32, f64)>::new, |cand, i| {
-                let xi = p.pos[i];
-                let phase_i = p.phase[i];
-                let mut h = p.h[i];
-                let mut radius = 0.0;
-                let (mut lo, mut hi) = (0.0f64, f64::INFINITY);
-                for _ in 0..200 {
-                    if sq * h > radius {
-                        radius = 1.25 * sq * h;
-                        cand.clear();
-                        tree.for_each_within(xi, radius, |j, _, r2| {
-                            cand.push((j as u32, r2.sqrt()))
-                        });
-                    }
-                    let mut s = density::DensitySums::default();
-                    let support = sq * h;
-                    for &(j, r) in cand.iter() {
-                        if r < support {
-                            let j = j as usize;
-                            let w = K::w(r, h);
-                            s.number_density += w;
-                            s.dn_dh += K::dw_dh(r, h);
-                            s.neighbours += 1;
-                            if p.phase[j] == phase_i {
-                                s.rho += p.mass[j] * w;
+        let leaves = tree.leaves();
+        // One tree walk per leaf; each particle of the leaf filters the
+        // shared candidate list. Results land by particle index, and each
+        // depends only on that particle's own candidates (in tree order),
+        // so the outcome is independent of the thread count.
+        let per_leaf: Vec<Vec<HSolve>> = leaves
+            .par_iter()
+            .map_init(
+                || (Vec::<u32>::new(), Vec::<(u32, f64)>::new()),
+                |(leaf_cand, cand), &(node, start, end)| {
+                    let radius = 1.25 * sq * tree.node_hmax(node);
+                    tree.leaf_candidates_within(node, radius, leaf_cand);
+                    (start..end)
+                        .map(|i| {
+                            let xi = p.pos[i];
+                            let ri = 1.25 * sq * p.h[i];
+                            cand.clear();
+                            for &j in leaf_cand.iter() {
+                                let r2 = domain.min_image(xi - p.pos[j as usize]).norm_squared();
+                                if r2 < ri * ri {
+                                    cand.push((j, r2.sqrt()));
+                                }
                             }
-                        }
-                    }
-                    // keep a bracket of the root: f < 0 below it, f > 0 above
-                    if s.number_density < density::target_number_density(eta, h) {
-                        lo = lo.max(h);
-                    } else {
-                        hi = hi.min(h);
-                    }
-                    let mut h_new = density::newton_h_step(h, &s, eta);
-                    if ((h_new - h) / h).abs() >= tol && !(h_new > lo && h_new < hi) {
-                        // Newton left the bracket: bisect (geometrically)
-                        h_new = match (lo > 0.0, hi.is_finite()) {
-                            (true, true) => (lo * hi).sqrt(),
-                            (false, true) => 0.5 * hi,
-                            _ => 2.0 * lo,
-                        };
-                    }
-                    if ((h_new - h) / h).abs() < tol {
-                        let omega = if grad_h {
-                            density::grad_h_omega(h, &s)
-                        } else {
-                            1.0
-                        };
-                        return Ok((h, s, omega));
-                    }
-                    h = h_new;
-                }
-                Err(p.id[i])
-            })
+                            self.solve_h(i, tree, cand, ri)
+                        })
+                        .collect()
+                },
+            )
             .collect();
+        let out = per_leaf.into_iter().flatten();
         let mut nsum = 0u64;
-        for (i, r) in out.into_iter().enumerate() {
+        for (i, r) in out.enumerate() {
             match r {
                 Ok((h, s, omega)) => {
                     self.particles.h[i] = h;

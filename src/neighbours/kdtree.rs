@@ -151,6 +151,15 @@ impl KdTree {
         self.refresh_bounds();
     }
 
+    /// Declare that the caller has permuted its particle arrays into tree
+    /// order (see [`KdTree::order`]): indices reported from now on are the
+    /// new ones, `order[s] = s`.
+    pub fn relabel_to_tree_order(&mut self) {
+        for (s, o) in self.order.iter_mut().enumerate() {
+            *o = s as u32;
+        }
+    }
+
     /// Particle indices in tree order (spatially coherent).
     pub fn order(&self) -> &[u32] {
         &self.order
@@ -255,6 +264,99 @@ impl KdTree {
                     let r = support_q * h.max(self.hs[s]);
                     if d2 < r * r {
                         f(self.order[s] as usize, dx, d2);
+                    }
+                }
+            } else {
+                stack[top] = nd.right;
+                stack[top + 1] = nd.left;
+                top += 2;
+            }
+        }
+    }
+
+    /// The leaves as `(node, start, end)`: particles `order[start..end]`.
+    pub fn leaves(&self) -> Vec<(u32, usize, usize)> {
+        self.nodes
+            .iter()
+            .enumerate()
+            .filter(|(_, n)| n.left == 0)
+            .map(|(k, n)| (k as u32, n.start as usize, n.end as usize))
+            .collect()
+    }
+
+    /// Largest h inside node `node`.
+    pub fn node_hmax(&self, node: u32) -> f64 {
+        self.nodes[node as usize].hmax
+    }
+
+    #[inline]
+    #[allow(clippy::needless_range_loop)] // d indexes four arrays at once
+    fn box_box_dist2(&self, a: &Node, b: &Node) -> f64 {
+        let mut s = 0.0;
+        for d in 0..3 {
+            let gap = |shift: f64| {
+                (b.lo[d] + shift - a.hi[d])
+                    .max(a.lo[d] - (b.hi[d] + shift))
+                    .max(0.0)
+            };
+            let mut g = gap(0.0);
+            if self.domain.periodic[d] && g > 0.0 {
+                let l = self.domain.length(d);
+                g = g.min(gap(l)).min(gap(-l));
+            }
+            s += g * g;
+        }
+        s
+    }
+
+    /// Particles within `radius` of the bounding box of leaf `leaf`: every
+    /// particle within `radius` of any particle of the leaf is among them.
+    /// Pushed into `out` (cleared first) in a deterministic order.
+    pub fn leaf_candidates_within(&self, leaf: u32, radius: f64, out: &mut Vec<u32>) {
+        out.clear();
+        let me = self.nodes[leaf as usize];
+        let r2 = radius * radius;
+        let mut stack = [0u32; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let nd = &self.nodes[stack[top] as usize];
+            if self.box_box_dist2(&me, nd) >= r2 {
+                continue;
+            }
+            if nd.left == 0 {
+                for s in nd.start as usize..nd.end as usize {
+                    if self.box_dist2(&self.pts[s], &me) < r2 {
+                        out.push(self.order[s]);
+                    }
+                }
+            } else {
+                stack[top] = nd.right;
+                stack[top + 1] = nd.left;
+                top += 2;
+            }
+        }
+    }
+
+    /// Particles j that may satisfy `|r_ij| < support_q max(h_i, h_j)` for
+    /// some particle i of leaf `leaf`: a superset, filtered by the caller.
+    pub fn leaf_candidates_symmetric(&self, leaf: u32, support_q: f64, out: &mut Vec<u32>) {
+        out.clear();
+        let me = self.nodes[leaf as usize];
+        let mut stack = [0u32; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let nd = &self.nodes[stack[top] as usize];
+            let rn = support_q * me.hmax.max(nd.hmax);
+            if self.box_box_dist2(&me, nd) >= rn * rn {
+                continue;
+            }
+            if nd.left == 0 {
+                for s in nd.start as usize..nd.end as usize {
+                    let r = support_q * me.hmax.max(self.hs[s]);
+                    if self.box_dist2(&self.pts[s], &me) < r * r {
+                        out.push(self.order[s]);
                     }
                 }
             } else {

@@ -84,3 +84,29 @@ fn kdtree_matches_brute_force_after_h_update() {
         );
     }
 }
+
+#[test]
+fn leaf_candidate_lists_contain_every_brute_force_neighbour() {
+    for domain in [Domain::open(), Domain::periodic_box([0.0; 3], [1.0; 3])] {
+        let (pos, h) = particles(2000, 4);
+        let tree = KdTree::build(&pos, &h, domain);
+        let order = tree.order().to_vec();
+        let mut cand = Vec::new();
+        for (node, start, end) in tree.leaves() {
+            let radius = 2.0 * tree.node_hmax(node);
+            tree.leaf_candidates_within(node, radius, &mut cand);
+            for &i in &order[start..end] {
+                let i = i as usize;
+                for j in brute::gather(&pos, &domain, pos[i], 2.0 * h[i]) {
+                    assert!(cand.contains(&j), "gather: leaf {node} misses {j} for {i}");
+                }
+            }
+            tree.leaf_candidates_symmetric(node, 2.0, &mut cand);
+            for &i in &order[start..end] {
+                for j in brute::symmetric(&pos, &h, &domain, i as usize, 2.0) {
+                    assert!(cand.contains(&j), "symmetric: leaf {node} misses {j} for {i}");
+                }
+            }
+        }
+    }
+}
