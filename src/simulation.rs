@@ -405,55 +405,65 @@ impl Simulation {
         let visc = self.params.viscosity;
         let vel = &self.vel_pred;
         let (courant, ff) = (self.params.courant, self.params.force_factor);
-        let res: Vec<(Vec3, f64)> = (0..p.len())
-            .into_par_iter()
-            .map(|i| {
-                if p.phase[i] != Phase::Gas {
-                    return (Vec3::zeros(), f64::INFINITY);
+        let domain = self.domain;
+        let sq = K::SUPPORT_Q;
+        let force_on = |i: usize, leaf_cand: &[u32]| -> (Vec3, f64) {
+            if p.phase[i] != Phase::Gas {
+                return (Vec3::zeros(), f64::INFINITY);
+            }
+            let (xi, hi, ci, rhoi, vi) = (p.pos[i], p.h[i], p.sound_speed[i], p.rho[i], vel[i]);
+            let pfi = pf[i];
+            let mut acc = [0.0f64; 3];
+            let mut mu_max: f64 = 0.0;
+            for &j in leaf_cand {
+                let j = j as usize;
+                let d = domain.min_image(xi - p.pos[j]);
+                let dx = [d[0], d[1], d[2]];
+                let r2 = d.norm_squared();
+                let hj = p.h[j];
+                let rs = sq * hi.max(hj);
+                if j == i || r2 == 0.0 || r2 >= rs * rs || p.phase[j] != Phase::Gas {
+                    continue;
                 }
-                let (xi, hi, ci, rhoi, vi) = (p.pos[i], p.h[i], p.sound_speed[i], p.rho[i], vel[i]);
-                let pfi = pf[i];
-                let mut acc = [0.0f64; 3];
-                let mut mu_max: f64 = 0.0;
-                tree.for_each_symmetric(xi, hi, K::SUPPORT_Q, |j, dx, r2| {
-                    if j == i || r2 == 0.0 || p.phase[j] != Phase::Gas {
-                        return;
-                    }
-                    let r = r2.sqrt();
-                    let hj = p.h[j];
-                    let dwi = K::dw_dr(r, hi);
-                    let dwj = K::dw_dr(r, hj);
-                    let mj = p.mass[j];
-                    let mut s = hydro::pressure_pair(mj, pfi, pf[j], dwi, dwj);
-                    let dv = vi - vel[j];
-                    let vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
-                    let (pi, mu) = viscosity::monaghan_1992_pi(
-                        &visc,
-                        vdotr,
-                        r2,
-                        0.5 * (hi + hj),
-                        0.5 * (ci + p.sound_speed[j]),
-                        0.5 * (rhoi + p.rho[j]),
-                    );
-                    mu_max = mu_max.max(mu.abs());
-                    s -= mj * pi * 0.5 * (dwi + dwj);
-                    let f = s / r;
-                    acc[0] += f * dx[0];
-                    acc[1] += f * dx[1];
-                    acc[2] += f * dx[2];
-                });
-                let a = Vec3::new(acc[0], acc[1], acc[2]);
-                let vsig = viscosity::signal_speed(&visc, ci, mu_max);
-                let dt = timestep::courant_dt(courant, hi, vsig).min(timestep::force_dt(
-                    ff,
-                    hi,
-                    a.norm(),
-                ));
-                (a, dt)
+                let r = r2.sqrt();
+                let dwi = K::dw_dr(r, hi);
+                let dwj = K::dw_dr(r, hj);
+                let mj = p.mass[j];
+                let mut s = hydro::pressure_pair(mj, pfi, pf[j], dwi, dwj);
+                let dv = vi - vel[j];
+                let vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
+                let (pi, mu) = viscosity::monaghan_1992_pi(
+                    &visc,
+                    vdotr,
+                    r2,
+                    0.5 * (hi + hj),
+                    0.5 * (ci + p.sound_speed[j]),
+                    0.5 * (rhoi + p.rho[j]),
+                );
+                mu_max = mu_max.max(mu.abs());
+                s -= mj * pi * 0.5 * (dwi + dwj);
+                let f = s / r;
+                acc[0] += f * dx[0];
+                acc[1] += f * dx[1];
+                acc[2] += f * dx[2];
+            }
+            let a = Vec3::new(acc[0], acc[1], acc[2]);
+            let vsig = viscosity::signal_speed(&visc, ci, mu_max);
+            let dt =
+                timestep::courant_dt(courant, hi, vsig).min(timestep::force_dt(ff, hi, a.norm()));
+            (a, dt)
+        };
+        let per_leaf: Vec<Vec<(Vec3, f64)>> = tree
+            .leaves()
+            .par_iter()
+            .map_init(Vec::<u32>::new, |leaf_cand, &(node, start, end)| {
+                tree.leaf_candidates_symmetric(node, sq, leaf_cand);
+                (start..end).map(|i| force_on(i, leaf_cand)).collect()
             })
             .collect();
+        let res = per_leaf.into_iter().flatten();
         let p = &mut self.particles;
-        for (i, (a, dt)) in res.into_iter().enumerate() {
+        for (i, (a, dt)) in res.enumerate() {
             p.acc_hydro[i] = a;
             p.dt_wanted[i] = dt;
         }

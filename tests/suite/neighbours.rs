@@ -104,7 +104,10 @@ fn leaf_candidate_lists_contain_every_brute_force_neighbour() {
             tree.leaf_candidates_symmetric(node, 2.0, &mut cand);
             for &i in &order[start..end] {
                 for j in brute::symmetric(&pos, &h, &domain, i as usize, 2.0) {
-                    assert!(cand.contains(&j), "symmetric: leaf {node} misses {j} for {i}");
+                    assert!(
+                        cand.contains(&j),
+                        "symmetric: leaf {node} misses {j} for {i}"
+                    );
                 }
             }
         }
