@@ -46,3 +46,8 @@ orbit_linear_momentum:
   value: 1.0e-12
   source: "exact: antisymmetric pair forces and the star's reaction conserve momentum to round-off"
   reason: "~1e4 steps of sums over 2000 terms at 1e-16 relative each; 1e-12 of sum m|v| is round-off, and any missing reaction term is ~1e-3"
+
+force_direct_sum:
+  value: 1.0e-10
+  source: "exact: the same SPH sums written out independently in the test as an O(N^2) loop over every pair"
+  reason: "the two differ only in summation order (round-off ~1e-16 per term on ~60 terms, relative to accelerations ~0.3); 1e-10 of the wave's acceleration amplitude catches any wrong factor, sign or missed neighbour"

@@ -6,6 +6,7 @@ mod common;
 
 mod config_errors;
 mod determinism;
+mod force_direct;
 mod kernel;
 mod neighbours;
 mod orbit;
