@@ -201,30 +201,24 @@ impl KdTree {
         dx
     }
 
-    /// Call `f(j, x - x_j, r^2)` for every particle j with `|x - x_j| < radius`.
-    /// The separation is the minimum image. Visit order is deterministic.
+    /// Depth-first walk: descend into nodes for which `keep_node` is true
+    /// and call `visit` on every particle slot of the leaves reached.
     #[inline]
-    pub fn for_each_within<F: FnMut(usize, [f64; 3], f64)>(&self, x: Vec3, radius: f64, mut f: F) {
+    fn walk(&self, mut keep_node: impl FnMut(&Node) -> bool, mut visit: impl FnMut(usize)) {
         if self.nodes.is_empty() {
             return;
         }
-        let x: [f64; 3] = x.into();
-        let r2 = radius * radius;
         let mut stack = [0u32; 64];
         let mut top = 1;
         while top > 0 {
             top -= 1;
             let nd = &self.nodes[stack[top] as usize];
-            if self.box_dist2(&x, nd) >= r2 {
+            if !keep_node(nd) {
                 continue;
             }
             if nd.left == 0 {
                 for s in nd.start as usize..nd.end as usize {
-                    let dx = self.sep(&x, s);
-                    let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-                    if d2 < r2 {
-                        f(self.order[s] as usize, dx, d2);
-                    }
+                    visit(s);
                 }
             } else {
                 stack[top] = nd.right;
@@ -232,6 +226,24 @@ impl KdTree {
                 top += 2;
             }
         }
+    }
+
+    /// Call `f(j, x - x_j, r^2)` for every particle j with `|x - x_j| < radius`.
+    /// The separation is the minimum image. Visit order is deterministic.
+    #[inline]
+    pub fn for_each_within<F: FnMut(usize, [f64; 3], f64)>(&self, x: Vec3, radius: f64, mut f: F) {
+        let x: [f64; 3] = x.into();
+        let r2 = radius * radius;
+        self.walk(
+            |nd| self.box_dist2(&x, nd) < r2,
+            |s| {
+                let dx = self.sep(&x, s);
+                let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+                if d2 < r2 {
+                    f(self.order[s] as usize, dx, d2);
+                }
+            },
+        );
     }
 
     /// Call `f(j, x - x_j, r^2)` for every particle j with
@@ -244,34 +256,21 @@ impl KdTree {
         support_q: f64,
         mut f: F,
     ) {
-        if self.nodes.is_empty() {
-            return;
-        }
         let x: [f64; 3] = x.into();
-        let mut stack = [0u32; 64];
-        let mut top = 1;
-        while top > 0 {
-            top -= 1;
-            let nd = &self.nodes[stack[top] as usize];
-            let rn = support_q * h.max(nd.hmax);
-            if self.box_dist2(&x, nd) >= rn * rn {
-                continue;
-            }
-            if nd.left == 0 {
-                for s in nd.start as usize..nd.end as usize {
-                    let dx = self.sep(&x, s);
-                    let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-                    let r = support_q * h.max(self.hs[s]);
-                    if d2 < r * r {
-                        f(self.order[s] as usize, dx, d2);
-                    }
+        self.walk(
+            |nd| {
+                let rn = support_q * h.max(nd.hmax);
+                self.box_dist2(&x, nd) < rn * rn
+            },
+            |s| {
+                let dx = self.sep(&x, s);
+                let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+                let r = support_q * h.max(self.hs[s]);
+                if d2 < r * r {
+                    f(self.order[s] as usize, dx, d2);
                 }
-            } else {
-                stack[top] = nd.right;
-                stack[top + 1] = nd.left;
-                top += 2;
-            }
-        }
+            },
+        );
     }
 
     /// The leaves as `(node, start, end)`: particles `order[start..end]`.
@@ -316,26 +315,14 @@ impl KdTree {
         out.clear();
         let me = self.nodes[leaf as usize];
         let r2 = radius * radius;
-        let mut stack = [0u32; 64];
-        let mut top = 1;
-        while top > 0 {
-            top -= 1;
-            let nd = &self.nodes[stack[top] as usize];
-            if self.box_box_dist2(&me, nd) >= r2 {
-                continue;
-            }
-            if nd.left == 0 {
-                for s in nd.start as usize..nd.end as usize {
-                    if self.box_dist2(&self.pts[s], &me) < r2 {
-                        out.push(self.order[s]);
-                    }
+        self.walk(
+            |nd| self.box_box_dist2(&me, nd) < r2,
+            |s| {
+                if self.box_dist2(&self.pts[s], &me) < r2 {
+                    out.push(self.order[s]);
                 }
-            } else {
-                stack[top] = nd.right;
-                stack[top + 1] = nd.left;
-                top += 2;
-            }
-        }
+            },
+        );
     }
 
     /// Particles j that may satisfy `|r_ij| < support_q max(h_i, h_j)` for
@@ -343,28 +330,18 @@ impl KdTree {
     pub fn leaf_candidates_symmetric(&self, leaf: u32, support_q: f64, out: &mut Vec<u32>) {
         out.clear();
         let me = self.nodes[leaf as usize];
-        let mut stack = [0u32; 64];
-        let mut top = 1;
-        while top > 0 {
-            top -= 1;
-            let nd = &self.nodes[stack[top] as usize];
-            let rn = support_q * me.hmax.max(nd.hmax);
-            if self.box_box_dist2(&me, nd) >= rn * rn {
-                continue;
-            }
-            if nd.left == 0 {
-                for s in nd.start as usize..nd.end as usize {
-                    let r = support_q * me.hmax.max(self.hs[s]);
-                    if self.box_dist2(&self.pts[s], &me) < r * r {
-                        out.push(self.order[s]);
-                    }
+        self.walk(
+            |nd| {
+                let rn = support_q * me.hmax.max(nd.hmax);
+                self.box_box_dist2(&me, nd) < rn * rn
+            },
+            |s| {
+                let r = support_q * me.hmax.max(self.hs[s]);
+                if self.box_dist2(&self.pts[s], &me) < r * r {
+                    out.push(self.order[s]);
                 }
-            } else {
-                stack[top] = nd.right;
-                stack[top + 1] = nd.left;
-                top += 2;
-            }
-        }
+            },
+        );
     }
 
     /// Indices within `radius` of `x`, ascending (convenience for tests).
