@@ -185,17 +185,11 @@ pub fn run(
     };
     let result = sim.run_until(exp.integrator.t_end, &mut [&mut progress]);
     progress.bar.finish_and_clear();
-    let name = if result.is_ok() {
-        format!("{}_final.h5", exp.name)
-    } else {
-        format!("{}_last_good.h5", exp.name)
-    };
-    let path = out.join(name);
     if let Err(e) = result {
-        // The state that failed the check is not good; the initial state is
-        // always written so that nothing is lost.
+        // The failed state is not written: it did not pass the finite check.
         return Err(format!("{e}; run stopped at t = {:.6e}", sim.time));
     }
+    let path = out.join(format!("{}_final.h5", exp.name));
     snapshot::write(&path, &sim, exp, provenance)
         .map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(RunSummary {
