@@ -17,6 +17,7 @@ pub mod analytic;
 pub mod bench;
 pub mod config;
 pub mod domain;
+pub mod drag_step;
 pub mod eos;
 pub mod integrator;
 pub mod io;

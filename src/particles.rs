@@ -31,6 +31,20 @@ impl Phase {
     }
 }
 
+/// Calls `$m!` with every per-particle field name, so that reordering and
+/// removal cannot forget one.
+macro_rules! for_each_field {
+    ($m:ident, $($arg:tt)*) => {
+        $m!($($arg)*; pos, vel, acc_hydro, acc_ext, mass, h, rho, rho_other,
+            number_density, omega, sound_speed, volume_fraction, dt_wanted,
+            grain_size, grain_density, stopping_time, reynolds, drag_regime,
+            garaud_mu, phase, id);
+    };
+}
+
+/// Value of `drag_regime` for particles without drag (gas, or no drag law).
+pub const NO_REGIME: u8 = 255;
+
 /// All particles of a run, struct of arrays.
 #[derive(Debug, Clone, Default)]
 pub struct Particles {
@@ -38,9 +52,11 @@ pub struct Particles {
     pub pos: Vec<Vec3>,
     /// Velocities.
     pub vel: Vec<Vec3>,
-    /// Hydrodynamic acceleration (pressure + viscosity) of the last force pass.
+    /// Hydrodynamic acceleration (pressure, viscosity, mixed pressure) of
+    /// the last force pass.
     pub acc_hydro: Vec<Vec3>,
-    /// Acceleration from the central star at the current positions.
+    /// Acceleration from the central star (and any uniform field) at the
+    /// current positions.
     pub acc_ext: Vec<Vec3>,
     /// Masses.
     pub mass: Vec<f64>,
@@ -48,18 +64,50 @@ pub struct Particles {
     pub h: Vec<f64>,
     /// Mass density of the particle's own phase.
     pub rho: Vec<f64>,
+    /// Mass density of the other phase at the particle, with the particle's
+    /// h (the gas density at a dust particle, and the reverse).
+    pub rho_other: Vec<f64>,
     /// Number density used to set h (h = eta n^(-1/3)).
     pub number_density: Vec<f64>,
     /// grad-h correction factor Omega = 1 + h/(3n) sum dW/dh.
     pub omega: Vec<f64>,
-    /// Sound speed at the particle (gas), from the equation of state.
+    /// Sound speed at the particle, from the equation of state.
     pub sound_speed: Vec<f64>,
+    /// Void fraction theta of the particle's phase: gas `1 - rho_d/rho_grain`,
+    /// dust `rho_d / rho_grain` (paper sect. 2).
+    pub volume_fraction: Vec<f64>,
     /// Timestep wanted by the particle at the last force pass.
     pub dt_wanted: Vec<f64>,
+    /// Grain radius s (dust; 0 for gas), code length.
+    pub grain_size: Vec<f64>,
+    /// Intrinsic grain density (dust; 0 for gas), code density. Infinite
+    /// for point grains that occupy no volume (the test problems).
+    pub grain_density: Vec<f64>,
+    /// Stopping time of the drag convention (dust; infinite without drag).
+    pub stopping_time: Vec<f64>,
+    /// Reynolds number of the grain's motion through the gas (dust).
+    pub reynolds: Vec<f64>,
+    /// Drag regime code ([`crate::physics::drag::law::Regime::code`]), or
+    /// [`NO_REGIME`].
+    pub drag_regime: Vec<u8>,
+    /// Garaud's mu = 1/(Omega t_s) (dust, with a star; else 0).
+    pub garaud_mu: Vec<f64>,
     /// Phase of each particle.
     pub phase: Vec<Phase>,
     /// Persistent particle identifiers (unchanged by accretion or reordering).
     pub id: Vec<u64>,
+}
+
+macro_rules! retain_fields {
+    ($s:ident, $keep:ident; $($f:ident),*) => {
+        $( { let mut k = $keep.iter(); $s.$f.retain(|_| *k.next().expect("mask length")); } )*
+    };
+}
+
+macro_rules! permute_fields {
+    ($s:ident, $order:ident; $($f:ident),*) => {
+        $( $s.$f = $order.iter().map(|&i| $s.$f[i as usize].clone()).collect(); )*
+    };
 }
 
 impl Particles {
@@ -73,7 +121,9 @@ impl Particles {
         self.pos.is_empty()
     }
 
-    /// Append one particle; derived fields start at zero (h at `h_guess`).
+    /// Append one gas particle, or a dust particle with no grain properties
+    /// (set them with [`Particles::set_grain`]); derived fields start at
+    /// zero (h at `h_guess`).
     pub fn push(&mut self, phase: Phase, pos: Vec3, vel: Vec3, mass: f64, h_guess: f64) {
         let id = self.id.last().map_or(0, |&i| i + 1);
         self.pos.push(pos);
@@ -83,54 +133,44 @@ impl Particles {
         self.mass.push(mass);
         self.h.push(h_guess);
         self.rho.push(0.0);
+        self.rho_other.push(0.0);
         self.number_density.push(0.0);
         self.omega.push(1.0);
         self.sound_speed.push(0.0);
+        self.volume_fraction
+            .push(if phase == Phase::Gas { 1.0 } else { 0.0 });
         self.dt_wanted.push(f64::INFINITY);
+        self.grain_size.push(0.0);
+        self.grain_density.push(if phase == Phase::Gas {
+            0.0
+        } else {
+            f64::INFINITY
+        });
+        self.stopping_time.push(f64::INFINITY);
+        self.reynolds.push(0.0);
+        self.drag_regime.push(NO_REGIME);
+        self.garaud_mu.push(0.0);
         self.phase.push(phase);
         self.id.push(id);
     }
 
+    /// Set the grain radius and intrinsic density of the last pushed
+    /// particle (code units; density infinite for point grains).
+    pub fn set_last_grain(&mut self, grain_size: f64, grain_density: f64) {
+        let i = self.len() - 1;
+        self.grain_size[i] = grain_size;
+        self.grain_density[i] = grain_density;
+    }
+
     /// Keep only the particles for which `keep[i]` is true, preserving order.
     pub fn retain_mask(&mut self, keep: &[bool]) {
-        fn filt<T: Clone>(v: &mut Vec<T>, keep: &[bool]) {
-            let mut k = keep.iter();
-            v.retain(|_| *k.next().expect("mask length"));
-        }
-        filt(&mut self.pos, keep);
-        filt(&mut self.vel, keep);
-        filt(&mut self.acc_hydro, keep);
-        filt(&mut self.acc_ext, keep);
-        filt(&mut self.mass, keep);
-        filt(&mut self.h, keep);
-        filt(&mut self.rho, keep);
-        filt(&mut self.number_density, keep);
-        filt(&mut self.omega, keep);
-        filt(&mut self.sound_speed, keep);
-        filt(&mut self.dt_wanted, keep);
-        filt(&mut self.phase, keep);
-        filt(&mut self.id, keep);
+        for_each_field!(retain_fields, self, keep);
     }
 
     /// Reorder every array so that new index `k` holds old particle
     /// `order[k]` (e.g. the neighbour tree's order, for memory locality).
     pub fn permute(&mut self, order: &[u32]) {
-        fn perm<T: Clone>(v: &mut Vec<T>, order: &[u32]) {
-            *v = order.iter().map(|&i| v[i as usize].clone()).collect();
-        }
-        perm(&mut self.pos, order);
-        perm(&mut self.vel, order);
-        perm(&mut self.acc_hydro, order);
-        perm(&mut self.acc_ext, order);
-        perm(&mut self.mass, order);
-        perm(&mut self.h, order);
-        perm(&mut self.rho, order);
-        perm(&mut self.number_density, order);
-        perm(&mut self.omega, order);
-        perm(&mut self.sound_speed, order);
-        perm(&mut self.dt_wanted, order);
-        perm(&mut self.phase, order);
-        perm(&mut self.id, order);
+        for_each_field!(permute_fields, self, order);
     }
 
     /// Number of particles of the given phase.

@@ -1,12 +1,17 @@
 //! From an experiment file to a finished run: build the initial conditions
 //! and the simulation, step it with a progress bar, write the snapshot.
 
-use crate::config::{EosConfig, Experiment, SetupConfig};
+use crate::config::{DragConfig, DragLawConfig, EosConfig, Experiment, GrainConfig, SetupConfig};
+use crate::drag_step::{DragLaw, DragParams};
 use crate::eos::Eos;
 use crate::io::snapshot::{self, Provenance};
 use crate::particles::Vec3;
+use crate::setup::dusty_box::{DustyBox, Grains};
+use crate::setup::dusty_shock::DustyShock;
+use crate::setup::dusty_wave::DustyWave;
 use crate::setup::{disk::Disk, shocktube::ShockTube, soundwave::SoundWave, InitialConditions};
 use crate::simulation::{AccretionAccount, Observer, Params, RunError, Simulation, Star};
+use crate::units;
 use std::path::{Path, PathBuf};
 
 /// The engine's equation of state for a config.
@@ -32,6 +37,39 @@ pub fn params_of(exp: &Experiment) -> Params {
         force_factor: i.force_factor,
         star_dt_factor: i.star_dt_factor,
         dt_max: i.dt_max.unwrap_or(f64::INFINITY),
+        drag: p.drag.map(|d| drag_params_of(&d)),
+        h_from: p.h_from,
+        uniform_field: p.uniform_field.map(|u| {
+            (
+                u.phase,
+                Vec3::new(u.acceleration[0], u.acceleration[1], u.acceleration[2]),
+            )
+        }),
+    }
+}
+
+/// The engine's drag parameters (code units) for a config.
+pub fn drag_params_of(d: &DragConfig) -> DragParams {
+    let law = match d.law {
+        DragLawConfig::ConstantK { k, convention } => DragLaw::ConstantK { k, convention },
+        DragLawConfig::Physical {
+            convention,
+            mean_molecular_weight,
+            cross_section_cm2,
+        } => DragLaw::Physical {
+            convention,
+            molecule_mass: mean_molecular_weight * units::M_H_G / units::MASS_G,
+            cross_section: cross_section_cm2 / (units::LENGTH_CM * units::LENGTH_CM),
+        },
+    };
+    DragParams {
+        law,
+        sigma: d.sigma.value(),
+        regulariser: d.regulariser,
+        back_reaction: d.back_reaction,
+        scheme: d.scheme,
+        one_way: d.one_way_denominator,
+        subcycles: d.subcycles,
     }
 }
 
@@ -64,6 +102,49 @@ pub fn disk_of(exp: &Experiment) -> Option<Disk> {
         r0,
         pressure_corrected,
         seed: exp.seed,
+        eta: exp.physics.eta,
+    })
+}
+
+/// Grains in code units.
+pub fn grains_of(g: &GrainConfig) -> Grains {
+    Grains {
+        size: g.size_cm / units::LENGTH_CM,
+        density: g.density_g_cm3 / units::density_g_cm3(),
+    }
+}
+
+/// The dusty-wave setup of an experiment (None unless `setup.kind: dusty_wave`
+/// with an isothermal EOS and a constant_k drag law).
+pub fn dusty_wave_of(exp: &Experiment) -> Option<DustyWave> {
+    let SetupConfig::DustyWave {
+        cells_per_wavelength,
+        cross_section,
+        amplitude,
+        rho_gas,
+        dust_to_gas,
+    } = exp.setup
+    else {
+        return None;
+    };
+    let EosConfig::Isothermal { sound_speed } = exp.physics.eos else {
+        return None;
+    };
+    let Some(DragConfig {
+        law: DragLawConfig::ConstantK { k, .. },
+        ..
+    }) = exp.physics.drag
+    else {
+        return None;
+    };
+    Some(DustyWave {
+        cells_per_wavelength,
+        cross_section,
+        amplitude,
+        rho_gas,
+        dust_to_gas,
+        k_drag: k,
+        sound_speed,
         eta: exp.physics.eta,
     })
 }
@@ -104,6 +185,43 @@ pub fn initial_conditions(exp: &Experiment) -> InitialConditions {
             rho_left,
             eta: exp.physics.eta,
             lattice,
+        }
+        .build(),
+        SetupConfig::DustyBox {
+            cells,
+            rho_gas,
+            dust_to_gas,
+            v_gas,
+            v_dust,
+            dust_offset,
+            grains,
+        } => DustyBox {
+            cells,
+            rho_gas,
+            dust_to_gas,
+            v_gas: v_gas.into(),
+            v_dust: v_dust.into(),
+            dust_offset,
+            eta: exp.physics.eta,
+            grains: grains.map_or(Grains::POINT, |g| grains_of(&g)),
+        }
+        .build(),
+        SetupConfig::DustyWave { .. } => dusty_wave_of(exp).expect("validated dusty wave").build(),
+        SetupConfig::DustyShock {
+            resolution,
+            cross_section,
+            rho_left,
+            dust_to_gas,
+            lattice,
+        } => DustyShock {
+            gas: ShockTube {
+                resolution,
+                cross_section,
+                rho_left,
+                eta: exp.physics.eta,
+                lattice,
+            },
+            dust_to_gas,
         }
         .build(),
         SetupConfig::Disk { .. } => disk_of(exp).expect("validated disk config").build(),

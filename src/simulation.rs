@@ -15,6 +15,7 @@
 //! (the star's pull) use fixed chunks summed in order.
 
 use crate::domain::Domain;
+use crate::drag_step::{BuildContext, DragPairs, DragParams};
 use crate::eos::Eos;
 use crate::integrator::{leapfrog, timestep};
 use crate::kernel::{CubicSpline, Kernel};
@@ -46,6 +47,22 @@ pub struct Params {
     pub star_dt_factor: f64,
     /// Largest allowed timestep.
     pub dt_max: f64,
+    /// Dust-gas drag, if any.
+    pub drag: Option<DragParams>,
+    /// Which neighbours set h.
+    pub h_from: HFrom,
+    /// A uniform acceleration on one phase (test problems; not with a star).
+    pub uniform_field: Option<(Phase, Vec3)>,
+}
+
+/// Which neighbours set h.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HFrom {
+    /// Gas plus dust neighbours (the paper).
+    AllPhases,
+    /// The particle's own phase only.
+    OwnPhase,
 }
 
 impl Default for Params {
@@ -62,6 +79,9 @@ impl Default for Params {
             force_factor: 0.25,
             star_dt_factor: 0.05,
             dt_max: f64::INFINITY,
+            drag: None,
+            h_from: HFrom::AllPhases,
+            uniform_field: None,
         }
     }
 }
@@ -167,6 +187,8 @@ pub struct PassStats {
     pub density_s: f64,
     /// Wall seconds of the last force pass.
     pub force_s: f64,
+    /// Drag sub-steps of the last half-step drag operator.
+    pub drag_substeps: u32,
 }
 
 /// A running simulation.
@@ -191,6 +213,7 @@ pub struct Simulation {
     /// Counters of the last force evaluation.
     pub stats: PassStats,
     vel_pred: Vec<Vec3>,
+    drag_pairs: DragPairs,
 }
 
 const CHUNK: usize = 4096;
@@ -235,6 +258,7 @@ impl Simulation {
             dt_next: 0.0,
             stats: PassStats::default(),
             vel_pred: vec![Vec3::zeros(); n],
+            drag_pairs: DragPairs::default(),
         }
     }
 
@@ -264,6 +288,14 @@ impl Simulation {
         self.force_pass(&tree);
         self.stats.density_s = t1;
         self.stats.force_s = t0.elapsed().as_secs_f64() - t2;
+        if let Some(dp) = self.params.drag {
+            let ctx = BuildContext {
+                tree: &tree,
+                domain: self.domain,
+                star: self.star.map(|s| (s.pos, s.mass)),
+            };
+            self.drag_pairs = DragPairs::build(&mut self.particles, &ctx, &dp);
+        }
         Ok(())
     }
 
@@ -278,6 +310,7 @@ impl Simulation {
     ) -> HSolve {
         let p = &self.particles;
         let (eta, tol, grad_h) = (self.params.eta, self.params.h_tolerance, self.params.grad_h);
+        let all_phases = self.params.h_from == HFrom::AllPhases;
         let sq = K::SUPPORT_Q;
         let xi = p.pos[i];
         let phase_i = p.phase[i];
@@ -295,11 +328,19 @@ impl Simulation {
                 if r < support {
                     let j = j as usize;
                     let w = K::w(r, h);
-                    s.number_density += w;
-                    s.dn_dh += K::dw_dh(r, h);
-                    s.neighbours += 1;
-                    if p.phase[j] == phase_i {
+                    let same = p.phase[j] == phase_i;
+                    if all_phases || same {
+                        s.number_density += w;
+                        s.dn_dh += K::dw_dh(r, h);
+                        s.neighbours += 1;
+                    }
+                    if same {
                         s.rho += p.mass[j] * w;
+                    } else {
+                        s.rho_other += p.mass[j] * w;
+                        if p.phase[j] == Phase::Dust {
+                            s.dust_volume += p.mass[j] * w / p.grain_density[j];
+                        }
                     }
                 }
             }
@@ -369,8 +410,14 @@ impl Simulation {
         for (i, r) in out.enumerate() {
             match r {
                 Ok((h, s, omega)) => {
-                    self.particles.h[i] = h;
-                    self.particles.rho[i] = s.rho;
+                    let pt = &mut self.particles;
+                    pt.h[i] = h;
+                    pt.rho[i] = s.rho;
+                    pt.rho_other[i] = s.rho_other;
+                    pt.volume_fraction[i] = match pt.phase[i] {
+                        Phase::Gas => 1.0 - s.dust_volume,
+                        Phase::Dust => s.rho / pt.grain_density[i],
+                    };
                     self.particles.number_density[i] = s.number_density;
                     self.particles.omega[i] = omega;
                     nsum += s.neighbours as u64;
@@ -394,11 +441,15 @@ impl Simulation {
             .par_iter_mut()
             .zip(p.pos.par_iter())
             .for_each(|(c, x)| *c = eos.sound_speed(x));
+        // gas: theta P / (Omega rho^2) (eq. 11); dust: no pressure
         let pf: Vec<f64> = (0..p.len())
             .into_par_iter()
             .map(|i| {
+                if p.phase[i] != Phase::Gas {
+                    return 0.0;
+                }
                 let pr = Eos::pressure(p.sound_speed[i], p.rho[i]);
-                hydro::pressure_factor(pr, p.rho[i], p.omega[i])
+                p.volume_fraction[i] * hydro::pressure_factor(pr, p.rho[i], p.omega[i])
             })
             .collect();
         let p = &self.particles;
@@ -408,10 +459,13 @@ impl Simulation {
         let domain = self.domain;
         let sq = K::SUPPORT_Q;
         let force_on = |i: usize, leaf_cand: &[u32]| -> (Vec3, f64) {
-            if p.phase[i] != Phase::Gas {
+            let (xi, hi, ci, rhoi, vi) = (p.pos[i], p.h[i], p.sound_speed[i], p.rho[i], vel[i]);
+            let gas_i = p.phase[i] == Phase::Gas;
+            let theta_i = p.volume_fraction[i];
+            if !gas_i && theta_i == 0.0 {
+                // point grains: no pressure, no mixed pressure
                 return (Vec3::zeros(), f64::INFINITY);
             }
-            let (xi, hi, ci, rhoi, vi) = (p.pos[i], p.h[i], p.sound_speed[i], p.rho[i], vel[i]);
             let pfi = pf[i];
             let mut acc = [0.0f64; 3];
             let mut mu_max: f64 = 0.0;
@@ -422,35 +476,62 @@ impl Simulation {
                 let r2 = d.norm_squared();
                 let hj = p.h[j];
                 let rs = sq * hi.max(hj);
-                if j == i || r2 == 0.0 || r2 >= rs * rs || p.phase[j] != Phase::Gas {
+                if j == i || r2 == 0.0 || r2 >= rs * rs {
                     continue;
                 }
+                let gas_j = p.phase[j] == Phase::Gas;
                 let r = r2.sqrt();
                 let dwi = K::dw_dr(r, hi);
                 let dwj = K::dw_dr(r, hj);
                 let mj = p.mass[j];
-                let mut s = hydro::pressure_pair(mj, pfi, pf[j], dwi, dwj);
-                let dv = vi - vel[j];
-                let vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
-                let (pi, mu) = viscosity::monaghan_1992_pi(
-                    &visc,
-                    vdotr,
-                    r2,
-                    0.5 * (hi + hj),
-                    0.5 * (ci + p.sound_speed[j]),
-                    0.5 * (rhoi + p.rho[j]),
-                );
-                mu_max = mu_max.max(mu.abs());
-                s -= mj * pi * 0.5 * (dwi + dwj);
+                let s = match (gas_i, gas_j) {
+                    (true, true) => {
+                        let s = hydro::pressure_pair(mj, pfi, pf[j], dwi, dwj);
+                        let dv = vi - vel[j];
+                        let vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
+                        let (pi, mu) = viscosity::monaghan_1992_pi(
+                            &visc,
+                            vdotr,
+                            r2,
+                            0.5 * (hi + hj),
+                            0.5 * (ci + p.sound_speed[j]),
+                            0.5 * (rhoi + p.rho[j]),
+                        );
+                        mu_max = mu_max.max(mu.abs());
+                        s - mj * pi * 0.5 * (dwi + dwj)
+                    }
+                    // gas i, dust j: -m_j theta_j P_i / (rho_i rho_j) grad W (eq. 12)
+                    (true, false) => {
+                        let pr = Eos::pressure(ci, rhoi);
+                        hydro::mixed_pressure_pair(
+                            mj,
+                            p.volume_fraction[j],
+                            pr,
+                            rhoi,
+                            p.rho[j],
+                            dwi,
+                            dwj,
+                        )
+                    }
+                    // dust i, gas j: -theta_i m_b P_b / (rho_i rho_b) grad W (eq. 15)
+                    (false, true) => {
+                        let pr = Eos::pressure(p.sound_speed[j], p.rho[j]);
+                        hydro::mixed_pressure_pair(mj, theta_i, pr, rhoi, p.rho[j], dwi, dwj)
+                    }
+                    (false, false) => continue,
+                };
                 let f = s / r;
                 acc[0] += f * dx[0];
                 acc[1] += f * dx[1];
                 acc[2] += f * dx[2];
             }
             let a = Vec3::new(acc[0], acc[1], acc[2]);
-            let vsig = viscosity::signal_speed(&visc, ci, mu_max);
-            let dt =
-                timestep::courant_dt(courant, hi, vsig).min(timestep::force_dt(ff, hi, a.norm()));
+            let dt = if gas_i {
+                let vsig = viscosity::signal_speed(&visc, ci, mu_max);
+                timestep::courant_dt(courant, hi, vsig).min(timestep::force_dt(ff, hi, a.norm()))
+            } else {
+                timestep::force_dt(ff, hi, a.norm())
+            };
             (a, dt)
         };
         let per_leaf: Vec<Vec<(Vec3, f64)>> = tree
@@ -474,14 +555,30 @@ impl Simulation {
             .fold(self.params.dt_max, f64::min);
     }
 
-    /// Star gravity on every particle at the current positions.
+    /// Star gravity (and the uniform field) on every particle at the
+    /// current positions.
     fn compute_ext(&mut self) {
-        let Some(star) = self.star else { return };
+        let star = self.star;
+        let field = self.params.uniform_field;
+        if star.is_none() && field.is_none() {
+            return;
+        }
         let p = &mut self.particles;
         p.acc_ext
             .par_iter_mut()
             .zip(p.pos.par_iter())
-            .for_each(|(a, x)| *a = gravity::point_mass_acceleration(x - star.pos, star.mass));
+            .zip(p.phase.par_iter())
+            .for_each(|((a, x), ph)| {
+                *a = match star {
+                    Some(s) => gravity::point_mass_acceleration(x - s.pos, s.mass),
+                    None => Vec3::zeros(),
+                };
+                if let Some((fp, g)) = field {
+                    if fp == *ph {
+                        *a += g;
+                    }
+                }
+            });
     }
 
     /// Acceleration of the star from the particles: `-sum m_j a_j / M`,
@@ -510,7 +607,7 @@ impl Simulation {
     }
 
     fn kick_ext(&mut self, dt: f64) {
-        if self.star.is_none() {
+        if self.star.is_none() && self.params.uniform_field.is_none() {
             return;
         }
         let a_star = self.star_acceleration();
@@ -574,6 +671,20 @@ impl Simulation {
         self.vel_pred.retain(|_| *k.next().expect("mask"));
     }
 
+    /// Integrate the dust-gas drag over `dt` at the current positions, with
+    /// the pairs of the last force evaluation (velocities only).
+    pub fn apply_drag(&mut self, dt: f64) {
+        if let Some(dp) = self.params.drag {
+            let p = &mut self.particles;
+            self.stats.drag_substeps = self.drag_pairs.apply(&mut p.vel, &p.mass, dt, &dp);
+        }
+    }
+
+    /// The dust-gas pairs of the last force evaluation.
+    pub fn drag_pairs(&self) -> &DragPairs {
+        &self.drag_pairs
+    }
+
     /// Advance one step of length `dt`.
     pub fn advance(&mut self, dt: f64) -> Result<(), RunError> {
         if dt.is_nan() || dt <= 0.0 || dt.is_infinite() {
@@ -583,6 +694,7 @@ impl Simulation {
             });
         }
         let half = 0.5 * dt;
+        self.apply_drag(half);
         leapfrog::kick(&mut self.particles.vel, &self.particles.acc_hydro, half);
         let (n_sub, ds) = self.star_subcycle_dt(dt);
         self.stats.star_subcycles = n_sub;
@@ -602,6 +714,7 @@ impl Simulation {
         );
         self.compute_hydro()?;
         leapfrog::kick(&mut self.particles.vel, &self.particles.acc_hydro, half);
+        self.apply_drag(half);
         self.time += dt;
         self.step += 1;
         self.check_finite()

@@ -1,4 +1,6 @@
 //! Exact and analytic solutions. Imports nothing of the engine, so that an
 //! engine bug cannot leak into its own reference.
 
+pub mod dustybox;
+pub mod dustywave;
 pub mod isothermal_riemann;

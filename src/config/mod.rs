@@ -5,8 +5,10 @@
 //! and what is allowed. `dustsph config --example` prints a commented
 //! default.
 
+pub use crate::drag_step::{DragScheme, Subcycles};
 use crate::physics::viscosity::ArtificialViscosity;
 use crate::setup::lattice::Lattice;
+pub use crate::simulation::HFrom;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -153,6 +155,56 @@ pub enum SetupConfig {
         #[serde(default = "d_lattice")]
         lattice: Lattice,
     },
+    /// Uniform gas and dust, each with its own velocity (see
+    /// [`crate::setup::dusty_box`]).
+    DustyBox {
+        /// Lattice cells per side, per phase.
+        cells: usize,
+        /// Gas density.
+        rho_gas: f64,
+        /// Dust-to-gas mass ratio.
+        dust_to_gas: f64,
+        /// Gas velocity.
+        #[serde(default)]
+        v_gas: [f64; 3],
+        /// Dust velocity.
+        #[serde(default)]
+        v_dust: [f64; 3],
+        /// Shift the dust lattice by half a cell (default true).
+        #[serde(default = "d_true")]
+        dust_offset: bool,
+        /// Grain size and density (default point grains).
+        #[serde(default)]
+        grains: Option<GrainConfig>,
+    },
+    /// Linear gas + dust wave, the least-damped eigenmode (see
+    /// [`crate::setup::dusty_wave`]); needs a constant_k drag law.
+    DustyWave {
+        /// Lattice cells per wavelength, per phase.
+        cells_per_wavelength: usize,
+        /// Lattice cells across y and z.
+        cross_section: usize,
+        /// Relative gas density amplitude.
+        amplitude: f64,
+        /// Gas density.
+        rho_gas: f64,
+        /// Dust-to-gas ratio.
+        dust_to_gas: f64,
+    },
+    /// The shock tube with dust (see [`crate::setup::dusty_shock`]).
+    DustyShock {
+        /// Left-state lattice cells per unit length.
+        resolution: usize,
+        /// Left-state lattice cells across y and z (even).
+        cross_section: usize,
+        /// Left gas density; the right one is 1/8 of it.
+        rho_left: f64,
+        /// Dust-to-gas ratio.
+        dust_to_gas: f64,
+        /// Lattice type (default bcc).
+        #[serde(default = "d_lattice")]
+        lattice: Lattice,
+    },
     /// Gas disk around the star (see [`crate::setup::disk`]).
     Disk {
         /// Number of gas particles.
@@ -169,6 +221,16 @@ pub enum SetupConfig {
         #[serde(default)]
         pressure_corrected: bool,
     },
+}
+
+/// Grain radius and intrinsic density.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GrainConfig {
+    /// Grain radius, cm.
+    pub size_cm: f64,
+    /// Intrinsic density, g/cm^3 (the paper: 1).
+    pub density_g_cm3: f64,
 }
 
 /// Equation of state.
@@ -208,6 +270,120 @@ pub struct StarConfig {
     pub fixed: bool,
 }
 
+fn d_sigma() -> SigmaReading {
+    SigmaReading::Dimension
+}
+fn d_eta_r() -> f64 {
+    0.01
+}
+fn d_mu_mol() -> f64 {
+    2.0
+}
+fn d_cross() -> f64 {
+    2.0e-15
+}
+fn d_one_way() -> crate::physics::drag::OneWayDenominator {
+    crate::physics::drag::OneWayDenominator::Consistent
+}
+fn d_subcycles() -> Subcycles {
+    Subcycles::Fixed { count: 1 }
+}
+
+/// sigma in the SPH drag term (paper eq. 16).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SigmaReading {
+    /// sigma = D = 3: the continuum limit (dimensional analysis, Phantom).
+    Dimension,
+    /// sigma = 1/D = 1/3: the OCR text of eq. 16.
+    InverseDimension,
+}
+
+impl SigmaReading {
+    /// The number.
+    pub fn value(self) -> f64 {
+        match self {
+            SigmaReading::Dimension => 3.0,
+            SigmaReading::InverseDimension => 1.0 / 3.0,
+        }
+    }
+}
+
+/// The drag law.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum DragLawConfig {
+    /// A constant drag coefficient K per unit volume (the test problems).
+    ConstantK {
+        /// K, code units (density / time).
+        k: f64,
+        /// How t_s is reported: `paper` rho_d/K, `thermal`
+        /// rho_g rho_d / (K (rho_g + rho_d)).
+        #[serde(default = "d_convention")]
+        convention: crate::physics::drag::law::Convention,
+    },
+    /// Epstein or Stokes from each grain's size, picked per particle.
+    Physical {
+        /// `paper` (c_s, rho_g) or `thermal` (sqrt(8/pi) c_s, rho_g + rho_d).
+        #[serde(default = "d_convention")]
+        convention: crate::physics::drag::law::Convention,
+        /// Mean molecular weight of the gas molecules (default 2: H2, as the paper).
+        #[serde(default = "d_mu_mol")]
+        mean_molecular_weight: f64,
+        /// Collision cross-section, cm^2 (default 2e-15: H2).
+        #[serde(default = "d_cross")]
+        cross_section_cm2: f64,
+    },
+}
+
+fn d_convention() -> crate::physics::drag::law::Convention {
+    crate::physics::drag::law::Convention::Paper
+}
+
+/// Dust-gas drag.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DragConfig {
+    /// The drag law.
+    pub law: DragLawConfig,
+    /// sigma of eq. 16 (default `dimension`, sigma = 3).
+    #[serde(default = "d_sigma")]
+    pub sigma: SigmaReading,
+    /// eta of the (r^2 + eta^2 h^2) regulariser (default 0.01).
+    #[serde(default = "d_eta_r")]
+    pub regulariser: f64,
+    /// Drag of dust on gas (default false, as in the paper's runs).
+    #[serde(default)]
+    pub back_reaction: bool,
+    /// Pair scheme (default monaghan1997).
+    #[serde(default = "d_scheme")]
+    pub scheme: DragScheme,
+    /// Without back-reaction: `paper` (eq. A.16) or `consistent` denominator.
+    #[serde(default = "d_one_way")]
+    pub one_way_denominator: crate::physics::drag::OneWayDenominator,
+    /// Sub-steps of each half-step drag operator (default fixed 1).
+    #[serde(default = "d_subcycles")]
+    pub subcycles: Subcycles,
+}
+
+fn d_scheme() -> DragScheme {
+    DragScheme::Monaghan1997
+}
+
+fn d_h_from() -> HFrom {
+    HFrom::AllPhases
+}
+
+/// A uniform acceleration on one phase (test problems).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UniformFieldConfig {
+    /// Which phase feels it.
+    pub phase: crate::particles::Phase,
+    /// The acceleration, code units.
+    pub acceleration: [f64; 3],
+}
+
 /// Physics switches and parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -229,6 +405,15 @@ pub struct PhysicsConfig {
     /// Central star (none for test boxes).
     #[serde(default)]
     pub star: Option<StarConfig>,
+    /// Dust-gas drag (none: dust only feels gravity and mixed pressure).
+    #[serde(default)]
+    pub drag: Option<DragConfig>,
+    /// Which neighbours set h (default all_phases, the paper).
+    #[serde(default = "d_h_from")]
+    pub h_from: HFrom,
+    /// A uniform acceleration on one phase (default none).
+    #[serde(default)]
+    pub uniform_field: Option<UniformFieldConfig>,
 }
 
 /// Time integration.
@@ -360,6 +545,86 @@ impl Experiment {
                 }
                 c.range("setup.rho_left", rho_left, 0.0, inf, true)?;
             }
+            SetupConfig::DustyBox {
+                cells,
+                rho_gas,
+                dust_to_gas,
+                v_gas,
+                v_dust,
+                grains,
+                ..
+            } => {
+                c.count("setup.cells", cells, 5, 1024)?;
+                c.range("setup.rho_gas", rho_gas, 0.0, inf, true)?;
+                c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
+                for k in 0..3 {
+                    c.range(&format!("setup.v_gas[{k}]"), v_gas[k], -inf, inf, false)?;
+                    c.range(&format!("setup.v_dust[{k}]"), v_dust[k], -inf, inf, false)?;
+                }
+                if let Some(g) = grains {
+                    c.range("setup.grains.size_cm", g.size_cm, 0.0, 1e6, true)?;
+                    c.range(
+                        "setup.grains.density_g_cm3",
+                        g.density_g_cm3,
+                        0.0,
+                        1e3,
+                        true,
+                    )?;
+                }
+            }
+            SetupConfig::DustyWave {
+                cells_per_wavelength,
+                cross_section,
+                amplitude,
+                rho_gas,
+                dust_to_gas,
+            } => {
+                c.count("setup.cells_per_wavelength", cells_per_wavelength, 8, 4096)?;
+                c.count("setup.cross_section", cross_section, 6, 4096)?;
+                c.range("setup.amplitude", amplitude, 0.0, 0.1, true)?;
+                c.range("setup.rho_gas", rho_gas, 0.0, inf, true)?;
+                c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
+                if !matches!(self.physics.eos, EosConfig::Isothermal { .. }) {
+                    return Err(c.fail(
+                        "physics.eos.kind",
+                        "locally_isothermal".into(),
+                        "isothermal for a dusty_wave setup",
+                    ));
+                }
+                let ok = matches!(
+                    self.physics.drag,
+                    Some(DragConfig {
+                        law: DragLawConfig::ConstantK { .. },
+                        ..
+                    })
+                );
+                if !ok {
+                    return Err(c.fail(
+                        "physics.drag.law.kind",
+                        "not constant_k".into(),
+                        "constant_k for a dusty_wave setup (its eigenmode needs K)",
+                    ));
+                }
+            }
+            SetupConfig::DustyShock {
+                resolution,
+                cross_section,
+                rho_left,
+                dust_to_gas,
+                ..
+            } => {
+                c.count("setup.resolution", resolution, 8, 8192)?;
+                c.count("setup.cross_section", cross_section, 12, 4096)?;
+                if cross_section % 2 != 0 || resolution % 2 != 0 {
+                    return Err(c.fail(
+                        "setup.cross_section / setup.resolution",
+                        format!("{cross_section} / {resolution}"),
+                        "even integers",
+                    ));
+                }
+                c.range("setup.rho_left", rho_left, 0.0, inf, true)?;
+                c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
+            }
             SetupConfig::Disk {
                 n_gas,
                 r_in,
@@ -417,6 +682,65 @@ impl Experiment {
         c.range("physics.viscosity.beta", p.viscosity.beta, 0.0, 20.0, false)?;
         c.range("physics.eta", p.eta, 0.8, 3.0, false)?;
         c.range("physics.h_tolerance", p.h_tolerance, 0.0, 0.1, true)?;
+        if let Some(d) = p.drag {
+            match d.law {
+                DragLawConfig::ConstantK { k, .. } => {
+                    c.range("physics.drag.law.k", k, 0.0, inf, false)?
+                }
+                DragLawConfig::Physical {
+                    mean_molecular_weight,
+                    cross_section_cm2,
+                    ..
+                } => {
+                    c.range(
+                        "physics.drag.law.mean_molecular_weight",
+                        mean_molecular_weight,
+                        0.0,
+                        1000.0,
+                        true,
+                    )?;
+                    c.range(
+                        "physics.drag.law.cross_section_cm2",
+                        cross_section_cm2,
+                        0.0,
+                        1e-10,
+                        true,
+                    )?;
+                }
+            }
+            c.range("physics.drag.regulariser", d.regulariser, 0.0, 1.0, false)?;
+            match d.subcycles {
+                Subcycles::Fixed { count } => {
+                    c.count("physics.drag.subcycles.count", count as usize, 1, 1_000_000)?
+                }
+                Subcycles::Auto { max_dt_over_ts } => c.range(
+                    "physics.drag.subcycles.max_dt_over_ts",
+                    max_dt_over_ts,
+                    0.0,
+                    1e6,
+                    true,
+                )?,
+                Subcycles::Paper => {}
+            }
+        }
+        if let (Some(_), Some(_)) = (p.uniform_field, p.star) {
+            return Err(c.fail(
+                "physics.uniform_field",
+                "set together with physics.star".into(),
+                "a uniform field only in boxes without a star",
+            ));
+        }
+        if let Some(u) = p.uniform_field {
+            for (k, a) in u.acceleration.iter().enumerate() {
+                c.range(
+                    &format!("physics.uniform_field.acceleration[{k}]"),
+                    *a,
+                    -inf,
+                    inf,
+                    false,
+                )?;
+            }
+        }
         if let Some(s) = p.star {
             c.range("physics.star.mass", s.mass, 0.0, inf, true)?;
             c.range(

@@ -19,6 +19,12 @@ pub struct DensitySums {
     pub dn_dh: f64,
     /// `sum m W` over the particle's own phase.
     pub rho: f64,
+    /// `sum m W` over the other phase (gas density at a dust particle, and
+    /// the reverse).
+    pub rho_other: f64,
+    /// `sum (m / rho_grain) W` over dust neighbours: the dust volume
+    /// fraction at a gas particle.
+    pub dust_volume: f64,
     /// Number of neighbours inside the support (counting phases).
     pub neighbours: u32,
 }

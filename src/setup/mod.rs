@@ -2,6 +2,9 @@
 //! domain they live in.
 
 pub mod disk;
+pub mod dusty_box;
+pub mod dusty_shock;
+pub mod dusty_wave;
 pub mod lattice;
 pub mod shocktube;
 pub mod soundwave;

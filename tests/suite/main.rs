@@ -6,6 +6,12 @@ mod common;
 
 mod config_errors;
 mod determinism;
+mod dust_box;
+mod dust_conservation;
+mod dust_law;
+mod dust_shock;
+mod dust_terminal;
+mod dust_wave;
 mod force_direct;
 mod kernel;
 mod neighbours;

@@ -1,6 +1,8 @@
 //! Measurements of the verification experiments against their exact
 //! answers. Tests assert on these numbers; `dustsph verify` prints them.
 
+pub mod dust;
+
 use crate::analysis;
 use crate::analytic::isothermal_riemann::{IsothermalRiemann, State};
 use crate::config::{EosConfig, Experiment, SetupConfig};
@@ -190,6 +192,9 @@ pub fn report(exp: &Experiment) -> Result<String, String> {
                 r.l1_density, r.l1_velocity, r.compared
             )
         }
+        SetupConfig::DustyBox { .. }
+        | SetupConfig::DustyWave { .. }
+        | SetupConfig::DustyShock { .. } => dust::report(exp).map_err(e)?,
         SetupConfig::Disk { .. } => {
             let r = orbit(exp).map_err(e)?;
             format!(

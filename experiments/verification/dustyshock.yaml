@@ -1,0 +1,27 @@
+# DUSTYSHOCK (Laibe & Price 2011): the isothermal shock tube (rho_L/rho_R = 8,
+# c_s = 1) with dust of equal density beside every gas particle, K = 1000.
+# At this coupling gas and dust move together: the exact answer is the
+# isothermal Riemann solution for a gas of density rho_g + rho_d and sound
+# speed c_s / sqrt(1 + eps) (eps = 1 here), compared in |x| < 0.4 at t = 0.2.
+# The isothermal tube stands in for Sod's adiabatic one: this engine is
+# isothermal, as the paper's disk is.
+name: dustyshock
+description: DUSTYSHOCK, K = 1000, dust-to-gas 1, against the strong-drag limit
+setup:
+  kind: dusty_shock
+  resolution: 32
+  cross_section: 12
+  rho_left: 1.0
+  dust_to_gas: 1.0
+physics:
+  eos: { kind: isothermal, sound_speed: 1.0 }
+  viscosity: { alpha: 1.0, beta: 2.0 }
+  h_from: own_phase
+  drag:
+    law: { kind: constant_k, k: 1000.0 }
+    back_reaction: true
+    scheme: monaghan1997
+    subcycles: { kind: fixed, count: 1 }
+integrator:
+  t_end: 0.2
+  courant: 0.3

@@ -1,0 +1,428 @@
+//! The drag operator: the list of dust-gas pairs with their drag factors,
+//! and the sweeps that integrate the pairs over a (sub-)step.
+//!
+//! Built once per force evaluation from the tree, the densities and the
+//! smoothing lengths ([`DragPairs::build`], a gather over dust particles);
+//! applied twice per step (Strang: half a step before the hydro kick, half
+//! after) by [`DragPairs::apply`], which splits each half into sub-steps.
+//! The pair updates themselves are the pure functions of
+//! [`crate::physics::drag`].
+//!
+//! Determinism: the pair list is built per dust particle and flattened in
+//! particle order. With back-reaction every pair is swept in that order on
+//! one thread (each update reads velocities the previous one wrote); without
+//! it the gas is untouched, so each dust particle sweeps its own pairs and
+//! the dust particles run in parallel. Both are independent of the number
+//! of threads.
+
+use crate::domain::Domain;
+use crate::kernel::{CubicSpline, Kernel};
+use crate::neighbours::KdTree;
+use crate::particles::{Particles, Phase, Vec3, NO_REGIME};
+use crate::physics::drag::exponential_pair::ExponentialPair;
+use crate::physics::drag::implicit_monaghan_1997::ImplicitMonaghan1997;
+use crate::physics::drag::law::{self, Convention, GrainState};
+use crate::physics::drag::{pair, OneWayDenominator, PairScheme, PairState};
+use crate::physics::gravity;
+use crate::units;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+type K = CubicSpline;
+
+/// The drag law in code units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DragLaw {
+    /// A constant coefficient K per unit volume.
+    ConstantK {
+        /// K (code density / code time).
+        k: f64,
+        /// How t_s is reported.
+        convention: Convention,
+    },
+    /// Epstein or Stokes per grain.
+    Physical {
+        /// Which molecular speed and density define t_s.
+        convention: Convention,
+        /// Mass of one gas molecule, code mass.
+        molecule_mass: f64,
+        /// Collision cross-section, code length^2.
+        cross_section: f64,
+    },
+}
+
+/// Pair-update scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DragScheme {
+    /// Monaghan (1997) backward Euler per pair (paper Appendix A).
+    Monaghan1997,
+    /// Exact exponential decay per pair (Loren-Aguilar & Bate 2014).
+    Exponential,
+}
+
+/// Sub-steps of each half-step drag operator.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Subcycles {
+    /// A fixed count.
+    Fixed {
+        /// Sub-steps (>= 1).
+        count: u32,
+    },
+    /// The paper's hand-set counts by grain size (sect. 3.4): 1 down to
+    /// 1 mm, 5 for 100 um, 25 for 10 um, 100 for 1 um (smallest grain).
+    Paper,
+    /// Sub-step <= `max_dt_over_ts` times the shortest relative-velocity
+    /// decay time of any dust particle.
+    Auto {
+        /// Largest sub-step over the decay time.
+        max_dt_over_ts: f64,
+    },
+}
+
+/// The paper's drag sub-cycle count for a grain radius in cm.
+pub fn paper_subcycles(grain_size_cm: f64) -> u32 {
+    // the paper's four sizes with a factor sqrt(10) of slack on each side
+    let s_um = grain_size_cm * 1e4;
+    if s_um >= 1000.0 / 10f64.sqrt() {
+        1
+    } else if s_um >= 100.0 / 10f64.sqrt() {
+        5
+    } else if s_um >= 10.0 / 10f64.sqrt() {
+        25
+    } else {
+        100
+    }
+}
+
+/// Numerical and physical parameters of the drag.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DragParams {
+    /// The law.
+    pub law: DragLaw,
+    /// sigma of eq. 16.
+    pub sigma: f64,
+    /// eta of the regulariser r^2 + eta^2 h^2.
+    pub regulariser: f64,
+    /// Drag of dust on gas.
+    pub back_reaction: bool,
+    /// Pair scheme.
+    pub scheme: DragScheme,
+    /// One-way denominator reading.
+    pub one_way: OneWayDenominator,
+    /// Sub-steps.
+    pub subcycles: Subcycles,
+}
+
+/// One dust-gas pair.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DragPair {
+    /// Gas particle index.
+    pub gas: u32,
+    /// r_dust - r_gas (minimum image).
+    pub r: Vec3,
+    /// Pair factor s (see [`pair::pair_factor`]).
+    pub s: f64,
+}
+
+/// Per-dust-particle drag properties.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct DustDrag {
+    stopping_time: f64,
+    reynolds: f64,
+    regime: u8,
+    garaud_mu: f64,
+    relative_rate: f64,
+}
+
+/// The pairs of every dust particle, in particle order.
+#[derive(Debug, Clone, Default)]
+pub struct DragPairs {
+    /// `pairs[start[i]..start[i + 1]]` are particle i's pairs (empty for gas).
+    pub start: Vec<usize>,
+    /// All pairs.
+    pub pairs: Vec<DragPair>,
+    /// Largest relative-velocity decay rate of any dust particle.
+    pub max_rate: f64,
+    /// Smallest grain radius, cm (0 without physical grains).
+    pub min_grain_size_cm: f64,
+}
+
+/// What the build needs besides the particles.
+pub struct BuildContext<'a> {
+    /// The tree over the particles (in tree order, h updated).
+    pub tree: &'a KdTree,
+    /// Domain for minimum images.
+    pub domain: Domain,
+    /// Star (position, mass) for Garaud's mu.
+    pub star: Option<(Vec3, f64)>,
+}
+
+impl DragPairs {
+    /// Build the pairs and fill each dust particle's t_s, Re, regime and mu.
+    pub fn build(p: &mut Particles, ctx: &BuildContext, dp: &DragParams) -> DragPairs {
+        let sq = K::SUPPORT_Q;
+        let tree = ctx.tree;
+        let domain = ctx.domain;
+        let pr = &*p;
+        let per_leaf: Vec<Vec<(Option<DustDrag>, Vec<DragPair>)>> = tree
+            .leaves()
+            .par_iter()
+            .map_init(Vec::<u32>::new, |cand, &(node, start, end)| {
+                if (start..end).all(|i| pr.phase[i] != Phase::Dust) {
+                    return (start..end).map(|_| (None, Vec::new())).collect();
+                }
+                tree.leaf_candidates_symmetric(node, sq, cand);
+                (start..end)
+                    .map(|i| {
+                        if pr.phase[i] != Phase::Dust {
+                            return (None, Vec::new());
+                        }
+                        let (d, pairs) = dust_pairs(pr, i, cand, domain, ctx.star, dp);
+                        (Some(d), pairs)
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut out = DragPairs {
+            start: Vec::with_capacity(p.len() + 1),
+            pairs: Vec::new(),
+            max_rate: 0.0,
+            min_grain_size_cm: f64::INFINITY,
+        };
+        out.start.push(0);
+        for (i, (d, pairs)) in per_leaf.into_iter().flatten().enumerate() {
+            out.pairs.extend_from_slice(&pairs);
+            out.start.push(out.pairs.len());
+            if let Some(d) = d {
+                p.stopping_time[i] = d.stopping_time;
+                p.reynolds[i] = d.reynolds;
+                p.drag_regime[i] = d.regime;
+                p.garaud_mu[i] = d.garaud_mu;
+                out.max_rate = out.max_rate.max(d.relative_rate);
+                if p.grain_size[i] > 0.0 {
+                    out.min_grain_size_cm = out
+                        .min_grain_size_cm
+                        .min(p.grain_size[i] * units::LENGTH_CM);
+                }
+            } else if p.phase[i] == Phase::Gas {
+                p.drag_regime[i] = NO_REGIME;
+            }
+        }
+        if !out.min_grain_size_cm.is_finite() {
+            out.min_grain_size_cm = 0.0;
+        }
+        out
+    }
+
+    /// Sub-steps for a drag operator of length `dt`.
+    pub fn substeps(&self, dt: f64, dp: &DragParams) -> u32 {
+        match dp.subcycles {
+            Subcycles::Fixed { count } => count.max(1),
+            Subcycles::Paper => {
+                if self.min_grain_size_cm > 0.0 {
+                    paper_subcycles(self.min_grain_size_cm)
+                } else {
+                    1
+                }
+            }
+            Subcycles::Auto { max_dt_over_ts } => {
+                let n = (dt * self.max_rate / max_dt_over_ts).ceil();
+                n.clamp(1.0, 1e7) as u32
+            }
+        }
+    }
+
+    /// Integrate the drag over `dt` in `substeps(dt)` sub-steps, updating
+    /// the velocities in place. Returns the number of sub-steps.
+    pub fn apply(&self, vel: &mut [Vec3], mass: &[f64], dt: f64, dp: &DragParams) -> u32 {
+        if self.pairs.is_empty() {
+            return 0;
+        }
+        let n = self.substeps(dt, dp);
+        let ds = dt / n as f64;
+        for _ in 0..n {
+            match dp.scheme {
+                DragScheme::Monaghan1997 => self.sweep::<ImplicitMonaghan1997>(vel, mass, ds, dp),
+                DragScheme::Exponential => self.sweep::<ExponentialPair>(vel, mass, ds, dp),
+            }
+        }
+        n
+    }
+
+    fn sweep<S: PairScheme>(&self, vel: &mut [Vec3], mass: &[f64], dt: f64, dp: &DragParams) {
+        let (br, ow) = (dp.back_reaction, dp.one_way);
+        if br {
+            for i in 0..self.start.len() - 1 {
+                for pr in &self.pairs[self.start[i]..self.start[i + 1]] {
+                    let g = pr.gas as usize;
+                    let kick = S::update(
+                        &PairState {
+                            v_dust: vel[i],
+                            v_gas: vel[g],
+                            m_dust: mass[i],
+                            m_gas: mass[g],
+                            r: pr.r,
+                            s: pr.s,
+                        },
+                        dt,
+                        true,
+                        ow,
+                    );
+                    vel[i] += kick.dv_dust;
+                    vel[g] += kick.dv_gas;
+                }
+            }
+        } else {
+            // gas untouched: each dust particle sweeps its own pairs
+            let v: &[Vec3] = vel;
+            let new: Vec<Vec3> = (0..v.len())
+                .into_par_iter()
+                .map(|i| {
+                    let mut vi = v[i];
+                    for pr in &self.pairs[self.start[i]..self.start[i + 1]] {
+                        let g = pr.gas as usize;
+                        let kick = S::update(
+                            &PairState {
+                                v_dust: vi,
+                                v_gas: v[g],
+                                m_dust: mass[i],
+                                m_gas: mass[g],
+                                r: pr.r,
+                                s: pr.s,
+                            },
+                            dt,
+                            false,
+                            ow,
+                        );
+                        vi += kick.dv_dust;
+                    }
+                    vi
+                })
+                .collect();
+            vel.copy_from_slice(&new);
+        }
+    }
+}
+
+/// One dust particle's pairs and drag properties (a gather over the gas
+/// candidates `cand`).
+fn dust_pairs(
+    p: &Particles,
+    i: usize,
+    cand: &[u32],
+    domain: Domain,
+    star: Option<(Vec3, f64)>,
+    dp: &DragParams,
+) -> (DustDrag, Vec<DragPair>) {
+    let sq = K::SUPPORT_Q;
+    let (xi, hi) = (p.pos[i], p.h[i]);
+    let rho_d = p.rho[i];
+    let rho_g = p.rho_other[i];
+    // gas velocity at the grain: sum m_b v_b W(r, h_i) / rho_g
+    let mut mv = Vec3::zeros();
+    let mut near: Vec<(u32, Vec3, f64)> = Vec::with_capacity(64);
+    for &j in cand {
+        let ju = j as usize;
+        if p.phase[ju] != Phase::Gas {
+            continue;
+        }
+        let d = domain.min_image(xi - p.pos[ju]);
+        let r2 = d.norm_squared();
+        let rs = sq * hi.max(p.h[ju]);
+        if r2 >= rs * rs {
+            continue;
+        }
+        let r = r2.sqrt();
+        if r < sq * hi {
+            mv += p.vel[ju] * (p.mass[ju] * K::w(r, hi));
+        }
+        near.push((j, d, r));
+    }
+    let dv = if rho_g > 0.0 {
+        (p.vel[i] - mv / rho_g).norm()
+    } else {
+        0.0
+    };
+    // single-grain rate F/(dv m_grain) and the pair coefficient K/(rho_d rho_g)
+    let (rate, convention, reynolds, regime) = match dp.law {
+        DragLaw::ConstantK { k, convention } => (
+            if rho_d > 0.0 { k / rho_d } else { 0.0 },
+            convention,
+            0.0,
+            NO_REGIME,
+        ),
+        DragLaw::Physical {
+            convention,
+            molecule_mass,
+            cross_section,
+        } => {
+            if rho_g > 0.0 && p.grain_size[i] > 0.0 {
+                let g = law::grain_drag(
+                    &GrainState {
+                        grain_size: p.grain_size[i],
+                        grain_density: p.grain_density[i],
+                        rho_gas: rho_g,
+                        sound_speed: p.sound_speed[i],
+                        dv,
+                        molecule_mass,
+                        cross_section,
+                    },
+                    convention,
+                );
+                (g.rate, convention, g.reynolds, g.regime.code())
+            } else {
+                (0.0, convention, 0.0, NO_REGIME)
+            }
+        }
+    };
+    let stopping_time = if rate > 0.0 && rho_g > 0.0 {
+        law::stopping_time(rate, rho_g, rho_d, convention)
+    } else {
+        f64::INFINITY
+    };
+    let relative_rate = if rho_g > 0.0 {
+        rate * (1.0 + if dp.back_reaction { rho_d / rho_g } else { 0.0 })
+    } else {
+        0.0
+    };
+    let garaud_mu = match star {
+        Some((xs, m)) if stopping_time.is_finite() => {
+            let d = xi - xs;
+            let big_r = (d[0] * d[0] + d[1] * d[1]).sqrt();
+            law::garaud_mu(gravity::kepler_omega(big_r, m), stopping_time)
+        }
+        _ => 0.0,
+    };
+    let mut pairs = Vec::with_capacity(near.len());
+    for (j, d, r) in near {
+        let ju = j as usize;
+        let hj = p.h[ju];
+        let w = 0.5 * (K::w(r, hi) + K::w(r, hj));
+        let k = match dp.law {
+            DragLaw::ConstantK { k, .. } => k / (rho_d * p.rho[ju]),
+            DragLaw::Physical { .. } => {
+                if rho_g > 0.0 {
+                    rate / rho_g
+                } else {
+                    0.0
+                }
+            }
+        };
+        let s = pair::pair_factor(dp.sigma, k, w, r * r, dp.regulariser, 0.5 * (hi + hj));
+        if s > 0.0 && r > 0.0 {
+            pairs.push(DragPair { gas: j, r: d, s });
+        }
+    }
+    (
+        DustDrag {
+            stopping_time,
+            reynolds,
+            regime,
+            garaud_mu,
+            relative_rate,
+        },
+        pairs,
+    )
+}

@@ -1,0 +1,399 @@
+//! Measurements of the dusty-gas verification problems against their
+//! exact answers: DUSTYBOX, DUSTYWAVE, DUSTYSHOCK and the terminal velocity.
+
+use crate::analysis;
+use crate::analytic::dustybox::DustyBox as ExactBox;
+use crate::analytic::dustywave::DustyWave as Dispersion;
+use crate::analytic::isothermal_riemann::{IsothermalRiemann, State};
+use crate::config::{DragConfig, DragLawConfig, EosConfig, Experiment, SetupConfig};
+use crate::particles::{Phase, Vec3};
+use crate::runner;
+use crate::setup::dusty_wave::DustyWave;
+use crate::setup::shocktube::ShockTube;
+use crate::simulation::{Observer, RunError, Simulation};
+use nalgebra::Complex;
+
+fn constant_k(exp: &Experiment) -> Result<(f64, bool), RunError> {
+    match exp.physics.drag {
+        Some(DragConfig {
+            law: DragLawConfig::ConstantK { k, .. },
+            back_reaction,
+            ..
+        }) => Ok((k, back_reaction)),
+        _ => Err(RunError::Observer(
+            "this verification needs a constant_k drag law".into(),
+        )),
+    }
+}
+
+/// Result of DUSTYBOX.
+#[derive(Debug, Clone, Copy)]
+pub struct DustyBoxResult {
+    /// Largest |v_x - v_exact| over particles and steps, over |dv0|.
+    pub max_velocity_error: f64,
+    /// The same against the exact decay at the discrete SPH rate (the rate
+    /// the initial pair sums give): the error of the time integration alone.
+    pub max_velocity_error_discrete: f64,
+    /// Discrete SPH decay rate of the dust over the continuum rate K / rho_d
+    /// (the lattice sum of the drag kernel).
+    pub rate_factor: f64,
+    /// Largest |P(t) - P(0)| over steps, over sum m |v(0)|.
+    pub momentum_drift: f64,
+    /// Decay time of the relative velocity.
+    pub decay_time: f64,
+    /// Timestep over the decay time.
+    pub dt_over_ts: f64,
+    /// Steps taken.
+    pub steps: u64,
+    /// Drag sub-steps per half step (last step).
+    pub substeps: u32,
+}
+
+struct BoxRecorder {
+    exact: ExactBox,
+    discrete: ExactBox,
+    dv0: f64,
+    p0: Vec3,
+    scale: f64,
+    max_err: f64,
+    max_err_discrete: f64,
+    max_dp: f64,
+}
+
+impl BoxRecorder {
+    fn record(&mut self, sim: &Simulation) {
+        let (vg, vd) = self.exact.velocities(sim.time);
+        let (vg2, vd2) = self.discrete.velocities(sim.time);
+        let p = &sim.particles;
+        for i in 0..p.len() {
+            let gas = p.phase[i] == Phase::Gas;
+            let ve = if gas { vg } else { vd };
+            let ve2 = if gas { vg2 } else { vd2 };
+            self.max_err = self.max_err.max((p.vel[i][0] - ve).abs() / self.dv0);
+            self.max_err_discrete = self
+                .max_err_discrete
+                .max((p.vel[i][0] - ve2).abs() / self.dv0);
+        }
+        self.max_dp = self
+            .max_dp
+            .max((sim.total_momentum() - self.p0).norm() / self.scale);
+    }
+}
+
+impl Observer for BoxRecorder {
+    fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
+        self.record(sim);
+        Ok(())
+    }
+}
+
+/// Run DUSTYBOX and compare every particle's velocity with the exact decay
+/// after every step.
+pub fn dusty_box(exp: &Experiment) -> Result<DustyBoxResult, RunError> {
+    let SetupConfig::DustyBox {
+        rho_gas,
+        dust_to_gas,
+        v_gas,
+        v_dust,
+        ..
+    } = exp.setup
+    else {
+        return Err(RunError::Observer("not a dusty box".into()));
+    };
+    let (k, back_reaction) = constant_k(exp)?;
+    let exact = ExactBox {
+        rho_gas,
+        rho_dust: rho_gas * dust_to_gas,
+        k,
+        v_gas0: v_gas[0],
+        v_dust0: v_dust[0],
+        back_reaction,
+    };
+    let mut sim = runner::build(exp)?;
+    let scale: f64 = (0..sim.particles.len())
+        .map(|i| sim.particles.mass[i] * sim.particles.vel[i].norm())
+        .sum();
+    let rate_factor = discrete_rate(&sim) / (k / exact.rho_dust);
+    let mut rec = BoxRecorder {
+        exact,
+        discrete: ExactBox {
+            k: k * rate_factor,
+            ..exact
+        },
+        dv0: (v_dust[0] - v_gas[0]).abs(),
+        p0: sim.total_momentum(),
+        scale,
+        max_err: 0.0,
+        max_err_discrete: 0.0,
+        max_dp: 0.0,
+    };
+    let dt = sim.dt_next;
+    sim.run_until(exp.integrator.t_end, &mut [&mut rec])?;
+    Ok(DustyBoxResult {
+        max_velocity_error: rec.max_err,
+        max_velocity_error_discrete: rec.max_err_discrete,
+        rate_factor,
+        momentum_drift: rec.max_dp,
+        decay_time: exact.decay_time(),
+        dt_over_ts: dt / exact.decay_time(),
+        steps: sim.step,
+        substeps: sim.stats.drag_substeps,
+    })
+}
+
+/// Mean over dust particles of the x-drag rate of the pair sums,
+/// `sum_b m_b s_ib x_ib^2`: the rate at which the discrete SPH drag relaxes a
+/// uniform x-velocity difference.
+pub fn discrete_rate(sim: &Simulation) -> f64 {
+    let p = &sim.particles;
+    let dp = sim.drag_pairs();
+    let (mut sum, mut n) = (0.0, 0usize);
+    for i in (0..p.len()).filter(|&i| p.phase[i] == Phase::Dust) {
+        sum += dp.pairs[dp.start[i]..dp.start[i + 1]]
+            .iter()
+            .map(|pr| p.mass[pr.gas as usize] * pr.s * pr.r[0] * pr.r[0])
+            .sum::<f64>();
+        n += 1;
+    }
+    sum / n as f64
+}
+
+/// Result of the terminal-velocity test.
+#[derive(Debug, Clone, Copy)]
+pub struct TerminalVelocityResult {
+    /// Mass-weighted mean dust velocity relative to the gas, along the field.
+    pub measured: f64,
+    /// a t_s with t_s = rho_d / K (no back-reaction).
+    pub exact: f64,
+    /// |measured - exact| / exact.
+    pub relative_error: f64,
+}
+
+/// A uniform field on the dust in still gas, back-reaction off: after many
+/// stopping times the dust drifts at a t_s.
+pub fn terminal_velocity(exp: &Experiment) -> Result<TerminalVelocityResult, RunError> {
+    let SetupConfig::DustyBox {
+        rho_gas,
+        dust_to_gas,
+        ..
+    } = exp.setup
+    else {
+        return Err(RunError::Observer("not a dusty box".into()));
+    };
+    let (k, _) = constant_k(exp)?;
+    let Some(field) = exp.physics.uniform_field else {
+        return Err(RunError::Observer(
+            "terminal velocity needs physics.uniform_field".into(),
+        ));
+    };
+    let g = Vec3::from(field.acceleration);
+    let ghat = g / g.norm();
+    let mut sim = runner::build(exp)?;
+    sim.run_until(exp.integrator.t_end, &mut [])?;
+    let p = &sim.particles;
+    let mean = |ph: Phase| {
+        let (mut mv, mut m) = (Vec3::zeros(), 0.0);
+        for i in (0..p.len()).filter(|&i| p.phase[i] == ph) {
+            mv += p.vel[i] * p.mass[i];
+            m += p.mass[i];
+        }
+        mv / m
+    };
+    let measured = (mean(Phase::Dust) - mean(Phase::Gas)).dot(&ghat);
+    let exact = g.norm() * rho_gas * dust_to_gas / k;
+    Ok(TerminalVelocityResult {
+        measured,
+        exact,
+        relative_error: (measured - exact).abs() / exact,
+    })
+}
+
+/// Result of DUSTYWAVE.
+#[derive(Debug, Clone, Copy)]
+pub struct DustyWaveResult {
+    /// Exact rate s of the least-damped mode (continuum sound speed).
+    pub exact: Complex<f64>,
+    /// Exact rate with the discrete-SPH sound speed c sqrt(stiffness).
+    pub exact_discrete: Complex<f64>,
+    /// Measured rate: Re from the decay of the gas-velocity mode, Im from
+    /// its phase.
+    pub measured: Complex<f64>,
+    /// |Re measured - Re exact| / |Re exact|.
+    pub damping_error: f64,
+    /// |Im measured - Im exact| / |Im exact| (the phase speed).
+    pub speed_error: f64,
+    /// The same two against the discrete-SPH rate.
+    pub damping_error_discrete: f64,
+    /// Phase-speed error against the discrete-SPH rate.
+    pub speed_error_discrete: f64,
+}
+
+struct ModeRecorder {
+    t: Vec<f64>,
+    log_amp: Vec<f64>,
+    phase: Vec<f64>,
+}
+
+impl ModeRecorder {
+    fn record(&mut self, sim: &Simulation) {
+        let p = &sim.particles;
+        let gas: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas).collect();
+        let x: Vec<f64> = gas.iter().map(|&i| p.pos[i][0]).collect();
+        let vx: Vec<f64> = gas.iter().map(|&i| p.vel[i][0]).collect();
+        let (re, im) = analysis::fourier_mode(&x, &vx, DustyWave::K);
+        self.t.push(sim.time);
+        self.log_amp.push(0.5 * (re * re + im * im).ln());
+        self.phase.push(im.atan2(re));
+    }
+}
+
+impl Observer for ModeRecorder {
+    fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
+        self.record(sim);
+        Ok(())
+    }
+}
+
+/// Run DUSTYWAVE and fit the gas-velocity mode `exp(s t)`.
+pub fn dusty_wave(exp: &Experiment) -> Result<DustyWaveResult, RunError> {
+    let setup = runner::dusty_wave_of(exp)
+        .ok_or_else(|| RunError::Observer("not a dusty wave with constant_k".into()))?;
+    let EosConfig::Isothermal { sound_speed } = exp.physics.eos else {
+        return Err(RunError::Observer(
+            "dusty wave needs an isothermal EOS".into(),
+        ));
+    };
+    let mode = setup
+        .mode()
+        .ok_or_else(|| RunError::Observer("no travelling mode".into()))?;
+    let mut sim = runner::build(exp)?;
+    // discrete stiffness: SPH pressure acceleration of the gas displacement
+    // over the continuum value -c^2 d(delta)/dx (mode amplitude c^2 k |delta| / 2)
+    let p = &sim.particles;
+    let gas: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas).collect();
+    let x: Vec<f64> = gas.iter().map(|&i| p.pos[i][0]).collect();
+    let ax: Vec<f64> = gas.iter().map(|&i| p.acc_hydro[i][0]).collect();
+    let (re, im) = analysis::fourier_mode(&x, &ax, DustyWave::K);
+    let stiffness = 2.0 * (re * re + im * im).sqrt()
+        / (sound_speed * sound_speed * DustyWave::K * mode.gas_density.norm());
+    let mut rec = ModeRecorder {
+        t: vec![],
+        log_amp: vec![],
+        phase: vec![],
+    };
+    rec.record(&sim);
+    sim.run_until(exp.integrator.t_end, &mut [&mut rec])?;
+    let (damping, _) = analysis::linear_fit(&rec.t, &rec.log_amp);
+    let (omega, _) = analysis::linear_fit(&rec.t, &analysis::unwrap_phase(&rec.phase));
+    let measured = Complex::new(damping, omega);
+    let disc = Dispersion {
+        sound_speed: sound_speed * stiffness.sqrt(),
+        ..setup.dispersion()
+    }
+    .travelling_mode(1.0)
+    .map(|m| m.s)
+    .unwrap_or(Complex::new(f64::NAN, f64::NAN));
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    Ok(DustyWaveResult {
+        exact: mode.s,
+        exact_discrete: disc,
+        measured,
+        damping_error: rel(measured.re, mode.s.re),
+        speed_error: rel(measured.im, mode.s.im),
+        damping_error_discrete: rel(measured.re, disc.re),
+        speed_error_discrete: rel(measured.im, disc.im),
+    })
+}
+
+/// Result of DUSTYSHOCK.
+#[derive(Debug, Clone, Copy)]
+pub struct DustyShockResult {
+    /// Mean |rho_g + rho_d - exact| / rho_total,L over gas particles with |x| < 0.4.
+    pub l1_density: f64,
+    /// Particles compared.
+    pub compared: usize,
+}
+
+/// Run DUSTYSHOCK and compare the total density at the gas particles with
+/// the isothermal Riemann solution of a gas of density rho_g + rho_d and
+/// sound speed c / sqrt(1 + eps) (the strong-drag limit).
+pub fn dusty_shock(exp: &Experiment) -> Result<DustyShockResult, RunError> {
+    let SetupConfig::DustyShock {
+        rho_left,
+        dust_to_gas,
+        ..
+    } = exp.setup
+    else {
+        return Err(RunError::Observer("not a dusty shock".into()));
+    };
+    let EosConfig::Isothermal { sound_speed: c } = exp.physics.eos else {
+        return Err(RunError::Observer(
+            "dusty shock needs an isothermal EOS".into(),
+        ));
+    };
+    let mut sim = runner::build(exp)?;
+    sim.run_until(exp.integrator.t_end, &mut [])?;
+    let f = 1.0 + dust_to_gas;
+    let exact = IsothermalRiemann::solve(
+        State {
+            rho: rho_left * f,
+            u: 0.0,
+        },
+        State {
+            rho: rho_left * f / ShockTube::RATIO,
+            u: 0.0,
+        },
+        c / f.sqrt(),
+    );
+    let t = sim.time;
+    let p = &sim.particles;
+    let (mut dr, mut n) = (0.0, 0usize);
+    for i in (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas) {
+        let x = p.pos[i][0];
+        if x.abs() < 0.4 {
+            let s = exact.sample(x / t);
+            dr += (p.rho[i] + p.rho_other[i] - s.rho).abs();
+            n += 1;
+        }
+    }
+    Ok(DustyShockResult {
+        l1_density: dr / n as f64 / (rho_left * f),
+        compared: n,
+    })
+}
+
+/// One-line report of a dusty verification experiment.
+pub fn report(exp: &Experiment) -> Result<String, RunError> {
+    Ok(match exp.setup {
+        SetupConfig::DustyBox { .. } if exp.physics.uniform_field.is_some() => {
+            let r = terminal_velocity(exp)?;
+            format!(
+                "terminal velocity: {:.6e} vs a t_s {:.6e}, relative error {:.3e}",
+                r.measured, r.exact, r.relative_error
+            )
+        }
+        SetupConfig::DustyBox { .. } => {
+            let r = dusty_box(exp)?;
+            format!(
+                "dustybox: dt/t_s {:.3e}, {} steps, {} drag sub-steps: max |v - v_exact|/|dv0| {:.3e}, max |dP|/sum m|v| {:.3e}",
+                r.dt_over_ts, r.steps, r.substeps, r.max_velocity_error, r.momentum_drift
+            )
+        }
+        SetupConfig::DustyWave { .. } => {
+            let r = dusty_wave(exp)?;
+            format!(
+                "dustywave: s measured {:.5} {:+.5}i, exact {:.5} {:+.5}i (discrete-SPH c: {:.5} {:+.5}i); damping error {:.3e} ({:.3e} discrete), phase-speed error {:.3e} ({:.3e} discrete)",
+                r.measured.re, r.measured.im, r.exact.re, r.exact.im, r.exact_discrete.re, r.exact_discrete.im,
+                r.damping_error, r.damping_error_discrete, r.speed_error, r.speed_error_discrete
+            )
+        }
+        SetupConfig::DustyShock { .. } => {
+            let r = dusty_shock(exp)?;
+            format!(
+                "dustyshock: L1(rho_g + rho_d)/rho_L {:.4e} over {} gas particles",
+                r.l1_density, r.compared
+            )
+        }
+        _ => return Err(RunError::Observer("not a dusty verification setup".into())),
+    })
+}
