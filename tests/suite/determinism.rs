@@ -48,3 +48,32 @@ fn periodic_shock_tube_is_bitwise_identical_on_one_and_two_threads() {
     assert_eq!(a.step, b.step);
     assert!(bits(&a) == bits(&b), "1- and 2-thread runs differ");
 }
+
+#[test]
+fn dusty_runs_are_bitwise_identical_on_one_and_two_threads() {
+    // the dusty wave: drag with back-reaction (serial pair sweep) plus the
+    // hydro passes; the dusty shock with back-reaction off would sweep in
+    // parallel, so run the wave both ways
+    for back_reaction in [true, false] {
+        let run = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                let mut e = experiment("experiments/verification/dustywave.yaml");
+                e.physics.drag.as_mut().unwrap().back_reaction = back_reaction;
+                let mut sim = runner::build(&e).unwrap();
+                sim.run_until(0.05, &mut []).unwrap();
+                sim
+            })
+        };
+        let (a, b) = (run(1), run(2));
+        assert!(a.step > 5);
+        assert_eq!(a.step, b.step);
+        assert!(
+            bits(&a) == bits(&b),
+            "back-reaction {back_reaction}: 1- and 2-thread runs differ"
+        );
+    }
+}

@@ -7,7 +7,11 @@ use dustsph::verification::dust;
 
 #[test]
 fn dusty_wave_matches_the_dispersion_relation() {
-    for (k_drag, label) in [(0.1, "weak"), (1.0, "intermediate"), (10.0, "strong")] {
+    for (k_drag, label, damping_tol) in [
+        (0.1, "weak", tol("dustywave_damping_weak")),
+        (1.0, "intermediate", tol("dustywave_damping_intermediate")),
+        (10.0, "strong", tol("dustywave_damping_strong")),
+    ] {
         let mut e = experiment("experiments/verification/dustywave.yaml");
         if let DragLawConfig::ConstantK { k, .. } = &mut e.physics.drag.as_mut().unwrap().law {
             *k = k_drag;
@@ -29,7 +33,7 @@ fn dusty_wave_matches_the_dispersion_relation() {
             r.speed_error_discrete
         );
         assert!(
-            r.damping_error < tol(&format!("dustywave_damping_{label}")),
+            r.damping_error < damping_tol,
             "{label}: {}",
             r.damping_error
         );
