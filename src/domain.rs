@@ -65,11 +65,14 @@ impl Domain {
         for d in 0..3 {
             if self.periodic[d] {
                 let l = self.length(d);
-                while x[d] < self.lo[d] {
-                    x[d] += l;
-                }
-                while x[d] >= self.hi[d] {
-                    x[d] -= l;
+                // rem_euclid, not a loop: a runaway or non-finite coordinate
+                // must reach the finite check, not hang here
+                if x[d].is_finite() && (x[d] < self.lo[d] || x[d] >= self.hi[d]) {
+                    let mut y = self.lo[d] + (x[d] - self.lo[d]).rem_euclid(l);
+                    if y >= self.hi[d] {
+                        y = self.lo[d];
+                    }
+                    x[d] = y;
                 }
             }
         }
