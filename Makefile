@@ -23,9 +23,10 @@ deps:
 reproduce: deps
 	$(CARGO) build --release
 	mkdir -p $(OUT)/runs
-	@for f in experiments/verification/*.yaml; do \
-	  echo "== $$f"; ./target/release/dustsph verify $$f | tee -a $(OUT)/verification.txt || exit 1; \
-	done
+	@rm -f $(OUT)/verification.txt.tmp; for f in experiments/verification/*.yaml; do \
+	  echo "== $$f"; ./target/release/dustsph verify $$f > $(OUT)/line.tmp || exit 1; \
+	  cat $(OUT)/line.tmp; cat $(OUT)/line.tmp >> $(OUT)/verification.txt.tmp; \
+	done; rm -f $(OUT)/line.tmp; mv $(OUT)/verification.txt.tmp $(OUT)/verification.txt
 	@echo "reproduce: results in $(OUT)/verification.txt"
 
 test: deps

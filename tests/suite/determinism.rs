@@ -64,7 +64,7 @@ fn dusty_runs_are_bitwise_identical_on_one_and_two_threads() {
                 let mut e = experiment("experiments/verification/dustywave.yaml");
                 e.physics.drag.as_mut().unwrap().back_reaction = back_reaction;
                 let mut sim = runner::build(&e).unwrap();
-                sim.run_until(0.05, &mut []).unwrap();
+                sim.run_until(0.1, &mut []).unwrap();
                 sim
             })
         };
