@@ -138,3 +138,15 @@ dustyshock_l1_density_res64:
   value: 1.25e-1
   source: "as dustyshock_l1_density_res32 at twice the resolution; measured 1.047e-1"
   reason: "measured + 20%; the bound is below the resolution-32 measurement, so the test also shows the error falling (0.142 -> 0.105, order ~0.44: the over-damping falls as h/(c_s t_s))"
+
+# ---- units and the disk (issue 4) ----
+
+units_known_constants:
+  value: 5.0e-6
+  source: "Kepler's third law with the IAU 2015 nominal G Msun and the IAU 2012 au: P(1 AU) = 1 sidereal year (365.256363 d); measured 2 pi t_unit = 1000.0189 Julian yr, 1.5e-6 above 1000 sidereal years"
+  reason: "the sidereal year is the period of the Earth, whose mass (3.0e-6 Msun) shortens it by sqrt(1 + 3.0e-6) - 1 = 1.5e-6 against a test particle; 5e-6 holds that and the constants' last digits, while the Julian/sidereal confusion (1.7e-5) or a wrong 2 pi fails"
+
+units_known_constants_4_digits:
+  value: 2.0e-4
+  source: "textbook values quoted to 4-5 digits: Earth's mean orbital speed 29.785 km/s, Msun = 1.98841e33 g"
+  reason: "the comparison values carry 4-5 significant digits; 2e-4 is their rounding, and a wrong length or mass unit is off by orders of magnitude"

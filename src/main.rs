@@ -29,6 +29,9 @@ enum Command {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
+        /// Resume from `<out>/<name>_checkpoint.h5` when it exists.
+        #[arg(long)]
+        resume: bool,
     },
     /// Check an experiment file and print it with every default filled in.
     Check {
@@ -63,9 +66,17 @@ fn main() -> ExitCode {
             experiment,
             out,
             quiet,
+            resume,
         } => Experiment::load(&experiment)
             .map_err(|e| e.to_string())
-            .and_then(|exp| dustsph::runner::run(&exp, &out, &Provenance::current(), quiet))
+            .and_then(|exp| {
+                dustsph::runner::run(
+                    &exp,
+                    &out,
+                    &Provenance::current(),
+                    dustsph::runner::RunOptions { quiet, resume },
+                )
+            })
             .map(|s| {
                 println!(
                     "finished: {} steps, t = {:.6e}, snapshot {}",

@@ -4,6 +4,7 @@
 use crate::config::{DragConfig, DragLawConfig, EosConfig, Experiment, GrainConfig, SetupConfig};
 use crate::drag_step::{DragLaw, DragParams};
 use crate::eos::Eos;
+use crate::io::checkpoint;
 use crate::io::snapshot::{self, Provenance};
 use crate::particles::Vec3;
 use crate::setup::dusty_box::{DustyBox, Grains};
@@ -278,16 +279,65 @@ pub struct RunSummary {
     pub time: f64,
 }
 
-/// Run an experiment to its end and write the final snapshot into `out`.
+/// How to run.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RunOptions {
+    /// No progress bar.
+    pub quiet: bool,
+    /// Resume from the checkpoint in `out` when one exists.
+    pub resume: bool,
+}
+
+/// Writes a checkpoint every N steps and/or every T wall seconds. Only
+/// states that passed the finite check reach an observer, so the
+/// checkpoint is always the last good state.
+struct Checkpointer<'a> {
+    path: PathBuf,
+    exp: &'a Experiment,
+    every_steps: Option<u64>,
+    every_wall_s: f64,
+    last: std::time::Instant,
+}
+
+impl Observer for Checkpointer<'_> {
+    fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
+        let by_steps = self.every_steps.is_some_and(|n| sim.step.is_multiple_of(n));
+        if by_steps || self.last.elapsed().as_secs_f64() >= self.every_wall_s {
+            checkpoint::write(&self.path, sim, self.exp)?;
+            self.last = std::time::Instant::now();
+        }
+        Ok(())
+    }
+}
+
+/// Path of an experiment's checkpoint in `out`.
+pub fn checkpoint_path(exp: &Experiment, out: &Path) -> PathBuf {
+    out.join(format!("{}_checkpoint.h5", exp.name))
+}
+
+/// Run an experiment to its end and write the final snapshot into `out`,
+/// checkpointing as it goes (see [`RunOptions::resume`]).
 pub fn run(
     exp: &Experiment,
     out: &Path,
     provenance: &Provenance,
-    quiet: bool,
+    opts: RunOptions,
 ) -> Result<RunSummary, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
     let mut sim = build(exp).map_err(|e| e.to_string())?;
-    let bar = if quiet {
+    let ckpt = checkpoint_path(exp, out);
+    if opts.resume && ckpt.exists() {
+        checkpoint::read(&ckpt, &mut sim, exp)?;
+        if !opts.quiet {
+            eprintln!(
+                "resuming from {} at step {}, t = {:.6e}",
+                ckpt.display(),
+                sim.step,
+                sim.time
+            );
+        }
+    }
+    let bar = if opts.quiet {
         indicatif::ProgressBar::hidden()
     } else {
         indicatif::ProgressBar::new(1000)
@@ -301,11 +351,30 @@ pub fn run(
         bar,
         t_end: exp.integrator.t_end,
     };
-    let result = sim.run_until(exp.integrator.t_end, &mut [&mut progress]);
+    let mut checkpointer = Checkpointer {
+        path: ckpt.clone(),
+        exp,
+        every_steps: exp.integrator.checkpoint_every_steps,
+        every_wall_s: exp.integrator.checkpoint_every_wall_s,
+        last: std::time::Instant::now(),
+    };
+    let result = sim.run_until(
+        exp.integrator.t_end,
+        &mut [&mut progress, &mut checkpointer],
+    );
     progress.bar.finish_and_clear();
     if let Err(e) = result {
-        // The failed state is not written: it did not pass the finite check.
-        return Err(format!("{e}; run stopped at t = {:.6e}", sim.time));
+        // the failed state is not written (it did not pass the finite
+        // check); the checkpoint holds the last good state
+        let kept = if ckpt.exists() {
+            format!(
+                "; last good state: {} (resume with --resume)",
+                ckpt.display()
+            )
+        } else {
+            "; no checkpoint was written yet".into()
+        };
+        return Err(format!("{e}; run stopped at t = {:.6e}{kept}", sim.time));
     }
     let path = out.join(format!("{}_final.h5", exp.name));
     snapshot::write(&path, &sim, exp, provenance)

@@ -213,7 +213,7 @@ pub struct Simulation {
     /// Counters of the last force evaluation.
     pub stats: PassStats,
     vel_pred: Vec<Vec3>,
-    drag_pairs: DragPairs,
+    pub(crate) drag_pairs: DragPairs,
 }
 
 const CHUNK: usize = 4096;
@@ -678,6 +678,14 @@ impl Simulation {
             let p = &mut self.particles;
             self.stats.drag_substeps = self.drag_pairs.apply(&mut p.vel, &p.mass, dt, &dp);
         }
+    }
+
+    /// Replace the particles and the drag pairs by a restored state (a
+    /// checkpoint); the predicted velocities are recomputed by the next step.
+    pub(crate) fn restore(&mut self, particles: Particles, drag_pairs: DragPairs) {
+        self.vel_pred = particles.vel.clone();
+        self.particles = particles;
+        self.drag_pairs = drag_pairs;
     }
 
     /// The dust-gas pairs of the last force evaluation.

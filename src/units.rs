@@ -47,6 +47,22 @@ pub fn years_to_code(t_yr: f64) -> f64 {
 pub fn code_to_years(t: f64) -> f64 {
     t * time_yr()
 }
+/// Code velocity unit in AU/yr.
+pub fn velocity_au_yr() -> f64 {
+    100.0 / time_yr()
+}
+/// Convert code length to AU.
+pub fn code_to_au(r: f64) -> f64 {
+    r * 100.0
+}
+/// Convert cm to code length.
+pub fn cm_to_code(x_cm: f64) -> f64 {
+    x_cm / LENGTH_CM
+}
+/// Convert g/cm^3 to code density.
+pub fn g_cm3_to_code(rho: f64) -> f64 {
+    rho / density_g_cm3()
+}
 /// Convert AU to code length.
 pub fn au_to_code(r_au: f64) -> f64 {
     r_au / 100.0

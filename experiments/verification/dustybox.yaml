@@ -20,7 +20,8 @@ physics:
     law: { kind: constant_k, k: 0.5 }
     back_reaction: true
     scheme: monaghan1997
-    subcycles: { kind: fixed, count: 1 }
+    # sub-steps of at most t_s/200 (one implicit step per half step errs 4e-3 here)
+    subcycles: { kind: auto, max_dt_over_ts: 0.005 }
 integrator:
   t_end: 5.0
   dt_max: 0.1

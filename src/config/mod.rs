@@ -434,6 +434,17 @@ pub struct IntegratorConfig {
     /// Largest timestep (default none).
     #[serde(default)]
     pub dt_max: Option<f64>,
+    /// Write a checkpoint every this many steps (default: by wall time only).
+    #[serde(default)]
+    pub checkpoint_every_steps: Option<u64>,
+    /// Write a checkpoint when this many wall seconds have passed since the
+    /// last one (default 120).
+    #[serde(default = "d_ckpt_s")]
+    pub checkpoint_every_wall_s: f64,
+}
+
+fn d_ckpt_s() -> f64 {
+    120.0
 }
 
 struct Check<'a> {
@@ -765,6 +776,21 @@ impl Experiment {
         if let Some(d) = i.dt_max {
             c.range("integrator.dt_max", d, 0.0, inf, true)?;
         }
+        if let Some(n) = i.checkpoint_every_steps {
+            c.count(
+                "integrator.checkpoint_every_steps",
+                n as usize,
+                1,
+                usize::MAX,
+            )?;
+        }
+        c.range(
+            "integrator.checkpoint_every_wall_s",
+            i.checkpoint_every_wall_s,
+            0.0,
+            inf,
+            true,
+        )?;
         Ok(())
     }
 }

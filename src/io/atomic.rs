@@ -24,6 +24,11 @@ pub fn write_with<E: std::fmt::Display>(
         let _ = std::fs::remove_file(&tmp);
         return Err(e.to_string());
     }
+    // flush to disk before the rename, so the new name never points at data
+    // that a crash could still lose
+    if let Ok(fh) = std::fs::File::open(&tmp) {
+        let _ = fh.sync_all();
+    }
     std::fs::rename(&tmp, path)
         .map_err(|e| format!("rename {} -> {}: {e}", tmp.display(), path.display()))
 }

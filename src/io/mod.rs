@@ -2,5 +2,6 @@
 //! the GADGET/SWIFT layout.
 
 pub mod atomic;
+pub mod checkpoint;
 pub mod schema;
 pub mod snapshot;

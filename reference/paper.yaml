@@ -1,0 +1,102 @@
+# Barriere-Fouchet, Gonzalez, Murray, Humble & Maddison 2005, A&A 443, 185
+# ("Dust distribution in protoplanetary disks: vertical settling and radial
+# migration"), as the pipeline uses it. Every value carries its source in the
+# paper (section, equation or Table 1) and, where the OCR copy
+# (../shared/paper/barriere-fouchet-2005.ocr.txt) is garbled or the text is
+# silent, `ocr` or `reading` says what was read and which reading is used.
+# Code units: mass 1 Msun, length 100 AU, G = 1, time 1000/(2 pi) yr.
+
+units:
+  mass_msun: 1.0
+  length_au: 100.0
+  time_yr: "1000 / (2 pi)"
+  source: "sect. 4: 'mass unit is one solar mass, the length unit 100 AU and the time unit is the orbital period of a particle at 100 AU around a 1 Msun object divided by 2 pi (1000 yr / 2 pi)'"
+
+star:
+  mass_msun: 1.0
+  source: "Table 1 (M_* = 1 M_sun), sect. 4"
+  accretion_radius_code: 0.004
+  reading: "not given; an accretion radius just inside the inner edge (0.4 AU against r_in = 0.5 AU), physics.md 'Choices the paper leaves open'. The mass accreted is reported per phase."
+
+disk:
+  gas_mass_msun: 0.01
+  source_gas_mass: "Table 1 (M_gas = 0.01 M_*), sect. 4 ('disk of mass 0.01 Msun')"
+  dust_to_gas: 0.01
+  source_dust_to_gas: "Table 1 (M_dust = 0.01 M_gas), sect. 4 ('with 1% of dust by mass')"
+  r_in_au: 0.5
+  r_out_au: 300.0
+  source_radii: "abstract and sect. 4 (0.5 to 300 AU; Table 1 R_disk = 300 AU)"
+  sigma_index: 1.5
+  source_sigma: "sect. 4: Sigma = Sigma_0 r^-3/2 (Minimum Mass Solar Nebula, Hayashi 1985)"
+  temperature_index: 0.75
+  source_temperature: "sect. 4: T proportional to r^-3/4, vertically isothermal; so c_s = c_0 r^-3/8"
+  c0_code: 0.1
+  ocr: "Table 1 reads 'Cs =Cyr 28 Cy = 0.1 code units'"
+  reading_c0: "c_s = c_0 r^(-3/8) with c_0 = 0.1 code units at r = 1 (100 AU): H/r = 0.1 at 100 AU. Radius is cylindrical (vertically isothermal disk)."
+  scale_height: "H = c_s / Omega_K, vertically Gaussian (sect. 4)"
+  initial_velocity: "Keplerian, v = sqrt(G M / r) (sect. 4); the pressure-corrected v_phi is an option, off by default"
+
+grains:
+  density_g_cm3: 1.0
+  source_density: "Table 1 (rho_d = 1.0 g cm^-3), sect. 2"
+  low_resolution_sizes_m: [10.0, 1.0, 0.1, 0.01, 1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6]
+  source_low: "Table 1 (s = 10, 1, 10^-1 ... 10^-6 m, OCR garbled as '10,1,10%,102,10°3,10%,10°10°%m'), sect. 4 (1 um to 10 m)"
+  high_resolution_sizes_m: [0.1, 0.01, 1.0e-3, 1.0e-4]
+  source_high: "sect. 4: 'intermediate sizes (10 cm to 100 um) ... high resolution simulations'"
+  size_is: "radius (s enters F = (4 pi/3) rho_g s^2 c_s v)"
+  reading_size: "the paper calls s the grain size; its Epstein force (eq. 7) is written with s as the radius, so s is a radius"
+
+resolution:
+  low_particles: 25000
+  high_particles: 160000
+  source: "sect. 4 ('~25 000 SPH particles', '~160 000 SPH particles')"
+  reading: "the count is read as gas particles; one dust particle is added per gas particle (sect. 4, 'add the dust particles on top of the gas particles with the same velocity'), so a run holds twice the count. Both counts are configurable."
+
+protocol:
+  gas_relaxation_yr: 8000
+  dust_evolution_yr: 8000
+  source: "sect. 4: 'we let the disk relax for ~8000 years, i.e. 8 orbits at 100 AU' then 'add the dust particles on top of the gas particles with the same velocity and let the disk evolve for a further 8 000 years'"
+  relaxed_disk_reused: "one relaxed gas disk per resolution, reused for every grain size (not stated; the natural reading of one relaxation followed by one run per size)"
+
+hydrodynamics:
+  kernel: "cubic spline (M4), sect. 3.1"
+  viscosity_alpha: 0.1
+  viscosity_beta: 0.0
+  ocr: "Table 1 reads 'aspH = Z =0.1' and 'Bgpy=0.0'; sect. 3.4 calls alpha_SPH 'zeta'"
+  reading_viscosity: "Monaghan (1992) viscosity with alpha_SPH (zeta) = 0.1, beta_SPH = 0"
+  smoothing_length: "h = eta (1/n)^(1/3) with the number density n of gas plus dust neighbours (sect. 3.2, eq. 9)"
+  eta: 1.2
+  reading_eta: "not given; 1.2 gives ~58 neighbours with the cubic spline. With dust laid on gas, counting both phases halves each phase's neighbours (the dusty-wave test measures what that does to the gas: 31% excess lattice stiffness on a lattice; `physics.h_from` chooses)"
+  h_floor: "h_code = max(H, h) where H < h (sect. 3.5, 'Limitations'); configurable"
+  trusted_radii_au: { high_resolution: 6, low_resolution: "20-40" }
+  source_trusted: "sect. 3.5: the disk is unresolved for r < 6 AU (high) and r < 20-40 AU (low)"
+
+drag:
+  regime_switch: "Epstein when lambda > 4 s / 9, else Stokes (sect. 2, eqs. 5-7)"
+  mean_free_path: "lambda = mu m_H / (rho_g sigma_H2), hydrogen molecular and the cross-section geometric (sect. 4, eq. 18, after Stepinski & Valageas 1996)"
+  mean_molecular_weight: 2.0
+  reading_mu: "'hydrogen is considered as molecular': mu = 2"
+  cross_section_cm2: 2.0e-15
+  reading_cross_section: "geometric H2 cross-section ~2e-15 cm^2 (physics.md); the OCR loses the value"
+  stopping_time: "t_s = rho_grain s / (rho_g c_s) (eq. 20, Epstein)"
+  sph_drag_sigma: 3.0
+  ocr_sigma: "eq. 16's prefactor reads 'sigma = 1/D, D being the number of dimensions'"
+  reading_sigma: "sigma = D = 3: the angular average of (dv.rhat) rhat is dv/D; DUSTYBOX measures sigma = 1/D as 9x too slow (tests/suite/dust_box.rs)"
+  regulariser_eta: 0.01
+  reading_regulariser: "eq. 16 has (r^2 + eta^2 h^2); eta not given. 0.01 (the drag sum on a lattice changes by < 1e-4)"
+  implicit_scheme: "Monaghan (1997) pairwise implicit update, Appendix A, eqs. A.11-A.16"
+  one_way_denominator: "eq. A.16 keeps (m_a + m_j) with the gas kick dropped; the default uses m_gas (the consistent one-way solution), 2.7x more accurate at dt = t_s in DUSTYBOX; `paper` restores the print"
+  back_reaction: "implemented, off in the paper's runs (sect. 3.3)"
+  drag_subcycles: { "1 mm and larger": 1, "100 um": 5, "10 um": 25, "1 um": 100 }
+  source_subcycles: "sect. 3.4: 'down to 1 mm, we just need to run it once and then 5 times for 100 um, 25 times for 10 um and 100 times for 1 um grains'"
+
+timestep:
+  courant: "dt_p from the Courant condition with the viscosity term (eq. 17, after Maddison 1998)"
+  factor: 0.46
+  ocr_factor: "'such that t = 0.46 tp': read as dt = 0.46 dt_p? unclear; the code uses a Courant factor of 0.3 and records this as unresolved"
+  gravity: "operator split, sub-cycled several times per pressure step (sect. 3.4)"
+
+analytic_comparisons:
+  garaud_mu: "mu = rho_g c_s / (Omega rho_grain s) = 1/(Omega t_s) (eq. 21); mu = 1 contours in Fig. 3"
+  settling: "v_z = -z Omega / mu for mu >~ 2 (Garaud et al. 2004)"
+  radial_drift: "v_r = -2 eta v_K / (St + 1/St) (Weidenschilling 1977; Nakagawa et al. 1986); fastest migration found for 1 cm grains (sect. 4)"
