@@ -150,3 +150,13 @@ units_known_constants_4_digits:
   value: 2.0e-4
   source: "textbook values quoted to 4-5 digits: Earth's mean orbital speed 29.785 km/s, Msun = 1.98841e33 g"
   reason: "the comparison values carry 4-5 significant digits; 2e-4 is their rounding, and a wrong length or mass unit is off by orders of magnitude"
+
+disk_sigma_slope:
+  value: 5.0e-2
+  source: "issue 4 bar: fitted slope of Sigma(r) between 5 and 250 AU is -1.5 +- 0.05 at t = 0"
+  reason: "the bar itself; Poisson noise of 25 000 samples in 10 log bins moves the fitted slope by ~0.01"
+
+disk_scale_height:
+  value: 5.0e-2
+  source: "issue 4 bar: measured H(r) within 5% of c_s/Omega at t = 0"
+  reason: "the bar itself; the rms of N Gaussian samples scatters by 1/sqrt(2N) = 2.6% in the sparsest bin (~700 particles at 5-7 AU)"

@@ -40,6 +40,7 @@ pub fn params_of(exp: &Experiment) -> Params {
         dt_max: i.dt_max.unwrap_or(f64::INFINITY),
         drag: p.drag.map(|d| drag_params_of(&d)),
         h_from: p.h_from,
+        h_floor_scale_height: p.h_floor_scale_height,
         uniform_field: p.uniform_field.map(|u| {
             (
                 u.phase,

@@ -53,6 +53,8 @@ pub struct Params {
     pub h_from: HFrom,
     /// A uniform acceleration on one phase (test problems; not with a star).
     pub uniform_field: Option<(Phase, Vec3)>,
+    /// The paper's h_code = max(H, h) with H = c_s / Omega_K (needs a star).
+    pub h_floor_scale_height: bool,
 }
 
 /// Which neighbours set h.
@@ -82,6 +84,7 @@ impl Default for Params {
             drag: None,
             h_from: HFrom::AllPhases,
             uniform_field: None,
+            h_floor_scale_height: false,
         }
     }
 }
@@ -372,11 +375,41 @@ impl Simulation {
         Err(p.id[i])
     }
 
+    /// Density sums of particle i at a fixed h (the h floor), Omega = 1.
+    fn sums_at(&self, i: usize, tree: &KdTree, h: f64) -> (f64, density::DensitySums, f64) {
+        let p = &self.particles;
+        let all_phases = self.params.h_from == HFrom::AllPhases;
+        let phase_i = p.phase[i];
+        let mut s = density::DensitySums::default();
+        tree.for_each_within(p.pos[i], K::SUPPORT_Q * h, |j, _, r2| {
+            let w = K::w(r2.sqrt(), h);
+            let same = p.phase[j] == phase_i;
+            if all_phases || same {
+                s.number_density += w;
+                s.neighbours += 1;
+            }
+            if same {
+                s.rho += p.mass[j] * w;
+            } else {
+                s.rho_other += p.mass[j] * w;
+                if p.phase[j] == Phase::Dust {
+                    s.dust_volume += p.mass[j] * w / p.grain_density[j];
+                }
+            }
+        });
+        (h, s, 1.0)
+    }
+
     fn density_pass(&mut self, tree: &KdTree) -> Result<(), RunError> {
         let p = &self.particles;
         let domain = self.domain;
         let sq = K::SUPPORT_Q;
         let leaves = tree.leaves();
+        // the paper's h_code = max(H, h): (star position, GM) when enabled
+        let floor = match (self.params.h_floor_scale_height, self.star) {
+            (true, Some(st)) => Some((st.pos, st.mass)),
+            _ => None,
+        };
         // One tree walk per leaf; each particle of the leaf filters the
         // shared candidate list. Results land by particle index, and each
         // depends only on that particle's own candidates (in tree order),
@@ -399,7 +432,22 @@ impl Simulation {
                                     cand.push((j, r2.sqrt()));
                                 }
                             }
-                            self.solve_h(i, tree, cand, ri)
+                            let r = self.solve_h(i, tree, cand, ri);
+                            match (r, floor) {
+                                (Ok((h, _, _)), Some((xs, gm))) => {
+                                    let x = p.pos[i];
+                                    let d = x - xs;
+                                    let big_r = (d[0] * d[0] + d[1] * d[1]).sqrt();
+                                    let h_min =
+                                        self.eos.sound_speed(&x) / gravity::kepler_omega(big_r, gm);
+                                    if h < h_min {
+                                        Ok(self.sums_at(i, tree, h_min))
+                                    } else {
+                                        r
+                                    }
+                                }
+                                _ => r,
+                            }
                         })
                         .collect()
                 },

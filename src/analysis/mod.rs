@@ -59,3 +59,62 @@ pub fn convergence_order(resolutions: &[f64], errors: &[f64]) -> f64 {
     let ly: Vec<f64> = errors.iter().map(|e| e.ln()).collect();
     -linear_fit(&lx, &ly).0
 }
+
+/// Radial profile of a disk in logarithmic bins of cylindrical radius.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RadialProfile {
+    /// Mass-weighted mean radius of each bin.
+    pub radius: Vec<f64>,
+    /// Surface density: bin mass / annulus area.
+    pub sigma: Vec<f64>,
+    /// Mass-weighted rms height of each bin.
+    pub rms_height: Vec<f64>,
+    /// Particles per bin.
+    pub count: Vec<usize>,
+}
+
+/// Bin particles (cylindrical radius `r`, height `z`, mass `m`) into `n`
+/// logarithmic annuli between `r_lo` and `r_hi`.
+pub fn radial_profile(
+    r: &[f64],
+    z: &[f64],
+    m: &[f64],
+    r_lo: f64,
+    r_hi: f64,
+    n: usize,
+) -> RadialProfile {
+    let (l0, l1) = (r_lo.ln(), r_hi.ln());
+    let mut mass = vec![0.0; n];
+    let mut mr = vec![0.0; n];
+    let mut mz2 = vec![0.0; n];
+    let mut count = vec![0usize; n];
+    for i in 0..r.len() {
+        if r[i] < r_lo || r[i] >= r_hi {
+            continue;
+        }
+        let b = (((r[i].ln() - l0) / (l1 - l0)) * n as f64) as usize;
+        let b = b.min(n - 1);
+        mass[b] += m[i];
+        mr[b] += m[i] * r[i];
+        mz2[b] += m[i] * z[i] * z[i];
+        count[b] += 1;
+    }
+    let edge = |k: usize| (l0 + (l1 - l0) * k as f64 / n as f64).exp();
+    let mut out = RadialProfile {
+        radius: vec![],
+        sigma: vec![],
+        rms_height: vec![],
+        count: vec![],
+    };
+    for b in 0..n {
+        if count[b] == 0 {
+            continue;
+        }
+        let area = std::f64::consts::PI * (edge(b + 1).powi(2) - edge(b).powi(2));
+        out.radius.push(mr[b] / mass[b]);
+        out.sigma.push(mass[b] / area);
+        out.rms_height.push((mz2[b] / mass[b]).sqrt());
+        out.count.push(count[b]);
+    }
+    out
+}

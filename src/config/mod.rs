@@ -414,6 +414,9 @@ pub struct PhysicsConfig {
     /// A uniform acceleration on one phase (default none).
     #[serde(default)]
     pub uniform_field: Option<UniformFieldConfig>,
+    /// The paper's h_code = max(H, h), H = c_s/Omega_K (default false; needs a star).
+    #[serde(default)]
+    pub h_floor_scale_height: bool,
 }
 
 /// Time integration.
@@ -733,6 +736,13 @@ impl Experiment {
                 )?,
                 Subcycles::Paper => {}
             }
+        }
+        if p.h_floor_scale_height && p.star.is_none() {
+            return Err(c.fail(
+                "physics.h_floor_scale_height",
+                "true without physics.star".into(),
+                "true only with a star (H = c_s / Omega_K)",
+            ));
         }
         if let (Some(_), Some(_)) = (p.uniform_field, p.star) {
             return Err(c.fail(

@@ -6,6 +6,7 @@ mod common;
 
 mod config_errors;
 mod determinism;
+mod disk_ics;
 mod dust_box;
 mod dust_conservation;
 mod dust_law;
