@@ -1,7 +1,9 @@
 //! From an experiment file to a finished run: build the initial conditions
 //! and the simulation, step it with a progress bar, write the snapshot.
 
-use crate::config::{DragConfig, DragLawConfig, EosConfig, Experiment, GrainConfig, SetupConfig};
+use crate::config::{
+    AddDustConfig, DragConfig, DragLawConfig, EosConfig, Experiment, GrainConfig, SetupConfig,
+};
 use crate::drag_step::{DragLaw, DragParams};
 use crate::eos::Eos;
 use crate::io::checkpoint;
@@ -227,13 +229,34 @@ pub fn initial_conditions(exp: &Experiment) -> InitialConditions {
         }
         .build(),
         SetupConfig::Disk { .. } => disk_of(exp).expect("validated disk config").build(),
+        SetupConfig::Snapshot { .. } => unreachable!("snapshot setups are read by build()"),
+    }
+}
+
+/// Lay `a.per_gas` dust particles on top of every gas particle, with its
+/// velocity and smoothing length, holding `a.dust_to_gas` of the gas mass
+/// in total (the paper's protocol, sect. 4). New ids follow the largest.
+pub fn add_dust(p: &mut crate::particles::Particles, a: &AddDustConfig) {
+    use crate::particles::Phase;
+    let gas: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas).collect();
+    let m_gas: f64 = gas.iter().map(|&i| p.mass[i]).sum();
+    let m = a.dust_to_gas * m_gas / (gas.len() * a.per_gas) as f64;
+    let g = grains_of(&a.grains);
+    let mut next = p.id.iter().copied().max().map_or(0, |x| x + 1);
+    for &i in &gas {
+        for _ in 0..a.per_gas {
+            let (x, v, h) = (p.pos[i], p.vel[i], p.h[i]);
+            p.push(Phase::Dust, x, v, m, h);
+            p.set_last_grain(g.size, g.density);
+            *p.id.last_mut().expect("pushed") = next;
+            next += 1;
+        }
     }
 }
 
 /// Build and initialise the simulation of an experiment.
 pub fn build(exp: &Experiment) -> Result<Simulation, RunError> {
-    let ic = initial_conditions(exp);
-    let star = exp.physics.star.map(|s| Star {
+    let config_star = exp.physics.star.map(|s| Star {
         pos: Vec3::zeros(),
         vel: Vec3::zeros(),
         mass: s.mass,
@@ -241,6 +264,22 @@ pub fn build(exp: &Experiment) -> Result<Simulation, RunError> {
         fixed: s.fixed,
         accreted: AccretionAccount::default(),
     });
+    let (mut ic, star, time) = match &exp.setup {
+        SetupConfig::Snapshot { path } => {
+            let l = snapshot::read(Path::new(path)).map_err(RunError::Setup)?;
+            let ic = InitialConditions {
+                particles: l.particles,
+                domain: l.domain,
+            };
+            // the snapshot's star carries its motion and accretion account;
+            // a star in the config may only restate it
+            (ic, l.star.or(config_star), l.time)
+        }
+        _ => (initial_conditions(exp), config_star, 0.0),
+    };
+    if let Some(a) = exp.add_dust {
+        add_dust(&mut ic.particles, &a);
+    }
     let mut sim = Simulation::new(
         ic.particles,
         ic.domain,
@@ -248,6 +287,7 @@ pub fn build(exp: &Experiment) -> Result<Simulation, RunError> {
         params_of(exp),
         star,
     );
+    sim.time = time;
     sim.initialise()?;
     Ok(sim)
 }

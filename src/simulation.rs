@@ -150,6 +150,8 @@ pub enum RunError {
     },
     /// An observer (snapshot writer, ...) failed.
     Observer(String),
+    /// The initial conditions could not be built (e.g. an unreadable snapshot).
+    Setup(String),
 }
 
 impl fmt::Display for RunError {
@@ -167,6 +169,7 @@ impl fmt::Display for RunError {
                 write!(f, "timestep collapsed to {dt:e} at step {step}")
             }
             RunError::Observer(s) => write!(f, "observer failed: {s}"),
+            RunError::Setup(s) => write!(f, "cannot set up the run: {s}"),
         }
     }
 }

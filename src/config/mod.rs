@@ -123,6 +123,26 @@ pub struct Experiment {
     pub physics: PhysicsConfig,
     /// Integration.
     pub integrator: IntegratorConfig,
+    /// Dust added on top of the gas at the start (the paper's protocol).
+    #[serde(default)]
+    pub add_dust: Option<AddDustConfig>,
+}
+
+/// Dust particles laid on top of the gas particles, with their velocities.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AddDustConfig {
+    /// Grain radius and intrinsic density.
+    pub grains: GrainConfig,
+    /// Total dust mass over total gas mass (the paper: 0.01).
+    pub dust_to_gas: f64,
+    /// Dust particles per gas particle (the paper: 1).
+    #[serde(default = "d_one")]
+    pub per_gas: usize,
+}
+
+fn d_one() -> usize {
+    1
 }
 
 /// The initial conditions.
@@ -204,6 +224,13 @@ pub enum SetupConfig {
         /// Lattice type (default bcc).
         #[serde(default = "d_lattice")]
         lattice: Lattice,
+    },
+    /// Start from a snapshot written by an earlier run (e.g. the relaxed gas
+    /// disk that every grain size reuses); the star and the time come from
+    /// the snapshot, `integrator.t_end` is absolute.
+    Snapshot {
+        /// Path of the snapshot (relative to the working directory).
+        path: String,
     },
     /// Gas disk around the star (see [`crate::setup::disk`]).
     Disk {
@@ -639,6 +666,11 @@ impl Experiment {
                 c.range("setup.rho_left", rho_left, 0.0, inf, true)?;
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
             }
+            SetupConfig::Snapshot { ref path } => {
+                if path.is_empty() {
+                    return Err(c.fail("setup.path", "\"\"".into(), "the path of a snapshot"));
+                }
+            }
             SetupConfig::Disk {
                 n_gas,
                 r_in,
@@ -737,7 +769,22 @@ impl Experiment {
                 Subcycles::Paper => {}
             }
         }
-        if p.h_floor_scale_height && p.star.is_none() {
+        if let Some(a) = self.add_dust {
+            c.range("add_dust.dust_to_gas", a.dust_to_gas, 0.0, 1e3, true)?;
+            c.count("add_dust.per_gas", a.per_gas, 1, 1000)?;
+            c.range("add_dust.grains.size_cm", a.grains.size_cm, 0.0, 1e6, true)?;
+            c.range(
+                "add_dust.grains.density_g_cm3",
+                a.grains.density_g_cm3,
+                0.0,
+                1e3,
+                true,
+            )?;
+        }
+        if p.h_floor_scale_height
+            && p.star.is_none()
+            && !matches!(self.setup, SetupConfig::Snapshot { .. })
+        {
             return Err(c.fail(
                 "physics.h_floor_scale_height",
                 "true without physics.star".into(),

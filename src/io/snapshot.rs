@@ -268,3 +268,92 @@ pub fn inspect(path: &Path) -> Result<String, String> {
     };
     go().map_err(|e| format!("{}: {e}", path.display()))
 }
+
+/// What a snapshot holds to start a run from: particles, the domain, the
+/// star and the time.
+#[derive(Debug, Clone)]
+pub struct Loaded {
+    /// Particles (derived fields are recomputed by the run).
+    pub particles: crate::particles::Particles,
+    /// Open, or periodic with the snapshot's BoxSize.
+    pub domain: crate::domain::Domain,
+    /// The star and its accretion account.
+    pub star: Option<crate::simulation::Star>,
+    /// Snapshot time.
+    pub time: f64,
+}
+
+/// Read a snapshot written by [`write`] to start a run from it.
+pub fn read(path: &Path) -> Result<Loaded, String> {
+    use crate::particles::{Particles, Vec3};
+    let go = || -> hdf5::Result<Loaded> {
+        let f = hdf5::File::open(path)?;
+        let h = f.group("Header")?;
+        let time: f64 = h.attr("Time")?.read_scalar()?;
+        let boxsize: Vec<f64> = h.attr("BoxSize")?.read_raw()?;
+        let domain = if boxsize.iter().all(|&b| b == 0.0) {
+            crate::domain::Domain::open()
+        } else {
+            return Err(hdf5::Error::from(
+                "periodic snapshots are not read back yet",
+            ));
+        };
+        let mut p = Particles::default();
+        let mut ids = vec![];
+        for (t, phase) in [(0usize, Phase::Gas), (3, Phase::Dust)] {
+            let Ok(g) = f.group(&format!("PartType{t}")) else {
+                continue;
+            };
+            let x: ndarray::Array2<f64> = g.dataset("Coordinates")?.read_2d()?;
+            let v: ndarray::Array2<f64> = g.dataset("Velocities")?.read_2d()?;
+            let m: Vec<f64> = g.dataset("Masses")?.read_raw()?;
+            let hh: Vec<f64> = g.dataset("SmoothingLength")?.read_raw()?;
+            let id: Vec<u64> = g.dataset("ParticleIDs")?.read_raw()?;
+            let gs: Vec<f64> = g.dataset("GrainSize")?.read_raw()?;
+            let gd: Vec<f64> = g.dataset("GrainDensity")?.read_raw()?;
+            for i in 0..m.len() {
+                p.push(
+                    phase,
+                    Vec3::new(x[[i, 0]], x[[i, 1]], x[[i, 2]]),
+                    Vec3::new(v[[i, 0]], v[[i, 1]], v[[i, 2]]),
+                    m[i],
+                    hh[i],
+                );
+                if phase == Phase::Dust {
+                    p.set_last_grain(gs[i], gd[i]);
+                }
+                ids.push(id[i]);
+            }
+        }
+        p.id = ids;
+        let star = match f.group("Star") {
+            Ok(st) => {
+                let v3 = |name: &str| -> hdf5::Result<Vec3> {
+                    let a: Vec<f64> = st.attr(name)?.read_raw()?;
+                    Ok(Vec3::new(a[0], a[1], a[2]))
+                };
+                Some(crate::simulation::Star {
+                    pos: v3("Position")?,
+                    vel: v3("Velocity")?,
+                    mass: st.attr("Mass")?.read_scalar()?,
+                    accretion_radius: st.attr("AccretionRadius")?.read_scalar()?,
+                    fixed: false,
+                    accreted: crate::simulation::AccretionAccount {
+                        count: st.attr("AccretedCount")?.read_scalar()?,
+                        mass: st.attr("AccretedMass")?.read_scalar()?,
+                        momentum: v3("AccretedMomentum")?,
+                        spin: v3("AccretedSpin")?,
+                    },
+                })
+            }
+            Err(_) => None,
+        };
+        Ok(Loaded {
+            particles: p,
+            domain,
+            star,
+            time,
+        })
+    };
+    go().map_err(|e| format!("{}: {e}", path.display()))
+}

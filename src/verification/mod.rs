@@ -195,6 +195,9 @@ pub fn report(exp: &Experiment) -> Result<String, String> {
         SetupConfig::DustyBox { .. }
         | SetupConfig::DustyWave { .. }
         | SetupConfig::DustyShock { .. } => dust::report(exp).map_err(e)?,
+        SetupConfig::Snapshot { .. } => {
+            return Err("a run from a snapshot has no verification; use `dustsph run`".into())
+        }
         SetupConfig::Disk { .. } => {
             let r = orbit(exp).map_err(e)?;
             format!(

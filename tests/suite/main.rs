@@ -7,6 +7,7 @@ mod common;
 mod config_errors;
 mod determinism;
 mod disk_ics;
+mod disk_smoke;
 mod dust_box;
 mod dust_conservation;
 mod dust_law;
