@@ -5,7 +5,7 @@ CARGO ?= cargo
 SUDO := $(shell [ "$$(id -u)" = "0" ] || echo sudo)
 OUT ?= reports
 
-.PHONY: deps reproduce test bench verify clean
+.PHONY: deps pydeps reproduce test bench verify clean
 
 deps:
 	@if pkg-config --exists hdf5 2>/dev/null; then \
@@ -19,6 +19,22 @@ deps:
 	fi
 	@command -v $(CARGO) >/dev/null 2>&1 || { echo "deps: cargo not found: install the Rust toolchain (rustup) first"; exit 1; }
 
+# Python for the test that reads a snapshot with h5py: pip first (user, then
+# past PEP 668), apt's python3-h5py as the fallback.
+pydeps:
+	@if python3 -c 'import h5py' 2>/dev/null; then \
+	  echo "pydeps: h5py found"; \
+	else \
+	  if ! python3 -m pip --version >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then \
+	    $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-pip; \
+	  fi; \
+	  echo "pydeps: installing h5py through pip"; \
+	  python3 -m pip install --quiet --user h5py 2>/dev/null \
+	    || python3 -m pip install --quiet --user --break-system-packages h5py 2>/dev/null \
+	    || { command -v apt-get >/dev/null 2>&1 && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-h5py; } \
+	    || { echo "pydeps: could not install h5py (pip install h5py)"; exit 1; }; \
+	fi
+
 # The default reproduction profile: every verification experiment, finishing in minutes.
 reproduce: deps
 	$(CARGO) build --release
@@ -29,7 +45,7 @@ reproduce: deps
 	done; rm -f $(OUT)/line.tmp; mv $(OUT)/verification.txt.tmp $(OUT)/verification.txt
 	@echo "reproduce: results in $(OUT)/verification.txt"
 
-test: deps
+test: deps pydeps
 	$(CARGO) fmt --check
 	$(CARGO) clippy --all-targets --release -- -D warnings
 	$(CARGO) test --release

@@ -130,7 +130,14 @@ fn write_file(
         let v: i32 = if k == "Flag_DoublePrecision" { 1 } else { 0 };
         header.new_attr::<i32>().create(k)?.write_scalar(&v)?;
     }
-    attr_str(&header, "Code", "dustsph")?;
+    // a fixed-length byte string, as GADGET and SWIFT write it: yt's
+    // GADGET frontend decodes this attribute as bytes
+    let code = hdf5::types::FixedAscii::<16>::from_ascii("dustsph")
+        .map_err(|e| hdf5::Error::from(e.to_string().as_str()))?;
+    header
+        .new_attr::<hdf5::types::FixedAscii<16>>()
+        .create("Code")?
+        .write_scalar(&code)?;
 
     let u = f.create_group("Units")?;
     attr_f64(&u, "Unit length in cgs (U_L)", units::LENGTH_CM)?;

@@ -68,3 +68,36 @@ fn snapshot_has_gadget_header_datasets_units_and_provenance() {
     assert_eq!(left.len(), 1, "{left:?}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn h5py_reads_a_snapshot() {
+    // python3 and h5py come from `make deps` (pip); run via `make test`
+    let dir = std::env::temp_dir().join(format!("dustsph_h5py_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut e = crate::common::experiment("experiments/verification/dustyshock.yaml");
+    e.integrator.t_end = 0.0;
+    let sim = dustsph::runner::build(&e).unwrap();
+    let path = dir.join("snap.h5");
+    dustsph::io::snapshot::write(
+        &path,
+        &sim,
+        &e,
+        &dustsph::io::snapshot::Provenance::default(),
+    )
+    .unwrap();
+    let out = std::process::Command::new("python3")
+        .arg(crate::common::root().join("scripts/read_snapshot_h5py.py"))
+        .arg(&path)
+        .output()
+        .expect("python3 (run `make deps`)");
+    let text =
+        String::from_utf8_lossy(&out.stdout).to_string() + &String::from_utf8_lossy(&out.stderr);
+    eprintln!("{text}");
+    assert!(
+        out.status.success(),
+        "h5py could not read the snapshot: {text}"
+    );
+    let n = sim.particles.count(dustsph::particles::Phase::Gas);
+    assert!(text.contains(&format!("gas {n}, dust {n}")), "{text}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
