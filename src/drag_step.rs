@@ -96,6 +96,20 @@ pub fn paper_subcycles(grain_size_cm: f64) -> u32 {
     }
 }
 
+/// Which smoothing length the dust-gas drag kernel W_ib uses (the paper
+/// does not say; the pair factor must be one number per pair either way).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DragKernel {
+    /// W(r, h_gas): the gas particle's kernel, i.e. the gas density field
+    /// sampled at the grain. Normalised however small the dust h becomes.
+    GasH,
+    /// (W(r, h_dust) + W(r, h_gas)) / 2, as Phantom symmetrises. Halves the
+    /// drag once the dust layer is much thinner than the gas spacing (the
+    /// settling column measures this).
+    MeanOfKernels,
+}
+
 /// Numerical and physical parameters of the drag.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DragParams {
@@ -113,6 +127,8 @@ pub struct DragParams {
     pub one_way: OneWayDenominator,
     /// Sub-steps.
     pub subcycles: Subcycles,
+    /// Smoothing length of the drag kernel.
+    pub kernel: DragKernel,
 }
 
 /// One dust-gas pair.
@@ -129,6 +145,7 @@ pub struct DragPair {
 /// Per-dust-particle drag properties.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct DustDrag {
+    rho_gas: f64,
     stopping_time: f64,
     reynolds: f64,
     regime: u8,
@@ -196,6 +213,7 @@ impl DragPairs {
             out.pairs.extend_from_slice(&pairs);
             out.start.push(out.pairs.len());
             if let Some(d) = d {
+                p.rho_other[i] = d.rho_gas;
                 p.stopping_time[i] = d.stopping_time;
                 p.reynolds[i] = d.reynolds;
                 p.drag_regime[i] = d.regime;
@@ -319,9 +337,10 @@ fn dust_pairs(
     let sq = K::SUPPORT_Q;
     let (xi, hi) = (p.pos[i], p.h[i]);
     let rho_d = p.rho[i];
-    let rho_g = p.rho_other[i];
-    // gas velocity at the grain: sum m_b v_b W(r, h_i) / rho_g
-    let mut mv = Vec3::zeros();
+    // the gas density and velocity at the grain with the drag kernel over
+    // the symmetric neighbours: a gather with the grain's own h finds no
+    // gas at all once the dust layer is thinner than the gas spacing (seen
+    // in the settling column)
     let mut near: Vec<(u32, Vec3, f64)> = Vec::with_capacity(64);
     for &j in cand {
         let ju = j as usize;
@@ -334,11 +353,21 @@ fn dust_pairs(
         if r2 >= rs * rs {
             continue;
         }
-        let r = r2.sqrt();
-        if r < sq * hi {
-            mv += p.vel[ju] * (p.mass[ju] * K::w(r, hi));
-        }
-        near.push((j, d, r));
+        near.push((j, d, r2.sqrt()));
+    }
+    // sum in gas-index order: the result does not depend on the tree
+    near.sort_unstable_by_key(|&(j, _, _)| j);
+    let (mut rho_g, mut mv) = (0.0, Vec3::zeros());
+    let mut wbar = Vec::with_capacity(near.len());
+    for &(j, _, r) in &near {
+        let ju = j as usize;
+        let w = match dp.kernel {
+            DragKernel::GasH => K::w(r, p.h[ju]),
+            DragKernel::MeanOfKernels => 0.5 * (K::w(r, hi) + K::w(r, p.h[ju])),
+        };
+        rho_g += p.mass[ju] * w;
+        mv += p.vel[ju] * (p.mass[ju] * w);
+        wbar.push(w);
     }
     let dv = if rho_g > 0.0 {
         (p.vel[i] - mv / rho_g).norm()
@@ -396,10 +425,9 @@ fn dust_pairs(
         _ => 0.0,
     };
     let mut pairs = Vec::with_capacity(near.len());
-    for (j, d, r) in near {
+    for (&(j, d, r), &w) in near.iter().zip(&wbar) {
         let ju = j as usize;
         let hj = p.h[ju];
-        let w = 0.5 * (K::w(r, hi) + K::w(r, hj));
         let k = match dp.law {
             DragLaw::ConstantK { k, .. } => k / (rho_d * p.rho[ju]),
             DragLaw::Physical { .. } => {
@@ -417,6 +445,7 @@ fn dust_pairs(
     }
     (
         DustDrag {
+            rho_gas: rho_g,
             stopping_time,
             reynolds,
             regime,

@@ -16,6 +16,7 @@ pub mod analysis;
 pub mod analytic;
 pub mod bench;
 pub mod config;
+pub mod diagnostics;
 pub mod domain;
 pub mod drag_step;
 pub mod eos;

@@ -33,6 +33,23 @@ enum Command {
         #[arg(long)]
         resume: bool,
     },
+    /// Compare the gas surface density of two disk snapshots (e.g. the
+    /// initial and the relaxed disk) and print what the star accreted.
+    Sigma {
+        /// The earlier snapshot.
+        earlier: PathBuf,
+        /// The later snapshot.
+        later: PathBuf,
+        /// Inner radius of the comparison, AU.
+        #[arg(long, default_value_t = 20.0)]
+        r_min_au: f64,
+        /// Outer radius, AU.
+        #[arg(long, default_value_t = 250.0)]
+        r_max_au: f64,
+        /// Logarithmic annuli.
+        #[arg(long, default_value_t = 8)]
+        bins: usize,
+    },
     /// Check an experiment file and print it with every default filled in.
     Check {
         /// Experiment YAML file.
@@ -62,6 +79,14 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: Result<(), String> = match cli.command {
+        Command::Sigma {
+            earlier,
+            later,
+            r_min_au,
+            r_max_au,
+            bins,
+        } => dustsph::diagnostics::compare_sigma(&earlier, &later, r_min_au, r_max_au, bins)
+            .map(|c| print!("{}", c.table())),
         Command::Run {
             experiment,
             out,

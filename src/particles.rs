@@ -64,8 +64,10 @@ pub struct Particles {
     pub h: Vec<f64>,
     /// Mass density of the particle's own phase.
     pub rho: Vec<f64>,
-    /// Mass density of the other phase at the particle, with the particle's
-    /// h (the gas density at a dust particle, and the reverse).
+    /// Mass density of the other phase at the particle: at a gas particle
+    /// the dust density with the gas particle's h; at a dust particle (with
+    /// drag) the gas density with the pair-symmetrised kernel, as the drag
+    /// law uses it.
     pub rho_other: Vec<f64>,
     /// Number density used to set h (h = eta n^(-1/3)).
     pub number_density: Vec<f64>,
@@ -96,6 +98,8 @@ pub struct Particles {
     pub phase: Vec<Phase>,
     /// Persistent particle identifiers (unchanged by accretion or reordering).
     pub id: Vec<u64>,
+    /// The id the next pushed particle gets (one more than any id so far).
+    pub next_id: u64,
 }
 
 macro_rules! retain_fields {
@@ -125,7 +129,8 @@ impl Particles {
     /// (set them with [`Particles::set_grain`]); derived fields start at
     /// zero (h at `h_guess`).
     pub fn push(&mut self, phase: Phase, pos: Vec3, vel: Vec3, mass: f64, h_guess: f64) {
-        let id = self.id.last().map_or(0, |&i| i + 1);
+        let id = self.next_id;
+        self.next_id += 1;
         self.pos.push(pos);
         self.vel.push(vel);
         self.acc_hydro.push(Vec3::zeros());
@@ -160,6 +165,14 @@ impl Particles {
         let i = self.len() - 1;
         self.grain_size[i] = grain_size;
         self.grain_density[i] = grain_density;
+    }
+
+    /// Set every id (e.g. read from a file); later pushes continue above
+    /// the largest.
+    pub fn set_ids(&mut self, ids: Vec<u64>) {
+        assert_eq!(ids.len(), self.len(), "one id per particle");
+        self.next_id = ids.iter().copied().max().map_or(0, |m| m + 1);
+        self.id = ids;
     }
 
     /// Keep only the particles for which `keep[i]` is true, preserving order.

@@ -12,6 +12,7 @@ use crate::particles::Vec3;
 use crate::setup::dusty_box::{DustyBox, Grains};
 use crate::setup::dusty_shock::DustyShock;
 use crate::setup::dusty_wave::DustyWave;
+use crate::setup::settling_column::SettlingColumn;
 use crate::setup::{disk::Disk, shocktube::ShockTube, soundwave::SoundWave, InitialConditions};
 use crate::simulation::{AccretionAccount, Observer, Params, RunError, Simulation, Star};
 use crate::units;
@@ -43,6 +44,7 @@ pub fn params_of(exp: &Experiment) -> Params {
         drag: p.drag.map(|d| drag_params_of(&d)),
         h_from: p.h_from,
         h_floor_scale_height: p.h_floor_scale_height,
+        vertical_gravity_omega: settling_column_of(exp).map(|c| c.omega),
         uniform_field: p.uniform_field.map(|u| {
             (
                 u.phase,
@@ -74,6 +76,7 @@ pub fn drag_params_of(d: &DragConfig) -> DragParams {
         scheme: d.scheme,
         one_way: d.one_way_denominator,
         subcycles: d.subcycles,
+        kernel: d.kernel,
     }
 }
 
@@ -107,6 +110,38 @@ pub fn disk_of(exp: &Experiment) -> Option<Disk> {
         pressure_corrected,
         seed: exp.seed,
         eta: exp.physics.eta,
+    })
+}
+
+/// The settling-column setup of an experiment, in code units.
+pub fn settling_column_of(exp: &Experiment) -> Option<SettlingColumn> {
+    let SetupConfig::SettlingColumn {
+        radius_au,
+        star_mass,
+        aspect_ratio,
+        surface_density_g_cm2,
+        nxy,
+        nz,
+        z_max_h,
+        grains,
+        dust_to_gas,
+        dust_offset,
+    } = exp.setup
+    else {
+        return None;
+    };
+    let r = units::au_to_code(radius_au);
+    Some(SettlingColumn {
+        omega: (star_mass / r.powi(3)).sqrt(),
+        scale_height: aspect_ratio * r,
+        surface_density: surface_density_g_cm2 * units::LENGTH_CM.powi(2) / units::MASS_G,
+        nxy,
+        nz,
+        z_max_h,
+        grains: grains_of(&grains),
+        dust_to_gas,
+        eta: exp.physics.eta,
+        dust_offset,
     })
 }
 
@@ -229,27 +264,28 @@ pub fn initial_conditions(exp: &Experiment) -> InitialConditions {
         }
         .build(),
         SetupConfig::Disk { .. } => disk_of(exp).expect("validated disk config").build(),
+        SetupConfig::SettlingColumn { .. } => {
+            settling_column_of(exp).expect("validated column").build()
+        }
         SetupConfig::Snapshot { .. } => unreachable!("snapshot setups are read by build()"),
     }
 }
 
 /// Lay `a.per_gas` dust particles on top of every gas particle, with its
 /// velocity and smoothing length, holding `a.dust_to_gas` of the gas mass
-/// in total (the paper's protocol, sect. 4). New ids follow the largest.
+/// in total (the paper's protocol, sect. 4). New ids follow the largest
+/// (see [`crate::particles::Particles::push`]).
 pub fn add_dust(p: &mut crate::particles::Particles, a: &AddDustConfig) {
     use crate::particles::Phase;
     let gas: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas).collect();
     let m_gas: f64 = gas.iter().map(|&i| p.mass[i]).sum();
     let m = a.dust_to_gas * m_gas / (gas.len() * a.per_gas) as f64;
     let g = grains_of(&a.grains);
-    let mut next = p.id.iter().copied().max().map_or(0, |x| x + 1);
     for &i in &gas {
         for _ in 0..a.per_gas {
             let (x, v, h) = (p.pos[i], p.vel[i], p.h[i]);
             p.push(Phase::Dust, x, v, m, h);
             p.set_last_grain(g.size, g.density);
-            *p.id.last_mut().expect("pushed") = next;
-            next += 1;
         }
     }
 }
@@ -367,7 +403,13 @@ pub fn run(
     std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
     let mut sim = build(exp).map_err(|e| e.to_string())?;
     let ckpt = checkpoint_path(exp, out);
-    if opts.resume && ckpt.exists() {
+    let resuming = opts.resume && ckpt.exists();
+    if !resuming {
+        let path = out.join(format!("{}_initial.h5", exp.name));
+        snapshot::write(&path, &sim, exp, provenance)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    if resuming {
         checkpoint::read(&ckpt, &mut sim, exp)?;
         if !opts.quiet {
             eprintln!(

@@ -55,6 +55,9 @@ pub struct Params {
     pub uniform_field: Option<(Phase, Vec3)>,
     /// The paper's h_code = max(H, h) with H = c_s / Omega_K (needs a star).
     pub h_floor_scale_height: bool,
+    /// Local vertical gravity `g_z = -Omega^2 z` on every particle (a disk
+    /// column; not with a star): Omega.
+    pub vertical_gravity_omega: Option<f64>,
 }
 
 /// Which neighbours set h.
@@ -85,6 +88,7 @@ impl Default for Params {
             h_from: HFrom::AllPhases,
             uniform_field: None,
             h_floor_scale_height: false,
+            vertical_gravity_omega: None,
         }
     }
 }
@@ -611,7 +615,8 @@ impl Simulation {
     fn compute_ext(&mut self) {
         let star = self.star;
         let field = self.params.uniform_field;
-        if star.is_none() && field.is_none() {
+        let vertical = self.params.vertical_gravity_omega;
+        if star.is_none() && field.is_none() && vertical.is_none() {
             return;
         }
         let p = &mut self.particles;
@@ -628,6 +633,9 @@ impl Simulation {
                     if fp == *ph {
                         *a += g;
                     }
+                }
+                if let Some(om) = vertical {
+                    a[2] -= om * om * x[2];
                 }
             });
     }
@@ -658,7 +666,10 @@ impl Simulation {
     }
 
     fn kick_ext(&mut self, dt: f64) {
-        if self.star.is_none() && self.params.uniform_field.is_none() {
+        if self.star.is_none()
+            && self.params.uniform_field.is_none()
+            && self.params.vertical_gravity_omega.is_none()
+        {
             return;
         }
         let a_star = self.star_acceleration();

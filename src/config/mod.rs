@@ -141,6 +141,10 @@ pub struct AddDustConfig {
     pub per_gas: usize,
 }
 
+fn d_zmax() -> f64 {
+    3.0
+}
+
 fn d_one() -> usize {
     1
 }
@@ -224,6 +228,33 @@ pub enum SetupConfig {
         /// Lattice type (default bcc).
         #[serde(default = "d_lattice")]
         lattice: Lattice,
+    },
+    /// A vertical disk column for dust settling (see
+    /// [`crate::setup::settling_column`]): local vertical gravity, periodic
+    /// in x and y; needs `physics.eos` isothermal with c_s = H Omega.
+    SettlingColumn {
+        /// Radius of the column, AU (sets Omega with `star_mass`).
+        radius_au: f64,
+        /// Star mass, Msun.
+        star_mass: f64,
+        /// H / R.
+        aspect_ratio: f64,
+        /// Gas surface density, g/cm^2.
+        surface_density_g_cm2: f64,
+        /// Columns across x and y.
+        nxy: usize,
+        /// Gas particles per column.
+        nz: usize,
+        /// Truncation |z| < z_max_h H (default 3).
+        #[serde(default = "d_zmax")]
+        z_max_h: f64,
+        /// Dust grains.
+        grains: GrainConfig,
+        /// Dust-to-gas mass ratio.
+        dust_to_gas: f64,
+        /// Shift the dust half a column spacing off the gas (default true).
+        #[serde(default = "d_true")]
+        dust_offset: bool,
     },
     /// Start from a snapshot written by an earlier run (e.g. the relaxed gas
     /// disk that every grain size reuses); the star and the time come from
@@ -391,6 +422,13 @@ pub struct DragConfig {
     /// Sub-steps of each half-step drag operator (default fixed 1).
     #[serde(default = "d_subcycles")]
     pub subcycles: Subcycles,
+    /// Smoothing length of the drag kernel: `gas_h` (default) or `mean_of_kernels`.
+    #[serde(default = "d_drag_kernel")]
+    pub kernel: crate::drag_step::DragKernel,
+}
+
+fn d_drag_kernel() -> crate::drag_step::DragKernel {
+    crate::drag_step::DragKernel::GasH
 }
 
 fn d_scheme() -> DragScheme {
@@ -665,6 +703,59 @@ impl Experiment {
                 }
                 c.range("setup.rho_left", rho_left, 0.0, inf, true)?;
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
+            }
+            SetupConfig::SettlingColumn {
+                radius_au,
+                star_mass,
+                aspect_ratio,
+                surface_density_g_cm2,
+                nxy,
+                nz,
+                z_max_h,
+                grains,
+                dust_to_gas,
+                ..
+            } => {
+                c.range("setup.radius_au", radius_au, 0.0, inf, true)?;
+                c.range("setup.star_mass", star_mass, 0.0, inf, true)?;
+                c.range("setup.aspect_ratio", aspect_ratio, 0.0, 1.0, true)?;
+                c.range(
+                    "setup.surface_density_g_cm2",
+                    surface_density_g_cm2,
+                    0.0,
+                    inf,
+                    true,
+                )?;
+                c.count("setup.nxy", nxy, 6, 4096)?;
+                c.count("setup.nz", nz, 8, 100_000)?;
+                c.range("setup.z_max_h", z_max_h, 1.0, 10.0, false)?;
+                c.range("setup.grains.size_cm", grains.size_cm, 0.0, 1e6, true)?;
+                c.range(
+                    "setup.grains.density_g_cm3",
+                    grains.density_g_cm3,
+                    0.0,
+                    1e3,
+                    true,
+                )?;
+                c.range("setup.dust_to_gas", dust_to_gas, 0.0, 1e3, true)?;
+                let r = radius_au / 100.0;
+                let want = aspect_ratio * r * (star_mass / r.powi(3)).sqrt();
+                let ok = matches!(self.physics.eos, EosConfig::Isothermal { sound_speed }
+                    if (sound_speed / want - 1.0).abs() < 1e-6);
+                if !ok {
+                    return Err(c.fail(
+                        "physics.eos",
+                        format!("{:?}", self.physics.eos),
+                        &format!("{{ kind: isothermal, sound_speed: {want:.12e} }} (H Omega of the column)"),
+                    ));
+                }
+                if self.physics.star.is_some() {
+                    return Err(c.fail(
+                        "physics.star",
+                        "a star".into(),
+                        "none: the column's vertical gravity stands for the star",
+                    ));
+                }
             }
             SetupConfig::Snapshot { ref path } => {
                 if path.is_empty() {

@@ -177,7 +177,11 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
         .iter()
         .map(|&c| if c == 0 { Phase::Gas } else { Phase::Dust })
         .collect();
-    p.id = g.dataset("id").and_then(|d| d.read_raw()).map_err(h)?;
+    let ids: Vec<u64> = g.dataset("id").and_then(|d| d.read_raw()).map_err(h)?;
+    if ids.len() != p.pos.len() {
+        return Err("inconsistent array lengths".into());
+    }
+    p.set_ids(ids);
     let start: Vec<u64> = g
         .dataset("pair_start")
         .and_then(|d| d.read_raw())

@@ -332,7 +332,7 @@ pub fn read(path: &Path) -> Result<Loaded, String> {
                 ids.push(id[i]);
             }
         }
-        p.id = ids;
+        p.set_ids(ids);
         let star = match f.group("Star") {
             Ok(st) => {
                 let v3 = |name: &str| -> hdf5::Result<Vec3> {

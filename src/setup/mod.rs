@@ -6,6 +6,7 @@ pub mod dusty_box;
 pub mod dusty_shock;
 pub mod dusty_wave;
 pub mod lattice;
+pub mod settling_column;
 pub mod shocktube;
 pub mod soundwave;
 

@@ -362,6 +362,101 @@ pub fn dusty_shock(exp: &Experiment) -> Result<DustyShockResult, RunError> {
     })
 }
 
+/// Result of the settling column.
+#[derive(Debug, Clone)]
+pub struct SettlingResult {
+    /// Sample times, code units.
+    pub time: Vec<f64>,
+    /// Measured rms height of the tracked dust, over H.
+    pub measured: Vec<f64>,
+    /// The terminal-velocity prediction, over H.
+    pub predicted: Vec<f64>,
+    /// max |measured / predicted - 1| over the samples.
+    pub max_relative_error: f64,
+    /// Midplane Stokes number Omega t_s0 of the analytic model.
+    pub stokes_midplane: f64,
+    /// Dust particles tracked (those starting below `start_below_h` H).
+    pub tracked: usize,
+}
+
+/// Terminal-velocity settling (physics.md, Garaud et al. 2004):
+/// `dz/dt = -Omega^2 t_s(z) z` with the Epstein `t_s(z) = t_s0 exp(z^2/2H^2)`,
+/// integrated by RK4 from `z0` for `t`.
+pub fn terminal_settling(z0: f64, t: f64, omega: f64, ts0: f64, h: f64) -> f64 {
+    let f = |z: f64| -omega * omega * ts0 * (0.5 * z * z / (h * h)).exp() * z;
+    let n = 2000;
+    let dt = t / n as f64;
+    let mut z = z0;
+    for _ in 0..n {
+        let k1 = f(z);
+        let k2 = f(z + 0.5 * dt * k1);
+        let k3 = f(z + 0.5 * dt * k2);
+        let k4 = f(z + dt * k3);
+        z += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    z
+}
+
+/// Run the settling column and compare the rms height of the dust that
+/// starts below `start_below_h` H (where Omega t_s < ~0.6 and the
+/// terminal-velocity solution holds) with the terminal-velocity settling of
+/// the same particles, every `sample_dt`.
+pub fn settling(
+    exp: &Experiment,
+    start_below_h: f64,
+    sample_dt: f64,
+) -> Result<SettlingResult, RunError> {
+    let col = runner::settling_column_of(exp)
+        .ok_or_else(|| RunError::Observer("not a settling column".into()))?;
+    // no gas relaxation yet: the stretched-lattice column starts out of
+    // equilibrium (gas |v_z| ~ 0.1 c_s within an orbit), see the issue note
+    let mut sim = runner::build(exp)?;
+    let h = col.scale_height;
+    let ts0 = col.grains.density * col.grains.size / (col.rho0() * col.sound_speed());
+    let p = &sim.particles;
+    let z0: std::collections::HashMap<u64, f64> = (0..p.len())
+        .filter(|&i| p.phase[i] == Phase::Dust && p.pos[i][2].abs() < start_below_h * h)
+        .map(|i| (p.id[i], p.pos[i][2]))
+        .collect();
+    let rms = |sim: &Simulation| {
+        let p = &sim.particles;
+        let (mut s, mut n) = (0.0, 0usize);
+        for i in 0..p.len() {
+            if z0.contains_key(&p.id[i]) {
+                s += p.pos[i][2] * p.pos[i][2];
+                n += 1;
+            }
+        }
+        (s / n as f64).sqrt() / h
+    };
+    let predict = |t: f64| {
+        let s: f64 = z0
+            .values()
+            .map(|&z| terminal_settling(z, t, col.omega, ts0, h).powi(2))
+            .sum();
+        (s / z0.len() as f64).sqrt() / h
+    };
+    let mut out = SettlingResult {
+        time: vec![0.0],
+        measured: vec![rms(&sim)],
+        predicted: vec![predict(0.0)],
+        max_relative_error: 0.0,
+        stokes_midplane: col.omega * ts0,
+        tracked: z0.len(),
+    };
+    let mut t_next = sample_dt;
+    while t_next <= exp.integrator.t_end * (1.0 + 1e-12) {
+        sim.run_until(t_next, &mut [])?;
+        let (m, q) = (rms(&sim), predict(sim.time));
+        out.time.push(sim.time);
+        out.measured.push(m);
+        out.predicted.push(q);
+        out.max_relative_error = out.max_relative_error.max((m / q - 1.0).abs());
+        t_next += sample_dt;
+    }
+    Ok(out)
+}
+
 /// One-line report of a dusty verification experiment.
 pub fn report(exp: &Experiment) -> Result<String, RunError> {
     Ok(match exp.setup {
@@ -392,6 +487,22 @@ pub fn report(exp: &Experiment) -> Result<String, RunError> {
             format!(
                 "dustyshock: L1(rho_g + rho_d)/rho_L {:.4e} over {} gas particles",
                 r.l1_density, r.compared
+            )
+        }
+        SetupConfig::SettlingColumn { .. } => {
+            let r = settling(exp, 1.5, exp.integrator.t_end / 8.0)?;
+            let pairs: Vec<String> = r
+                .time
+                .iter()
+                .zip(r.measured.iter().zip(&r.predicted))
+                .map(|(t, (m, q))| format!("t {t:.3}: {m:.4}/{q:.4}"))
+                .collect();
+            format!(
+                "settling (St_mid {:.3}, {} grains from |z| < 1.5 H): rms z/H measured/terminal-velocity {}; max relative error {:.3e}",
+                r.stokes_midplane,
+                r.tracked,
+                pairs.join(", "),
+                r.max_relative_error
             )
         }
         _ => return Err(RunError::Observer("not a dusty verification setup".into())),

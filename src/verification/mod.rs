@@ -198,6 +198,7 @@ pub fn report(exp: &Experiment) -> Result<String, String> {
         SetupConfig::Snapshot { .. } => {
             return Err("a run from a snapshot has no verification; use `dustsph run`".into())
         }
+        SetupConfig::SettlingColumn { .. } => dust::report(exp).map_err(e)?,
         SetupConfig::Disk { .. } => {
             let r = orbit(exp).map_err(e)?;
             format!(

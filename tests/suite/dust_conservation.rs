@@ -47,6 +47,7 @@ fn cloud(scheme: DragScheme, k: f64) -> Simulation {
             scheme,
             one_way: OneWayDenominator::Consistent,
             subcycles: Subcycles::Fixed { count: 1 },
+            kernel: dustsph::drag_step::DragKernel::MeanOfKernels,
         }),
         ..Params::default()
     };
