@@ -160,3 +160,13 @@ disk_scale_height:
   value: 5.0e-2
   source: "issue 4 bar: measured H(r) within 5% of c_s/Omega at t = 0"
   reason: "the bar itself; the rms of N Gaussian samples scatters by 1/sqrt(2N) = 2.6% in the sparsest bin (~700 particles at 5-7 AU)"
+
+settling_vs_full_equation:
+  value: 7.0e-2
+  source: "the vertical equation of motion of each tracked grain from rest, z'' = -Omega^2 z - z'/t_s(z), t_s(z) = t_s0 exp(z^2/2H^2) (Epstein, paper eq. 20), integrated by RK4; rms height of the grains starting below 1.5 H, sampled 8 times over 3 code units (2.2 e-folds); measured max 5.4e-2 (the layer settles slightly faster, growing to -5% at the end)"
+  reason: "measured + 30%. What remains is SPH discretisation: the drag pair sum on the relaxed column differs from the continuum by a few per cent (the lattice sum of the drag kernel; 0.3% on a cubic lattice, up to 14% for a grain falling along a lattice line, which the quasi-random grain offsets average out). Breaking the drag (sigma = 1/3) makes the layer settle ~9x slower and fails by > 1"
+
+settling_vs_terminal_velocity:
+  value: 1.3e-1
+  source: "the terminal-velocity solution of physics.md, v_z = -Omega^2 t_s(z) z (Garaud et al. 2004), for the same grains; measured max 1.10e-1"
+  reason: "the terminal solution is the Omega t_s -> 0 limit: at Omega t_s = 0.21 the slow root of s^2 + s/t_s + Omega^2 = 0 decays 4.7% faster than Omega^2 t_s (8% lower rms after 8.5 / Omega), and grains start from rest (7% higher rms at the first sample, while they accelerate over t_s(z)); the full-equation entry above holds the engine to 5%"

@@ -45,6 +45,7 @@ pub fn params_of(exp: &Experiment) -> Params {
         h_from: p.h_from,
         h_floor_scale_height: p.h_floor_scale_height,
         vertical_gravity_omega: settling_column_of(exp).map(|c| c.omega),
+        gas_damping_time: None,
         uniform_field: p.uniform_field.map(|u| {
             (
                 u.phase,

@@ -58,6 +58,8 @@ pub struct Params {
     /// Local vertical gravity `g_z = -Omega^2 z` on every particle (a disk
     /// column; not with a star): Omega.
     pub vertical_gravity_omega: Option<f64>,
+    /// Relaxation only: gas velocities decay as exp(-dt / tau) each step.
+    pub gas_damping_time: Option<f64>,
 }
 
 /// Which neighbours set h.
@@ -89,6 +91,7 @@ impl Default for Params {
             uniform_field: None,
             h_floor_scale_height: false,
             vertical_gravity_omega: None,
+            gas_damping_time: None,
         }
     }
 }
@@ -785,6 +788,15 @@ impl Simulation {
         self.compute_hydro()?;
         leapfrog::kick(&mut self.particles.vel, &self.particles.acc_hydro, half);
         self.apply_drag(half);
+        if let Some(tau) = self.params.gas_damping_time {
+            let f = (-dt / tau).exp();
+            let p = &mut self.particles;
+            for (v, ph) in p.vel.iter_mut().zip(&p.phase) {
+                if *ph == Phase::Gas {
+                    *v *= f;
+                }
+            }
+        }
         self.time += dt;
         self.step += 1;
         self.check_finite()

@@ -373,6 +373,11 @@ pub struct SettlingResult {
     pub predicted: Vec<f64>,
     /// max |measured / predicted - 1| over the samples.
     pub max_relative_error: f64,
+    /// The same grains under the full equation of motion from rest,
+    /// `z'' = -Omega^2 z - z'/t_s(z)`, over H.
+    pub predicted_full: Vec<f64>,
+    /// max |measured / predicted_full - 1|.
+    pub max_relative_error_full: f64,
     /// Midplane Stokes number Omega t_s0 of the analytic model.
     pub stokes_midplane: f64,
     /// Dust particles tracked (those starting below `start_below_h` H).
@@ -397,20 +402,90 @@ pub fn terminal_settling(z0: f64, t: f64, omega: f64, ts0: f64, h: f64) -> f64 {
     z
 }
 
-/// Run the settling column and compare the rms height of the dust that
+/// The full vertical equation of motion of a grain from rest in the gas
+/// column, `z'' = -Omega^2 z - z' / t_s(z)`, by RK4 (the terminal-velocity
+/// solution is its limit for Omega t_s << 1).
+pub fn damped_settling(z0: f64, t: f64, omega: f64, ts0: f64, h: f64) -> f64 {
+    let f = |z: f64, v: f64| {
+        let ts = ts0 * (0.5 * z * z / (h * h)).exp();
+        (v, -omega * omega * z - v / ts)
+    };
+    // step well below the shortest t_s on the way (at most |z0|)
+    let ts_min = ts0;
+    let n = ((t / (0.05 * ts_min)).ceil() as usize).max(200);
+    let dt = t / n as f64;
+    let (mut z, mut v) = (z0, 0.0);
+    for _ in 0..n {
+        let (a1, b1) = f(z, v);
+        let (a2, b2) = f(z + 0.5 * dt * a1, v + 0.5 * dt * b1);
+        let (a3, b3) = f(z + 0.5 * dt * a2, v + 0.5 * dt * b2);
+        let (a4, b4) = f(z + dt * a3, v + dt * b3);
+        z += dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+        v += dt / 6.0 * (b1 + 2.0 * b2 + 2.0 * b3 + b4);
+    }
+    z
+}
+
+/// Relax the gas column, lay the dust on it, run the settling and compare the rms height of the dust that
 /// starts below `start_below_h` H (where Omega t_s < ~0.6 and the
 /// terminal-velocity solution holds) with the terminal-velocity settling of
 /// the same particles, every `sample_dt`.
 pub fn settling(
     exp: &Experiment,
+    relax_orbits: f64,
     start_below_h: f64,
     sample_dt: f64,
 ) -> Result<SettlingResult, RunError> {
     let col = runner::settling_column_of(exp)
         .ok_or_else(|| RunError::Observer("not a settling column".into()))?;
-    // no gas relaxation yet: the stretched-lattice column starts out of
-    // equilibrium (gas |v_z| ~ 0.1 c_s within an orbit), see the issue note
-    let mut sim = runner::build(exp)?;
+    // 1. the gas column alone relaxes for `relax_orbits` orbits, its
+    //    velocities damped on 1/Omega (Price & Laibe 2015 relax the gas
+    //    first): the stretched-lattice start rings at |v_z| ~ 0.1 c_s
+    let ic = runner::initial_conditions(exp);
+    let keep: Vec<bool> = ic
+        .particles
+        .phase
+        .iter()
+        .map(|&p| p == Phase::Gas)
+        .collect();
+    let mut gp = ic.particles.clone();
+    gp.retain_mask(&keep);
+    let mut params = runner::params_of(exp);
+    params.drag = None;
+    params.gas_damping_time = Some(1.0 / col.omega);
+    let eos = runner::eos_of(&exp.physics.eos);
+    let mut gas = Simulation::new(gp, ic.domain, eos, params, None);
+    gas.initialise()?;
+    gas.run_until(
+        relax_orbits * 2.0 * std::f64::consts::PI / col.omega,
+        &mut [],
+    )?;
+    // 2. dust on the relaxed gas, all at rest. With `dust_offset` each grain
+    //    is shifted within its column cell by an R2 quasi-random offset
+    //    (Roberts 2018), so that the grains sample every position relative
+    //    to the gas columns: grains falling along lattice lines see a drag
+    //    sum up to 14% off the continuum (the sliding DUSTYBOX), the
+    //    average over the cell is the continuum one
+    let dx = col.scale_height * (2.0 * std::f64::consts::PI).sqrt() / col.nz as f64;
+    let mut p = gas.particles.clone();
+    for v in p.vel.iter_mut() {
+        *v = Vec3::zeros();
+    }
+    let (a1, a2) = (0.754_877_666_246_692_7, 0.569_840_290_998_053_3);
+    for i in 0..p.len() {
+        let off = if col.dust_offset {
+            let k = p.id[i] as f64 + 0.5;
+            Vec3::new((k * a1).fract() * dx, (k * a2).fract() * dx, 0.0)
+        } else {
+            Vec3::zeros()
+        };
+        let x = ic.domain.wrap(p.pos[i] + off);
+        let (m, h) = (p.mass[i] * col.dust_to_gas, p.h[i]);
+        p.push(Phase::Dust, x, Vec3::zeros(), m, h);
+        p.set_last_grain(col.grains.size, col.grains.density);
+    }
+    let mut sim = Simulation::new(p, ic.domain, eos, runner::params_of(exp), None);
+    sim.initialise()?;
     let h = col.scale_height;
     let ts0 = col.grains.density * col.grains.size / (col.rho0() * col.sound_speed());
     let p = &sim.particles;
@@ -436,11 +511,20 @@ pub fn settling(
             .sum();
         (s / z0.len() as f64).sqrt() / h
     };
+    let predict_full = |t: f64| {
+        let s: f64 = z0
+            .values()
+            .map(|&z| damped_settling(z, t, col.omega, ts0, h).powi(2))
+            .sum();
+        (s / z0.len() as f64).sqrt() / h
+    };
     let mut out = SettlingResult {
         time: vec![0.0],
         measured: vec![rms(&sim)],
         predicted: vec![predict(0.0)],
         max_relative_error: 0.0,
+        predicted_full: vec![predict_full(0.0)],
+        max_relative_error_full: 0.0,
         stokes_midplane: col.omega * ts0,
         tracked: z0.len(),
     };
@@ -452,6 +536,9 @@ pub fn settling(
         out.measured.push(m);
         out.predicted.push(q);
         out.max_relative_error = out.max_relative_error.max((m / q - 1.0).abs());
+        let qf = predict_full(sim.time);
+        out.predicted_full.push(qf);
+        out.max_relative_error_full = out.max_relative_error_full.max((m / qf - 1.0).abs());
         t_next += sample_dt;
     }
     Ok(out)
@@ -490,19 +577,22 @@ pub fn report(exp: &Experiment) -> Result<String, RunError> {
             )
         }
         SetupConfig::SettlingColumn { .. } => {
-            let r = settling(exp, 1.5, exp.integrator.t_end / 8.0)?;
-            let pairs: Vec<String> = r
-                .time
-                .iter()
-                .zip(r.measured.iter().zip(&r.predicted))
-                .map(|(t, (m, q))| format!("t {t:.3}: {m:.4}/{q:.4}"))
+            let r = settling(exp, 3.0, 1.5, exp.integrator.t_end / 8.0)?;
+            let pairs: Vec<String> = (0..r.time.len())
+                .map(|k| {
+                    format!(
+                        "t {:.3}: {:.4}/{:.4}/{:.4}",
+                        r.time[k], r.measured[k], r.predicted[k], r.predicted_full[k]
+                    )
+                })
                 .collect();
             format!(
-                "settling (St_mid {:.3}, {} grains from |z| < 1.5 H): rms z/H measured/terminal-velocity {}; max relative error {:.3e}",
+                "settling (St_mid {:.3}, {} grains from |z| < 1.5 H): rms z/H measured/terminal-velocity/full equation {}; max relative error vs terminal {:.3e}, vs full {:.3e}",
                 r.stokes_midplane,
                 r.tracked,
                 pairs.join(", "),
-                r.max_relative_error
+                r.max_relative_error,
+                r.max_relative_error_full
             )
         }
         _ => return Err(RunError::Observer("not a dusty verification setup".into())),

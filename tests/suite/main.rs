@@ -11,6 +11,7 @@ mod disk_smoke;
 mod dust_box;
 mod dust_conservation;
 mod dust_law;
+mod dust_settling;
 mod dust_shock;
 mod dust_terminal;
 mod dust_wave;
