@@ -90,3 +90,19 @@ fn stokes_branches_follow_the_reynolds_number() {
         / law::stokes_cd(Regime::StokesQuadratic, 800.0);
     assert!((at800 - 1.0).abs() < 0.02, "{at800}");
 }
+
+#[test]
+fn paper_drag_subcycles_follow_the_grain_size() {
+    use dustsph::drag_step::paper_subcycles;
+    // sect. 3.4: once down to 1 mm, 5x for 100 um, 25x for 10 um, 100x for 1 um
+    for (s_cm, n) in [
+        (1000.0, 1),
+        (10.0, 1),
+        (0.1, 1),
+        (0.01, 5),
+        (1e-3, 25),
+        (1e-4, 100),
+    ] {
+        assert_eq!(paper_subcycles(s_cm), n, "s = {s_cm} cm");
+    }
+}
