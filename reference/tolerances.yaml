@@ -129,15 +129,11 @@ dustywave_damping_strong:
   source: "cubic dispersion relation, K = 10 (t_s = 0.05, h/(c_s t_s) = 0.75); measured 1.87e-1 (1.22e-1 against the discrete-c relation)"
   reason: "the known limit of two-fluid SPH: the drag over-damps unless h << c_s t_s (Laibe & Price 2012a, MNRAS 420, 2345); here h/(c_s t_s) = 0.75. Measured + 20%. A 64-cell check needs a stable lattice: the cubic one goes transversely unstable there within one period (growth seen), as for the gas sound wave at 128"
 
-dustyshock_l1_density_res32:
-  value: 1.7e-1
-  source: "isothermal Riemann solution for rho_g + rho_d with c_s/sqrt(1 + eps), the K -> infinity limit; mean |rho_g + rho_d - exact| / (rho_g + rho_d)_L over |x| < 0.4 at t = 0.2; measured 1.42e-1"
-  reason: "a bound, not agreement: at K = 1000 h/(c_s t_s) = 75 at this resolution, far outside the two-fluid resolution criterion h < c_s t_s (Laibe & Price 2012a), and the pair drag acts as a strong extra viscosity: the profile is smooth, the flow ~2x slower than the exact one (the gas-only tube gives 2.0e-2). Measured + 20%"
-
-dustyshock_l1_density_res64:
-  value: 1.25e-1
-  source: "as dustyshock_l1_density_res32 at twice the resolution; measured 1.047e-1"
-  reason: "measured + 20%; the bound is below the resolution-32 measurement, so the test also shows the error falling (0.142 -> 0.105, order ~0.44: the over-damping falls as h/(c_s t_s))"
+# DUSTYSHOCK: no L1 tolerance. Measured L1(rho_g + rho_d)/rho_L = 0.143 (res 32), 0.105 (res 64)
+# against the strong-drag limit, but a state that does not move scores 0.127 and a run with the
+# dust's drag kick dropped scores 0.116: at h/(c_s t_s) = 75 the two-fluid scheme is over-damped
+# (Laibe & Price 2012a) and an L1 bound could not fail with the physics broken, so none is
+# asserted; tests/suite/dust_shock.rs checks momentum conservation instead.
 
 # ---- units and the disk (issue 4) ----
 

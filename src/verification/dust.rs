@@ -310,6 +310,13 @@ pub fn dusty_wave(exp: &Experiment) -> Result<DustyWaveResult, RunError> {
 pub struct DustyShockResult {
     /// Mean |rho_g + rho_d - exact| / rho_total,L over gas particles with |x| < 0.4.
     pub l1_density: f64,
+    /// Mean |v_gas - u_exact| / c_eff over the same particles.
+    pub l1_velocity: f64,
+    /// The same two for the initial state left as it is (what a run that
+    /// does not move would score).
+    pub l1_density_static: f64,
+    /// Velocity L1 of the static state: mean |u_exact| / c_eff.
+    pub l1_velocity_static: f64,
     /// Particles compared.
     pub compared: usize,
 }
@@ -346,18 +353,31 @@ pub fn dusty_shock(exp: &Experiment) -> Result<DustyShockResult, RunError> {
         c / f.sqrt(),
     );
     let t = sim.time;
+    let c_eff = c / f.sqrt();
     let p = &sim.particles;
-    let (mut dr, mut n) = (0.0, 0usize);
+    let (mut dr, mut dv, mut dr0, mut dv0, mut n) = (0.0, 0.0, 0.0, 0.0, 0usize);
     for i in (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas) {
         let x = p.pos[i][0];
         if x.abs() < 0.4 {
             let s = exact.sample(x / t);
             dr += (p.rho[i] + p.rho_other[i] - s.rho).abs();
+            dv += (p.vel[i][0] - s.u).abs();
+            let rho_static = if x < 0.0 {
+                rho_left * f
+            } else {
+                rho_left * f / ShockTube::RATIO
+            };
+            dr0 += (rho_static - s.rho).abs();
+            dv0 += s.u.abs();
             n += 1;
         }
     }
+    let nf = n as f64;
     Ok(DustyShockResult {
-        l1_density: dr / n as f64 / (rho_left * f),
+        l1_density: dr / nf / (rho_left * f),
+        l1_velocity: dv / nf / c_eff,
+        l1_density_static: dr0 / nf / (rho_left * f),
+        l1_velocity_static: dv0 / nf / c_eff,
         compared: n,
     })
 }
@@ -572,8 +592,8 @@ pub fn report(exp: &Experiment) -> Result<String, RunError> {
         SetupConfig::DustyShock { .. } => {
             let r = dusty_shock(exp)?;
             format!(
-                "dustyshock: L1(rho_g + rho_d)/rho_L {:.4e} over {} gas particles",
-                r.l1_density, r.compared
+                "dustyshock: L1(rho_g + rho_d)/rho_L {:.4e}, L1(v_g)/c_eff {:.4e} over {} gas particles (a state that does not move: {:.4e}, {:.4e})",
+                r.l1_density, r.l1_velocity, r.compared, r.l1_density_static, r.l1_velocity_static
             )
         }
         SetupConfig::SettlingColumn { .. } => {

@@ -1,37 +1,32 @@
-//! DUSTYSHOCK at K = 1000: the total density against the strong-drag limit
-//! (the isothermal Riemann solution for rho_g + rho_d at c_s/sqrt(1 + eps)).
+//! DUSTYSHOCK at K = 1000. What this suite can claim: the strongly coupled
+//! shock tube with back-reaction conserves momentum to round-off.
+//!
+//! What it cannot claim (measured, see the issue note and `dustsph verify
+//! experiments/verification/dustyshock.yaml`): agreement with the
+//! strong-drag limit. At h/(c_s t_s) = 75 the two-fluid scheme is
+//! over-damped, L1(rho_g + rho_d)/rho_L = 0.143 against 0.127 for a state
+//! that does not move at all, and dropping the dust's drag kick scores
+//! better (0.116), so an L1 bound here could not fail with the physics
+//! broken and is not asserted.
 use crate::common::{experiment, tol};
-use dustsph::verification::dust;
+use dustsph::runner;
 
 #[test]
-fn dusty_shock_total_density_is_within_its_l1_bound() {
-    let e = experiment("experiments/verification/dustyshock.yaml");
-    let r = dust::dusty_shock(&e).unwrap();
-    eprintln!(
-        "dustyshock K = 1000, resolution 32: L1(rho_g + rho_d)/rho_L = {:.4e}",
-        r.l1_density
-    );
-    assert!(
-        r.l1_density < tol("dustyshock_l1_density_res32"),
-        "{}",
-        r.l1_density
-    );
-}
-
-#[test]
-fn dusty_shock_error_falls_with_resolution() {
+fn dusty_shock_conserves_momentum_with_back_reaction() {
     let mut e = experiment("experiments/verification/dustyshock.yaml");
-    if let dustsph::config::SetupConfig::DustyShock { resolution, .. } = &mut e.setup {
-        *resolution = 64;
-    }
-    let r = dust::dusty_shock(&e).unwrap();
-    eprintln!(
-        "dustyshock K = 1000, resolution 64: L1(rho_g + rho_d)/rho_L = {:.4e}",
-        r.l1_density
-    );
-    assert!(
-        r.l1_density < tol("dustyshock_l1_density_res64"),
-        "{}",
-        r.l1_density
-    );
+    e.integrator.t_end = 0.05;
+    let mut sim = runner::build(&e).unwrap();
+    let p0 = sim.total_momentum();
+    let scale: f64 = (0..sim.particles.len())
+        .map(|i| sim.particles.mass[i] * sim.particles.vel[i].norm())
+        .sum::<f64>()
+        .max(sim.particles.total_mass() * 1.0);
+    sim.run_until(e.integrator.t_end, &mut []).unwrap();
+    let moving: f64 = (0..sim.particles.len())
+        .map(|i| sim.particles.mass[i] * sim.particles.vel[i].norm())
+        .sum();
+    let dp = (sim.total_momentum() - p0).norm() / moving.max(scale * 1e-3);
+    eprintln!("dustyshock: {} steps, |dP| / sum m|v| = {dp:.2e}", sim.step);
+    assert!(moving > 1e-3 * scale, "the shock tube did not move");
+    assert!(dp < tol("drag_momentum_roundoff"), "{dp}");
 }
