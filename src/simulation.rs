@@ -339,22 +339,7 @@ impl Simulation {
             let support = sq * h;
             for &(j, r) in cand.iter() {
                 if r < support {
-                    let j = j as usize;
-                    let w = K::w(r, h);
-                    let same = p.phase[j] == phase_i;
-                    if all_phases || same {
-                        s.number_density += w;
-                        s.dn_dh += K::dw_dh(r, h);
-                        s.neighbours += 1;
-                    }
-                    if same {
-                        s.rho += p.mass[j] * w;
-                    } else {
-                        s.rho_other += p.mass[j] * w;
-                        if p.phase[j] == Phase::Dust {
-                            s.dust_volume += p.mass[j] * w / p.grain_density[j];
-                        }
-                    }
+                    self.add_neighbour(&mut s, phase_i, j as usize, r, h, all_phases);
                 }
             }
             // keep a bracket of the root: g < 0 below it, g > 0 above
@@ -392,22 +377,39 @@ impl Simulation {
         let phase_i = p.phase[i];
         let mut s = density::DensitySums::default();
         tree.for_each_within(p.pos[i], K::SUPPORT_Q * h, |j, _, r2| {
-            let w = K::w(r2.sqrt(), h);
-            let same = p.phase[j] == phase_i;
-            if all_phases || same {
-                s.number_density += w;
-                s.neighbours += 1;
-            }
-            if same {
-                s.rho += p.mass[j] * w;
-            } else {
-                s.rho_other += p.mass[j] * w;
-                if p.phase[j] == Phase::Dust {
-                    s.dust_volume += p.mass[j] * w / p.grain_density[j];
-                }
-            }
+            self.add_neighbour(&mut s, phase_i, j, r2.sqrt(), h, all_phases);
         });
         (h, s, 1.0)
+    }
+
+    /// Add neighbour j at distance r (inside the support of h) to the
+    /// density sums of a particle of phase `phase_i`.
+    #[inline]
+    fn add_neighbour(
+        &self,
+        s: &mut density::DensitySums,
+        phase_i: Phase,
+        j: usize,
+        r: f64,
+        h: f64,
+        all_phases: bool,
+    ) {
+        let p = &self.particles;
+        let w = K::w(r, h);
+        let same = p.phase[j] == phase_i;
+        if all_phases || same {
+            s.number_density += w;
+            s.dn_dh += K::dw_dh(r, h);
+            s.neighbours += 1;
+        }
+        if same {
+            s.rho += p.mass[j] * w;
+        } else {
+            s.rho_other += p.mass[j] * w;
+            if p.phase[j] == Phase::Dust {
+                s.dust_volume += p.mass[j] * w / p.grain_density[j];
+            }
+        }
     }
 
     fn density_pass(&mut self, tree: &KdTree) -> Result<(), RunError> {

@@ -95,7 +95,7 @@ fn kill_and_resume(source: &str, t_end: f64, name: &str) {
   checkpoint_every_steps: 1
 ",
     );
-    let re = regex_t_end(&text, t_end);
+    let re = with_t_end(&text, t_end);
     let exp = dir.join("exp.yaml");
     std::fs::write(&exp, re).unwrap();
     let (a, b): (PathBuf, PathBuf) = (dir.join("a"), dir.join("b"));
@@ -137,7 +137,7 @@ fn kill_and_resume(source: &str, t_end: f64, name: &str) {
 }
 
 /// Replace the `t_end:` line's value.
-fn regex_t_end(text: &str, t_end: f64) -> String {
+fn with_t_end(text: &str, t_end: f64) -> String {
     text.lines()
         .map(|l| {
             if l.trim_start().starts_with("t_end:") {
