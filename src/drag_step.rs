@@ -17,7 +17,7 @@
 
 use crate::domain::Domain;
 use crate::kernel::{CubicSpline, Kernel};
-use crate::neighbours::KdTree;
+use crate::neighbours::{KdTree, NeighbourLists};
 use crate::particles::{Particles, Phase, Vec3, NO_REGIME};
 use crate::physics::drag::exponential_pair::ExponentialPair;
 use crate::physics::drag::implicit_monaghan_1997::ImplicitMonaghan1997;
@@ -174,6 +174,8 @@ pub struct BuildContext<'a> {
     pub domain: Domain,
     /// Star (position, mass) for Garaud's mu.
     pub star: Option<(Vec3, f64)>,
+    /// The density pass's neighbour lists, used when they cover the new h.
+    pub lists: Option<&'a NeighbourLists>,
 }
 
 impl DragPairs {
@@ -183,25 +185,39 @@ impl DragPairs {
         let tree = ctx.tree;
         let domain = ctx.domain;
         let pr = &*p;
-        let per_leaf: Vec<Vec<(Option<DustDrag>, Vec<DragPair>)>> = tree
-            .leaves()
-            .par_iter()
-            .map_init(Vec::<u32>::new, |cand, &(node, start, end)| {
-                if (start..end).all(|i| pr.phase[i] != Phase::Dust) {
-                    return (start..end).map(|_| (None, Vec::new())).collect();
-                }
-                tree.leaf_candidates_symmetric(node, sq, cand);
-                (start..end)
-                    .map(|i| {
-                        if pr.phase[i] != Phase::Dust {
-                            return (None, Vec::new());
-                        }
-                        let (d, pairs) = dust_pairs(pr, i, cand, domain, ctx.star, dp);
-                        (Some(d), pairs)
-                    })
-                    .collect()
-            })
-            .collect();
+        let per_leaf: Vec<Vec<(Option<DustDrag>, Vec<DragPair>)>> = match ctx.lists {
+            // the density pass's lists hold every symmetric neighbour
+            Some(lists) if lists.covers() => vec![(0..pr.len())
+                .into_par_iter()
+                .with_min_len(256)
+                .map(|i| {
+                    if pr.phase[i] != Phase::Dust {
+                        return (None, Vec::new());
+                    }
+                    let (d, pairs) = dust_pairs(pr, i, lists.of(i), domain, ctx.star, dp);
+                    (Some(d), pairs)
+                })
+                .collect()],
+            _ => tree
+                .leaves()
+                .par_iter()
+                .map_init(Vec::<u32>::new, |cand, &(node, start, end)| {
+                    if (start..end).all(|i| pr.phase[i] != Phase::Dust) {
+                        return (start..end).map(|_| (None, Vec::new())).collect();
+                    }
+                    tree.leaf_candidates_symmetric(node, sq, cand);
+                    (start..end)
+                        .map(|i| {
+                            if pr.phase[i] != Phase::Dust {
+                                return (None, Vec::new());
+                            }
+                            let (d, pairs) = dust_pairs(pr, i, cand, domain, ctx.star, dp);
+                            (Some(d), pairs)
+                        })
+                        .collect()
+                })
+                .collect(),
+        };
         let mut out = DragPairs {
             start: Vec::with_capacity(p.len() + 1),
             pairs: Vec::new(),

@@ -19,7 +19,7 @@ use crate::drag_step::{BuildContext, DragPairs, DragParams};
 use crate::eos::Eos;
 use crate::integrator::{leapfrog, timestep};
 use crate::kernel::{CubicSpline, Kernel};
-use crate::neighbours::KdTree;
+use crate::neighbours::{lists, KdTree, NeighbourLists};
 use crate::particles::{Particles, Phase, Vec3};
 use crate::physics::{density, gravity, hydro, viscosity};
 use rayon::prelude::*;
@@ -227,12 +227,98 @@ pub struct Simulation {
     pub stats: PassStats,
     vel_pred: Vec<Vec3>,
     pub(crate) drag_pairs: DragPairs,
+    /// Neighbour lists of the last density pass.
+    lists: NeighbourLists,
 }
 
 const CHUNK: usize = 4096;
 
 /// Outcome of one particle's h solve: (h, sums, Omega) or its id.
 type HSolve = Result<(f64, density::DensitySums, f64), u64>;
+
+/// A leaf's candidate neighbours, copied into contiguous arrays once so that
+/// each particle of the leaf filters them with a branch-free loop.
+#[derive(Default)]
+struct LeafCandidates {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    z: Vec<f64>,
+    h: Vec<f64>,
+    /// (slot, r^2) of the candidates selected by the last [`Self::select`].
+    selected: Vec<(u32, f64)>,
+}
+
+impl LeafCandidates {
+    fn load(&mut self, cand: &[u32], p: &Particles) {
+        self.x.clear();
+        self.y.clear();
+        self.z.clear();
+        self.h.clear();
+        for &j in cand {
+            let x = p.pos[j as usize];
+            self.x.push(x[0]);
+            self.y.push(x[1]);
+            self.z.push(x[2]);
+            self.h.push(p.h[j as usize]);
+        }
+    }
+
+    /// Select the slots k with `|x - x_k| < q max(h, h_k)` (minimum image
+    /// when a periodic domain is given), in slot order.
+    fn select(&mut self, x: Vec3, h: f64, q: f64, periodic: Option<&Domain>) {
+        let n = self.x.len();
+        self.selected.clear();
+        // Blocks of 64: the tests first, into a bit mask (no dependency from
+        // one candidate to the next, so they pipeline), then the set bits.
+        let mut r2s = [0.0f64; 64];
+        for k0 in (0..n).step_by(64) {
+            let len = (n - k0).min(64);
+            let mut bits = 0u64;
+            let (xs, ys, zs, hs) = (
+                &self.x[k0..k0 + len],
+                &self.y[k0..k0 + len],
+                &self.z[k0..k0 + len],
+                &self.h[k0..k0 + len],
+            );
+            match periodic {
+                None => {
+                    for t in 0..len {
+                        let (dx, dy, dz) = (x[0] - xs[t], x[1] - ys[t], x[2] - zs[t]);
+                        let r2 = dx * dx + dy * dy + dz * dz;
+                        let rl = q * h.max(hs[t]);
+                        r2s[t] = r2;
+                        bits |= ((r2 < rl * rl) as u64) << t;
+                    }
+                }
+                Some(dom) => {
+                    for t in 0..len {
+                        let d = dom.min_image(Vec3::new(x[0] - xs[t], x[1] - ys[t], x[2] - zs[t]));
+                        let r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                        let rl = q * h.max(hs[t]);
+                        r2s[t] = r2;
+                        bits |= ((r2 < rl * rl) as u64) << t;
+                    }
+                }
+            }
+            while bits != 0 {
+                let t = bits.trailing_zeros() as usize;
+                self.selected.push(((k0 + t) as u32, r2s[t]));
+                bits &= bits - 1;
+            }
+        }
+    }
+}
+
+/// One leaf's share of the density pass.
+struct LeafDensity {
+    solves: Vec<HSolve>,
+    /// Neighbour-list length of each particle of the leaf.
+    counts: Vec<u32>,
+    /// The lists, concatenated.
+    flat: Vec<u32>,
+    /// Largest h_new / h_old in the leaf.
+    max_growth: f64,
+}
 
 /// Sum of `f(i)` for i in 0..n, in fixed chunks so that the result does not
 /// depend on the thread count.
@@ -272,6 +358,7 @@ impl Simulation {
             stats: PassStats::default(),
             vel_pred: vec![Vec3::zeros(); n],
             drag_pairs: DragPairs::default(),
+            lists: NeighbourLists::default(),
         }
     }
 
@@ -297,6 +384,15 @@ impl Simulation {
         self.density_pass(&tree)?;
         let t1 = t0.elapsed().as_secs_f64();
         tree.update_h(&self.particles.h);
+        if self.lists.covers() {
+            // exact symmetric lists at the new h for the force and drag loops
+            self.lists = self.lists.compact(
+                &self.particles.pos,
+                &self.particles.h,
+                K::SUPPORT_Q,
+                &self.domain,
+            );
+        }
         let t2 = t0.elapsed().as_secs_f64();
         self.force_pass(&tree);
         self.stats.density_s = t1;
@@ -306,6 +402,7 @@ impl Simulation {
                 tree: &tree,
                 domain: self.domain,
                 star: self.star.map(|s| (s.pos, s.mass)),
+                lists: Some(&self.lists),
             };
             self.drag_pairs = DragPairs::build(&mut self.particles, &ctx, &dp);
         }
@@ -336,11 +433,10 @@ impl Simulation {
                 tree.for_each_within(xi, radius, |j, _, r2| cand.push((j as u32, r2.sqrt())));
             }
             let mut s = density::DensitySums::default();
-            let support = sq * h;
+            let hinv = 1.0 / h;
+            // no test on the support: beyond it the kernel adds exact zeros
             for &(j, r) in cand.iter() {
-                if r < support {
-                    self.add_neighbour(&mut s, phase_i, j as usize, r, h, all_phases);
-                }
+                self.add_neighbour(&mut s, phase_i, j as usize, r, hinv, all_phases);
             }
             // keep a bracket of the root: g < 0 below it, g > 0 above
             if s.number_density < density::target_number_density(eta, h) {
@@ -376,31 +472,33 @@ impl Simulation {
         let all_phases = self.params.h_from == HFrom::AllPhases;
         let phase_i = p.phase[i];
         let mut s = density::DensitySums::default();
+        let hinv = 1.0 / h;
         tree.for_each_within(p.pos[i], K::SUPPORT_Q * h, |j, _, r2| {
-            self.add_neighbour(&mut s, phase_i, j, r2.sqrt(), h, all_phases);
+            self.add_neighbour(&mut s, phase_i, j, r2.sqrt(), hinv, all_phases);
         });
         (h, s, 1.0)
     }
 
-    /// Add neighbour j at distance r (inside the support of h) to the
-    /// density sums of a particle of phase `phase_i`.
-    #[inline]
+    /// Add neighbour j at distance r to the density sums (smoothing length
+    /// `1/hinv`) of a particle of phase `phase_i`. Beyond the support every
+    /// term is zero and the neighbour is not counted.
+    #[inline(always)]
     fn add_neighbour(
         &self,
         s: &mut density::DensitySums,
         phase_i: Phase,
         j: usize,
         r: f64,
-        h: f64,
+        hinv: f64,
         all_phases: bool,
     ) {
         let p = &self.particles;
-        let w = K::w(r, h);
+        let w = K::w_hinv(r, hinv);
         let same = p.phase[j] == phase_i;
         if all_phases || same {
             s.number_density += w;
-            s.dn_dh += K::dw_dh(r, h);
-            s.neighbours += 1;
+            s.dn_dh += K::dw_dh_hinv(r, hinv);
+            s.neighbours += (r * hinv < K::SUPPORT_Q) as u32;
         }
         if same {
             s.rho += p.mass[j] * w;
@@ -423,48 +521,82 @@ impl Simulation {
             _ => None,
         };
         // One tree walk per leaf; each particle of the leaf filters the
-        // shared candidate list. Results land by particle index, and each
-        // depends only on that particle's own candidates (in tree order),
-        // so the outcome is independent of the thread count.
-        let per_leaf: Vec<Vec<HSolve>> = leaves
+        // shared candidates into its own neighbour list (kept for the force
+        // and drag passes) and solves for h over it. Results land by
+        // particle index, and each depends only on that particle's own
+        // candidates (in tree order), so the outcome is independent of the
+        // thread count.
+        let list_q = lists::MARGIN * sq;
+        let periodic = domain.any_periodic();
+        let per_leaf: Vec<LeafDensity> = leaves
             .par_iter()
             .map_init(
-                || (Vec::<u32>::new(), Vec::<(u32, f64)>::new()),
-                |(leaf_cand, cand), &(node, start, end)| {
-                    let radius = 1.25 * sq * tree.node_hmax(node);
-                    tree.leaf_candidates_within(node, radius, leaf_cand);
-                    (start..end)
-                        .map(|i| {
-                            let xi = p.pos[i];
-                            let ri = 1.25 * sq * p.h[i];
-                            cand.clear();
-                            for &j in leaf_cand.iter() {
-                                let r2 = domain.min_image(xi - p.pos[j as usize]).norm_squared();
-                                if r2 < ri * ri {
+                || {
+                    (
+                        Vec::<u32>::new(),
+                        Vec::<(u32, f64)>::new(),
+                        LeafCandidates::default(),
+                    )
+                },
+                |(leaf_cand, cand, lc), &(node, start, end)| {
+                    tree.leaf_candidates_symmetric(node, list_q, leaf_cand);
+                    lc.load(leaf_cand, p);
+                    let mut out = LeafDensity {
+                        solves: Vec::with_capacity(end - start),
+                        counts: Vec::with_capacity(end - start),
+                        flat: Vec::with_capacity((end - start) * 96),
+                        max_growth: 0.0,
+                    };
+                    for i in start..end {
+                        let xi = p.pos[i];
+                        let hi = p.h[i];
+                        lc.select(xi, hi, list_q, periodic.then_some(&domain));
+                        // gas before dust (stable), so that the phase tests
+                        // in the density and force loops predict
+                        cand.clear();
+                        for gas_pass in [true, false] {
+                            for &(k, r2) in &lc.selected {
+                                let j = leaf_cand[k as usize];
+                                if (p.phase[j as usize] == Phase::Gas) == gas_pass {
                                     cand.push((j, r2.sqrt()));
                                 }
                             }
-                            let r = self.solve_h(i, tree, cand, ri);
-                            match (r, floor) {
-                                (Ok((h, _, _)), Some((xs, gm))) => {
-                                    let x = p.pos[i];
-                                    let d = x - xs;
-                                    let big_r = (d[0] * d[0] + d[1] * d[1]).sqrt();
-                                    let h_min =
-                                        self.eos.sound_speed(&x) / gravity::kepler_omega(big_r, gm);
-                                    if h < h_min {
-                                        Ok(self.sums_at(i, tree, h_min))
-                                    } else {
-                                        r
-                                    }
+                        }
+                        let before = out.flat.len();
+                        out.flat.extend(cand.iter().map(|&(j, _)| j));
+                        out.counts.push((out.flat.len() - before) as u32);
+                        let r = self.solve_h(i, tree, cand, list_q * hi);
+                        let r = match (r, floor) {
+                            (Ok((h, _, _)), Some((xs, gm))) => {
+                                let d = xi - xs;
+                                let big_r = (d[0] * d[0] + d[1] * d[1]).sqrt();
+                                let h_min =
+                                    self.eos.sound_speed(&xi) / gravity::kepler_omega(big_r, gm);
+                                if h < h_min {
+                                    Ok(self.sums_at(i, tree, h_min))
+                                } else {
+                                    r
                                 }
-                                _ => r,
                             }
-                        })
-                        .collect()
+                            _ => r,
+                        };
+                        if let Ok((h, _, _)) = r {
+                            out.max_growth = out.max_growth.max(h / hi);
+                        }
+                        out.solves.push(r);
+                    }
+                    out
                 },
             )
             .collect();
+        let mut lists = NeighbourLists::from_chunks(
+            per_leaf
+                .iter()
+                .map(|l| (l.counts.as_slice(), l.flat.as_slice())),
+        );
+        lists.max_growth = per_leaf.iter().map(|l| l.max_growth).fold(0.0, f64::max);
+        self.lists = lists;
+        let per_leaf: Vec<Vec<HSolve>> = per_leaf.into_iter().map(|l| l.solves).collect();
         let out = per_leaf.into_iter().flatten();
         let mut nsum = 0u64;
         for (i, r) in out.enumerate() {
@@ -501,24 +633,32 @@ impl Simulation {
             .par_iter_mut()
             .zip(p.pos.par_iter())
             .for_each(|(c, x)| *c = eos.sound_speed(x));
-        // gas: theta P / (Omega rho^2) (eq. 11); dust: no pressure
+        // per particle, once: gas theta P / (Omega rho^2) (eq. 11; dust: no
+        // pressure), the pressure, and 1/h
+        let pr: Vec<f64> = (0..p.len())
+            .into_par_iter()
+            .with_min_len(1024)
+            .map(|i| Eos::pressure(p.sound_speed[i], p.rho[i]))
+            .collect();
         let pf: Vec<f64> = (0..p.len())
             .into_par_iter()
+            .with_min_len(1024)
             .map(|i| {
                 if p.phase[i] != Phase::Gas {
                     return 0.0;
                 }
-                let pr = Eos::pressure(p.sound_speed[i], p.rho[i]);
-                p.volume_fraction[i] * hydro::pressure_factor(pr, p.rho[i], p.omega[i])
+                p.volume_fraction[i] * hydro::pressure_factor(pr[i], p.rho[i], p.omega[i])
             })
             .collect();
+        let hinv: Vec<f64> = p.h.par_iter().with_min_len(1024).map(|h| 1.0 / h).collect();
         let p = &self.particles;
         let visc = self.params.viscosity;
         let vel = &self.vel_pred;
         let (courant, ff) = (self.params.courant, self.params.force_factor);
         let domain = self.domain;
+        let periodic = domain.any_periodic();
         let sq = K::SUPPORT_Q;
-        let force_on = |i: usize, leaf_cand: &[u32]| -> (Vec3, f64) {
+        let force_on = |i: usize, cand: &[u32]| -> (Vec3, f64) {
             let (xi, hi, ci, rhoi, vi) = (p.pos[i], p.h[i], p.sound_speed[i], p.rho[i], vel[i]);
             let gas_i = p.phase[i] == Phase::Gas;
             let theta_i = p.volume_fraction[i];
@@ -526,26 +666,30 @@ impl Simulation {
                 // point grains: no pressure, no mixed pressure
                 return (Vec3::zeros(), f64::INFINITY);
             }
-            let pfi = pf[i];
+            let (pfi, hinv_i) = (pf[i], hinv[i]);
             let mut acc = [0.0f64; 3];
             let mut mu_max: f64 = 0.0;
-            for &j in leaf_cand {
+            // Without branches on the support or the approach: both kernels
+            // vanish beyond 2 max(h_i, h_j), so those list entries add
+            // exact zeros; r = 0 (the particle itself) is masked by 1/r = 0.
+            // The lists hold gas before dust, so the phase match predicts.
+            for &j in cand {
                 let j = j as usize;
-                let d = domain.min_image(xi - p.pos[j]);
-                let dx = [d[0], d[1], d[2]];
-                let r2 = d.norm_squared();
-                let hj = p.h[j];
-                let rs = sq * hi.max(hj);
-                if j == i || r2 == 0.0 || r2 >= rs * rs {
-                    continue;
+                let mut d = xi - p.pos[j];
+                if periodic {
+                    d = domain.min_image(d);
                 }
-                let gas_j = p.phase[j] == Phase::Gas;
+                let dx = [d[0], d[1], d[2]];
+                let r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
                 let r = r2.sqrt();
-                let dwi = K::dw_dr(r, hi);
-                let dwj = K::dw_dr(r, hj);
+                let rinv = if r2 > 0.0 { 1.0 / r } else { 0.0 };
+                let gas_j = p.phase[j] == Phase::Gas;
+                let dwi = K::dw_dr_hinv(r, hinv_i);
+                let dwj = K::dw_dr_hinv(r, hinv[j]);
                 let mj = p.mass[j];
                 let s = match (gas_i, gas_j) {
                     (true, true) => {
+                        let hj = p.h[j];
                         let s = hydro::pressure_pair(mj, pfi, pf[j], dwi, dwj);
                         let dv = vi - vel[j];
                         let vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
@@ -557,30 +701,28 @@ impl Simulation {
                             0.5 * (ci + p.sound_speed[j]),
                             0.5 * (rhoi + p.rho[j]),
                         );
-                        mu_max = mu_max.max(mu.abs());
+                        let rs = sq * hi.max(hj);
+                        let mu_in = if r2 < rs * rs { mu.abs() } else { 0.0 };
+                        mu_max = mu_max.max(mu_in);
                         s - mj * pi * 0.5 * (dwi + dwj)
                     }
                     // gas i, dust j: -m_j theta_j P_i / (rho_i rho_j) grad W (eq. 12)
-                    (true, false) => {
-                        let pr = Eos::pressure(ci, rhoi);
-                        hydro::mixed_pressure_pair(
-                            mj,
-                            p.volume_fraction[j],
-                            pr,
-                            rhoi,
-                            p.rho[j],
-                            dwi,
-                            dwj,
-                        )
-                    }
+                    (true, false) => hydro::mixed_pressure_pair(
+                        mj,
+                        p.volume_fraction[j],
+                        pr[i],
+                        rhoi,
+                        p.rho[j],
+                        dwi,
+                        dwj,
+                    ),
                     // dust i, gas j: -theta_i m_b P_b / (rho_i rho_b) grad W (eq. 15)
                     (false, true) => {
-                        let pr = Eos::pressure(p.sound_speed[j], p.rho[j]);
-                        hydro::mixed_pressure_pair(mj, theta_i, pr, rhoi, p.rho[j], dwi, dwj)
+                        hydro::mixed_pressure_pair(mj, theta_i, pr[j], rhoi, p.rho[j], dwi, dwj)
                     }
                     (false, false) => continue,
                 };
-                let f = s / r;
+                let f = s * rinv;
                 acc[0] += f * dx[0];
                 acc[1] += f * dx[1];
                 acc[2] += f * dx[2];
@@ -594,17 +736,28 @@ impl Simulation {
             };
             (a, dt)
         };
-        let per_leaf: Vec<Vec<(Vec3, f64)>> = tree
-            .leaves()
-            .par_iter()
-            .map_init(Vec::<u32>::new, |leaf_cand, &(node, start, end)| {
-                tree.leaf_candidates_symmetric(node, sq, leaf_cand);
-                (start..end).map(|i| force_on(i, leaf_cand)).collect()
-            })
-            .collect();
-        let res = per_leaf.into_iter().flatten();
+        let res: Vec<(Vec3, f64)> = if self.lists.covers() {
+            // the density pass's lists hold every symmetric neighbour
+            let lists = &self.lists;
+            (0..p.len())
+                .into_par_iter()
+                .with_min_len(256)
+                .map(|i| force_on(i, lists.of(i)))
+                .collect()
+        } else {
+            // some h grew past the lists' margin: walk the tree
+            let per_leaf: Vec<Vec<(Vec3, f64)>> = tree
+                .leaves()
+                .par_iter()
+                .map_init(Vec::<u32>::new, |leaf_cand, &(node, start, end)| {
+                    tree.leaf_candidates_symmetric(node, sq, leaf_cand);
+                    (start..end).map(|i| force_on(i, leaf_cand)).collect()
+                })
+                .collect();
+            per_leaf.into_iter().flatten().collect()
+        };
         let p = &mut self.particles;
-        for (i, (a, dt)) in res.enumerate() {
+        for (i, (a, dt)) in res.into_iter().enumerate() {
             p.acc_hydro[i] = a;
             p.dt_wanted[i] = dt;
         }

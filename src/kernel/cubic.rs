@@ -13,27 +13,30 @@ impl Kernel for CubicSpline {
     const SUPPORT_Q: f64 = 2.0;
     const NORM_3D: f64 = std::f64::consts::FRAC_1_PI;
 
+    // Both pieces are evaluated and one is selected, without a branch: in
+    // a neighbour loop q < 1 is a coin toss, and a mispredicted branch
+    // costs more than the few flops of the other piece.
     #[inline]
     fn f(q: f64) -> f64 {
+        let inner = 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+        let t = (2.0 - q).max(0.0);
+        let outer = 0.25 * t * t * t;
         if q < 1.0 {
-            1.0 - 1.5 * q * q + 0.75 * q * q * q
-        } else if q < 2.0 {
-            let t = 2.0 - q;
-            0.25 * t * t * t
+            inner
         } else {
-            0.0
+            outer
         }
     }
 
     #[inline]
     fn df_dq(q: f64) -> f64 {
+        let inner = -3.0 * q + 2.25 * q * q;
+        let t = (2.0 - q).max(0.0);
+        let outer = -0.75 * t * t;
         if q < 1.0 {
-            -3.0 * q + 2.25 * q * q
-        } else if q < 2.0 {
-            let t = 2.0 - q;
-            -0.75 * t * t
+            inner
         } else {
-            0.0
+            outer
         }
     }
 }

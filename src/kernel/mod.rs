@@ -44,6 +44,27 @@ pub trait Kernel: Sync + Send {
         -Self::NORM_3D * hinv * hinv * hinv * hinv * (3.0 * Self::f(q) + q * Self::df_dq(q))
     }
 
+    /// `W` given `1/h` (for loops that hold h fixed: no division per pair).
+    #[inline(always)]
+    fn w_hinv(r: f64, hinv: f64) -> f64 {
+        Self::NORM_3D * hinv * hinv * hinv * Self::f(r * hinv)
+    }
+
+    /// `dW/dr` given `1/h`.
+    #[inline(always)]
+    fn dw_dr_hinv(r: f64, hinv: f64) -> f64 {
+        let h2 = hinv * hinv;
+        Self::NORM_3D * h2 * h2 * Self::df_dq(r * hinv)
+    }
+
+    /// `dW/dh` given `1/h`.
+    #[inline(always)]
+    fn dw_dh_hinv(r: f64, hinv: f64) -> f64 {
+        let q = r * hinv;
+        let h2 = hinv * hinv;
+        -Self::NORM_3D * h2 * h2 * (3.0 * Self::f(q) + q * Self::df_dq(q))
+    }
+
     /// Support radius `SUPPORT_Q * h`.
     #[inline]
     fn support_radius(h: f64) -> f64 {

@@ -18,5 +18,7 @@
 
 pub mod brute;
 mod kdtree;
+pub mod lists;
 
 pub use kdtree::KdTree;
+pub use lists::NeighbourLists;

@@ -21,7 +21,9 @@ pub struct ArtificialViscosity {
 const EPS: f64 = 0.01;
 
 /// Returns `(Pi_ij, mu_ij)`; `vdotr = v_ij . r_ij`, `r2 = |r_ij|^2`,
-/// `h_ij`, `c_ij`, `rho_ij` the pair means.
+/// `h_ij`, `c_ij`, `rho_ij` the pair means. Both are zero for a receding
+/// pair (`vdotr >= 0`); written without a branch, as it runs in the
+/// innermost neighbour loop where approaching and receding are a coin toss.
 #[inline]
 pub fn monaghan_1992_pi(
     visc: &ArtificialViscosity,
@@ -31,10 +33,7 @@ pub fn monaghan_1992_pi(
     c_ij: f64,
     rho_ij: f64,
 ) -> (f64, f64) {
-    if vdotr >= 0.0 {
-        return (0.0, 0.0);
-    }
-    let mu = h_ij * vdotr / (r2 + EPS * h_ij * h_ij);
+    let mu = h_ij * vdotr.min(0.0) / (r2 + EPS * h_ij * h_ij);
     ((-visc.alpha * c_ij * mu + visc.beta * mu * mu) / rho_ij, mu)
 }
 

@@ -1,0 +1,112 @@
+//! Per-particle neighbour lists, built once per force evaluation.
+//!
+//! The density pass walks the tree once per leaf and filters the leaf's
+//! candidates per particle; each particle keeps every j with
+//! `|r_ij| < LIST_Q max(h_i, h_j)` at the smoothing lengths the pass started
+//! from, `LIST_Q = MARGIN * support`. The force and drag passes then loop over
+//! these lists instead of walking the tree again. The lists stay exact for the
+//! symmetric force condition `|r_ij| < support max(h_i, h_j)` at the new
+//! smoothing lengths as long as no h grew by more than `MARGIN`
+//! ([`NeighbourLists::covers`]); otherwise the caller walks the tree.
+
+use crate::domain::Domain;
+use crate::particles::Vec3;
+use rayon::prelude::*;
+
+/// Relative growth of h a list tolerates (10%).
+pub const MARGIN: f64 = 1.1;
+
+/// Flattened lists: particle i's neighbours are `list[start[i]..start[i + 1]]`.
+#[derive(Debug, Clone, Default)]
+pub struct NeighbourLists {
+    start: Vec<usize>,
+    list: Vec<u32>,
+    /// Largest h_new / h_old of the pass that built the lists.
+    pub max_growth: f64,
+}
+
+impl NeighbourLists {
+    /// Lists from per-particle chunks given in particle order: `counts[k]`
+    /// entries of `flat` belong to particle k.
+    pub fn from_chunks<'a>(chunks: impl Iterator<Item = (&'a [u32], &'a [u32])>) -> Self {
+        let mut out = NeighbourLists {
+            start: vec![0],
+            list: Vec::new(),
+            max_growth: 0.0,
+        };
+        for (counts, flat) in chunks {
+            let mut at = 0;
+            for &c in counts {
+                out.list.extend_from_slice(&flat[at..at + c as usize]);
+                at += c as usize;
+                out.start.push(out.list.len());
+            }
+        }
+        out
+    }
+
+    /// Number of particles with a list.
+    pub fn len(&self) -> usize {
+        self.start.len().saturating_sub(1)
+    }
+
+    /// True if no particle has a list.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Particle i's list.
+    #[inline]
+    pub fn of(&self, i: usize) -> &[u32] {
+        &self.list[self.start[i]..self.start[i + 1]]
+    }
+
+    /// Total entries (sum of list lengths).
+    pub fn entries(&self) -> usize {
+        self.list.len()
+    }
+
+    /// True if the lists hold every symmetric neighbour at the new h.
+    pub fn covers(&self) -> bool {
+        self.max_growth <= MARGIN
+    }
+
+    /// The exact symmetric lists at the current smoothing lengths: each
+    /// particle keeps the j (other than itself) with
+    /// `|r_ij| < support max(h_i, h_j)`, in the same order. Only valid when
+    /// [`Self::covers`]; a gather per particle, so independent of the threads.
+    pub fn compact(&self, pos: &[Vec3], h: &[f64], support: f64, domain: &Domain) -> Self {
+        const CHUNK: usize = 1024;
+        let n = self.len();
+        let periodic = domain.any_periodic();
+        let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|c| {
+                let (a, b) = (c * CHUNK, ((c + 1) * CHUNK).min(n));
+                let mut counts = Vec::with_capacity(b - a);
+                let mut flat = Vec::with_capacity(self.start[b] - self.start[a]);
+                for i in a..b {
+                    let before = flat.len();
+                    let (xi, hi) = (pos[i], h[i]);
+                    for &j in self.of(i) {
+                        let ju = j as usize;
+                        let mut d = xi - pos[ju];
+                        if periodic {
+                            d = domain.min_image(d);
+                        }
+                        let r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                        let rs = support * hi.max(h[ju]);
+                        if r2 < rs * rs && ju != i {
+                            flat.push(j);
+                        }
+                    }
+                    counts.push((flat.len() - before) as u32);
+                }
+                (counts, flat)
+            })
+            .collect();
+        let mut out = Self::from_chunks(parts.iter().map(|(c, f)| (c.as_slice(), f.as_slice())));
+        out.max_growth = 1.0;
+        out
+    }
+}
