@@ -176,6 +176,9 @@ pub struct BuildContext<'a> {
     pub star: Option<(Vec3, f64)>,
     /// The density pass's neighbour lists, used when they cover the new h.
     pub lists: Option<&'a NeighbourLists>,
+    /// Build only for these dust particles (block timesteps); others get no
+    /// pairs and keep their drag properties.
+    pub active: Option<&'a [bool]>,
 }
 
 impl DragPairs {
@@ -185,13 +188,14 @@ impl DragPairs {
         let tree = ctx.tree;
         let domain = ctx.domain;
         let pr = &*p;
+        let wanted = |i: usize| pr.phase[i] == Phase::Dust && ctx.active.is_none_or(|a| a[i]);
         let per_leaf: Vec<Vec<(Option<DustDrag>, Vec<DragPair>)>> = match ctx.lists {
             // the density pass's lists hold every symmetric neighbour
             Some(lists) if lists.covers() => vec![(0..pr.len())
                 .into_par_iter()
                 .with_min_len(256)
                 .map(|i| {
-                    if pr.phase[i] != Phase::Dust {
+                    if !wanted(i) {
                         return (None, Vec::new());
                     }
                     let (d, pairs) = dust_pairs(pr, i, lists.of(i), domain, ctx.star, dp);
@@ -202,13 +206,13 @@ impl DragPairs {
                 .leaves()
                 .par_iter()
                 .map_init(Vec::<u32>::new, |cand, &(node, start, end)| {
-                    if (start..end).all(|i| pr.phase[i] != Phase::Dust) {
+                    if !(start..end).any(wanted) {
                         return (start..end).map(|_| (None, Vec::new())).collect();
                     }
                     tree.leaf_candidates_symmetric(node, sq, cand);
                     (start..end)
                         .map(|i| {
-                            if pr.phase[i] != Phase::Dust {
+                            if !wanted(i) {
                                 return (None, Vec::new());
                             }
                             let (d, pairs) = dust_pairs(pr, i, cand, domain, ctx.star, dp);
@@ -283,6 +287,104 @@ impl DragPairs {
             }
         }
         n
+    }
+
+    /// Block timesteps: integrate each dust particle's pairs over its own
+    /// `dt[i]` (zero: untouched), in `substeps(dt[i])` sub-steps. With
+    /// back-reaction the dust particles are swept in index order on one
+    /// thread (each sweep sees what the previous wrote); without it they run
+    /// in parallel. Returns the largest sub-step count.
+    pub fn apply_per_dust(&self, vel: &mut [Vec3], mass: &[f64], dt: &[f64], dp: &DragParams) -> u32 {
+        if self.pairs.is_empty() {
+            return 0;
+        }
+        match dp.scheme {
+            DragScheme::Monaghan1997 => self.sweep_per_dust::<ImplicitMonaghan1997>(vel, mass, dt, dp),
+            DragScheme::Exponential => self.sweep_per_dust::<ExponentialPair>(vel, mass, dt, dp),
+        }
+    }
+
+    fn sweep_per_dust<S: PairScheme>(
+        &self,
+        vel: &mut [Vec3],
+        mass: &[f64],
+        dt: &[f64],
+        dp: &DragParams,
+    ) -> u32 {
+        let ow = dp.one_way;
+        let n_dust = self.start.len() - 1;
+        let plan = |i: usize| -> (u32, f64) {
+            if dt[i] > 0.0 && self.start[i + 1] > self.start[i] {
+                let n = self.substeps(dt[i], dp);
+                (n, dt[i] / n as f64)
+            } else {
+                (0, 0.0)
+            }
+        };
+        let mut most = 0;
+        if dp.back_reaction {
+            for i in 0..n_dust {
+                let (n, ds) = plan(i);
+                most = most.max(n);
+                for _ in 0..n {
+                    for pr in &self.pairs[self.start[i]..self.start[i + 1]] {
+                        let g = pr.gas as usize;
+                        let kick = S::update(
+                            &PairState {
+                                v_dust: vel[i],
+                                v_gas: vel[g],
+                                m_dust: mass[i],
+                                m_gas: mass[g],
+                                r: pr.r,
+                                s: pr.s,
+                            },
+                            ds,
+                            true,
+                            ow,
+                        );
+                        vel[i] += kick.dv_dust;
+                        vel[g] += kick.dv_gas;
+                    }
+                }
+            }
+        } else {
+            let v: &[Vec3] = vel;
+            let new: Vec<(usize, Vec3, u32)> = (0..n_dust)
+                .into_par_iter()
+                .filter_map(|i| {
+                    let (n, ds) = plan(i);
+                    if n == 0 {
+                        return None;
+                    }
+                    let mut vi = v[i];
+                    for _ in 0..n {
+                        for pr in &self.pairs[self.start[i]..self.start[i + 1]] {
+                            let g = pr.gas as usize;
+                            let kick = S::update(
+                                &PairState {
+                                    v_dust: vi,
+                                    v_gas: v[g],
+                                    m_dust: mass[i],
+                                    m_gas: mass[g],
+                                    r: pr.r,
+                                    s: pr.s,
+                                },
+                                ds,
+                                false,
+                                ow,
+                            );
+                            vi += kick.dv_dust;
+                        }
+                    }
+                    Some((i, vi, n))
+                })
+                .collect();
+            for (i, vi, n) in new {
+                vel[i] = vi;
+                most = most.max(n);
+            }
+        }
+        most
     }
 
     fn sweep<S: PairScheme>(&self, vel: &mut [Vec3], mass: &[f64], dt: f64, dp: &DragParams) {

@@ -3,6 +3,7 @@
 
 use crate::config::{
     AddDustConfig, DragConfig, DragLawConfig, EosConfig, Experiment, GrainConfig, SetupConfig,
+    TimestepsConfig,
 };
 use crate::drag_step::{DragLaw, DragParams};
 use crate::eos::Eos;
@@ -14,7 +15,9 @@ use crate::setup::dusty_shock::DustyShock;
 use crate::setup::dusty_wave::DustyWave;
 use crate::setup::settling_column::SettlingColumn;
 use crate::setup::{disk::Disk, shocktube::ShockTube, soundwave::SoundWave, InitialConditions};
-use crate::simulation::{AccretionAccount, Observer, Params, RunError, Simulation, Star};
+use crate::simulation::{
+    AccretionAccount, BlockParams, Observer, Params, RunError, Simulation, Star,
+};
 use crate::units;
 use std::path::{Path, PathBuf};
 
@@ -46,6 +49,17 @@ pub fn params_of(exp: &Experiment) -> Params {
         h_floor_scale_height: p.h_floor_scale_height,
         vertical_gravity_omega: settling_column_of(exp).map(|c| c.omega),
         gas_damping_time: None,
+        block: match i.timesteps {
+            TimestepsConfig::Global => None,
+            TimestepsConfig::Block {
+                limiter_bins,
+                max_levels,
+            } => Some(BlockParams {
+                limiter_bins,
+                max_levels,
+                ..BlockParams::default()
+            }),
+        },
         uniform_field: p.uniform_field.map(|u| {
             (
                 u.phase,

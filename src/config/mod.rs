@@ -509,6 +509,36 @@ pub struct IntegratorConfig {
     /// last one (default 120).
     #[serde(default = "d_ckpt_s")]
     pub checkpoint_every_wall_s: f64,
+    /// One global timestep (default) or hierarchical block timesteps.
+    #[serde(default)]
+    pub timesteps: TimestepsConfig,
+}
+
+/// How particles share timesteps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum TimestepsConfig {
+    /// Every particle takes the smallest step any particle needs.
+    #[default]
+    Global,
+    /// Power-of-two bins, one per particle, with the Saitoh & Makino limiter.
+    Block {
+        /// A gas particle's step may be at most 2^limiter_bins times any
+        /// neighbour's (default 2).
+        #[serde(default = "d_limiter_bins")]
+        limiter_bins: u8,
+        /// Most bins below the longest step (default 30).
+        #[serde(default = "d_max_levels")]
+        max_levels: u8,
+    },
+}
+
+fn d_limiter_bins() -> u8 {
+    2
+}
+
+fn d_max_levels() -> u8 {
+    30
 }
 
 fn d_ckpt_s() -> f64 {
@@ -939,6 +969,14 @@ impl Experiment {
             inf,
             true,
         )?;
+        if let TimestepsConfig::Block {
+            limiter_bins,
+            max_levels,
+        } = i.timesteps
+        {
+            c.count("integrator.timesteps.limiter_bins", limiter_bins as usize, 1, 8)?;
+            c.count("integrator.timesteps.max_levels", max_levels as usize, 1, 40)?;
+        }
         Ok(())
     }
 }

@@ -142,6 +142,28 @@ impl KdTree {
         }
     }
 
+    /// Number of particles in the tree.
+    pub fn len(&self) -> usize {
+        self.order.len()
+    }
+
+    /// True if the tree holds no particle.
+    pub fn is_empty(&self) -> bool {
+        self.order.is_empty()
+    }
+
+    /// The same particles have moved: take their new positions and
+    /// smoothing lengths and recompute the node boxes and h_max, keeping the
+    /// structure. Queries stay exact; they slow down as particles that were
+    /// neighbours at the build drift apart.
+    pub fn refit(&mut self, pos: &[Vec3], h: &[f64]) {
+        for (s, &i) in self.order.iter().enumerate() {
+            self.pts[s] = pos[i as usize].into();
+            self.hs[s] = h[i as usize];
+        }
+        self.refresh_bounds();
+    }
+
     /// Replace the smoothing lengths (same particles, same positions) and
     /// update the per-node h_max.
     pub fn update_h(&mut self, h: &[f64]) {

@@ -25,6 +25,10 @@ use crate::physics::{density, gravity, hydro, viscosity};
 use rayon::prelude::*;
 use std::fmt;
 
+mod block;
+pub use block::BlockParams;
+use block::BlockState;
+
 /// The kernel used throughout.
 pub type K = CubicSpline;
 
@@ -60,6 +64,8 @@ pub struct Params {
     pub vertical_gravity_omega: Option<f64>,
     /// Relaxation only: gas velocities decay as exp(-dt / tau) each step.
     pub gas_damping_time: Option<f64>,
+    /// Hierarchical block timesteps (`None`: one global timestep).
+    pub block: Option<BlockParams>,
 }
 
 /// Which neighbours set h.
@@ -92,6 +98,7 @@ impl Default for Params {
             h_floor_scale_height: false,
             vertical_gravity_omega: None,
             gas_damping_time: None,
+            block: None,
         }
     }
 }
@@ -202,6 +209,19 @@ pub struct PassStats {
     pub force_s: f64,
     /// Drag sub-steps of the last half-step drag operator.
     pub drag_substeps: u32,
+    /// Particle updates (density + force) so far.
+    pub updates: u64,
+    /// Tree rebuilds so far.
+    pub rebuilds: u64,
+    /// Block ticks (force evaluations of any subset) so far.
+    pub ticks: u64,
+    /// Steps cut short by the timestep limiter so far.
+    pub woken: u64,
+    /// Wall seconds in tree builds, refits and re-sorting so far.
+    pub tree_s: f64,
+    /// Tree candidates per neighbour-list entry in the last density pass
+    /// (grows as a refitted tree degrades).
+    pub candidates_per_entry: f64,
 }
 
 /// A running simulation.
@@ -229,6 +249,56 @@ pub struct Simulation {
     pub(crate) drag_pairs: DragPairs,
     /// Neighbour lists of the last density pass.
     lists: NeighbourLists,
+    /// The tree of the last pass (refitted between rebuilds).
+    tree: Option<KdTree>,
+    /// Per-particle block-timestep state (empty with a global timestep).
+    block: BlockState,
+}
+
+/// The accelerations that do not come from the particles: the star's pull,
+/// a uniform field on one phase, and a local vertical gravity.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ExternalField {
+    /// (position, GM) of the star.
+    pub star: Option<(Vec3, f64)>,
+    /// Phase and acceleration of the uniform field.
+    pub uniform: Option<(Phase, Vec3)>,
+    /// Omega of `g_z = -Omega^2 z`.
+    pub vertical_omega: Option<f64>,
+}
+
+impl ExternalField {
+    /// The acceleration at `x` of a particle of phase `phase`.
+    #[inline]
+    pub fn at(&self, x: Vec3, phase: Phase) -> Vec3 {
+        let mut a = match self.star {
+            Some((xs, m)) => gravity::point_mass_acceleration(x - xs, m),
+            None => Vec3::zeros(),
+        };
+        if let Some((fp, g)) = self.uniform {
+            if fp == phase {
+                a += g;
+            }
+        }
+        if let Some(om) = self.vertical_omega {
+            a[2] -= om * om * x[2];
+        }
+        a
+    }
+
+    /// True if there is any external acceleration.
+    pub fn any(&self) -> bool {
+        self.star.is_some() || self.uniform.is_some() || self.vertical_omega.is_some()
+    }
+}
+
+/// How a hydro pass updates the tree.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum TreeMode {
+    /// Build anew and re-sort the particle arrays into its order.
+    Rebuild,
+    /// Keep the structure, update positions, boxes and h_max.
+    Refit,
 }
 
 const CHUNK: usize = 4096;
@@ -311,13 +381,16 @@ impl LeafCandidates {
 
 /// One leaf's share of the density pass.
 struct LeafDensity {
-    solves: Vec<HSolve>,
+    /// `None` for an inactive particle.
+    solves: Vec<Option<HSolve>>,
     /// Neighbour-list length of each particle of the leaf.
     counts: Vec<u32>,
     /// The lists, concatenated.
     flat: Vec<u32>,
     /// Largest h_new / h_old in the leaf.
     max_growth: f64,
+    /// Sum over the leaf's active particles of their candidate counts.
+    candidates: u64,
 }
 
 /// Sum of `f(i)` for i in 0..n, in fixed chunks so that the result does not
@@ -359,6 +432,8 @@ impl Simulation {
             vel_pred: vec![Vec3::zeros(); n],
             drag_pairs: DragPairs::default(),
             lists: NeighbourLists::default(),
+            tree: None,
+            block: BlockState::default(),
         }
     }
 
@@ -373,15 +448,39 @@ impl Simulation {
     /// Density (with the h solve) and the hydrodynamic force, using the
     /// predicted velocities for viscosity. Sets `dt_next`.
     pub fn compute_hydro(&mut self) -> Result<(), RunError> {
-        let mut tree = KdTree::build(&self.particles.pos, &self.particles.h, self.domain);
-        // Keep the particle arrays in tree order, so that neighbours are
-        // close in memory. Deterministic: the tree build is.
-        let order = tree.order().to_vec();
-        self.particles.permute(&order);
-        self.vel_pred = order.iter().map(|&i| self.vel_pred[i as usize]).collect();
-        tree.relabel_to_tree_order();
+        self.hydro_pass(None, TreeMode::Rebuild)
+    }
+
+    /// The density, force and drag-pair passes for the particles active at
+    /// block tick `tick` (all particles for `None`). The tree is rebuilt
+    /// (particle arrays re-sorted into its order) or refitted to the moved
+    /// positions.
+    pub(crate) fn hydro_pass(&mut self, tick: Option<u64>, mode: TreeMode) -> Result<(), RunError> {
         let t0 = std::time::Instant::now();
-        self.density_pass(&tree)?;
+        let mut tree = match (mode, self.tree.take()) {
+            (TreeMode::Refit, Some(mut tree)) if tree.len() == self.particles.len() => {
+                tree.refit(&self.particles.pos, &self.particles.h);
+                tree
+            }
+            _ => {
+                let mut tree = KdTree::build(&self.particles.pos, &self.particles.h, self.domain);
+                // Keep the particle arrays in tree order, so that neighbours
+                // are close in memory. Deterministic: the tree build is.
+                let order = tree.order().to_vec();
+                self.particles.permute(&order);
+                self.vel_pred = order.iter().map(|&i| self.vel_pred[i as usize]).collect();
+                self.block.permute(&order);
+                tree.relabel_to_tree_order();
+                self.stats.rebuilds += 1;
+                tree
+            }
+        };
+        let active: Option<Vec<bool>> =
+            tick.map(|t| self.block.end.iter().map(|&e| e == t).collect());
+        let active = active.as_deref();
+        self.stats.tree_s += t0.elapsed().as_secs_f64();
+        let t0 = std::time::Instant::now();
+        self.density_pass(&tree, active)?;
         let t1 = t0.elapsed().as_secs_f64();
         tree.update_h(&self.particles.h);
         if self.lists.covers() {
@@ -394,7 +493,7 @@ impl Simulation {
             );
         }
         let t2 = t0.elapsed().as_secs_f64();
-        self.force_pass(&tree);
+        self.force_pass(&tree, active);
         self.stats.density_s = t1;
         self.stats.force_s = t0.elapsed().as_secs_f64() - t2;
         if let Some(dp) = self.params.drag {
@@ -403,9 +502,11 @@ impl Simulation {
                 domain: self.domain,
                 star: self.star.map(|s| (s.pos, s.mass)),
                 lists: Some(&self.lists),
+                active,
             };
             self.drag_pairs = DragPairs::build(&mut self.particles, &ctx, &dp);
         }
+        self.tree = Some(tree);
         Ok(())
     }
 
@@ -510,7 +611,7 @@ impl Simulation {
         }
     }
 
-    fn density_pass(&mut self, tree: &KdTree) -> Result<(), RunError> {
+    fn density_pass(&mut self, tree: &KdTree, active: Option<&[bool]>) -> Result<(), RunError> {
         let p = &self.particles;
         let domain = self.domain;
         let sq = K::SUPPORT_Q;
@@ -539,15 +640,29 @@ impl Simulation {
                     )
                 },
                 |(leaf_cand, cand, lc), &(node, start, end)| {
-                    tree.leaf_candidates_symmetric(node, list_q, leaf_cand);
-                    lc.load(leaf_cand, p);
+                    let is_active = |i: usize| active.is_none_or(|a| a[i]);
                     let mut out = LeafDensity {
                         solves: Vec::with_capacity(end - start),
                         counts: Vec::with_capacity(end - start),
-                        flat: Vec::with_capacity((end - start) * 96),
+                        flat: Vec::new(),
                         max_growth: 0.0,
+                        candidates: 0,
                     };
+                    if !(start..end).any(is_active) {
+                        out.counts.resize(end - start, 0);
+                        out.solves.resize(end - start, None);
+                        return out;
+                    }
+                    tree.leaf_candidates_symmetric(node, list_q, leaf_cand);
+                    lc.load(leaf_cand, p);
+                    out.flat.reserve((end - start) * 96);
                     for i in start..end {
+                        if !is_active(i) {
+                            out.counts.push(0);
+                            out.solves.push(None);
+                            continue;
+                        }
+                        out.candidates += leaf_cand.len() as u64;
                         let xi = p.pos[i];
                         let hi = p.h[i];
                         lc.select(xi, hi, list_q, periodic.then_some(&domain));
@@ -583,7 +698,7 @@ impl Simulation {
                         if let Ok((h, _, _)) = r {
                             out.max_growth = out.max_growth.max(h / hi);
                         }
-                        out.solves.push(r);
+                        out.solves.push(Some(r));
                     }
                     out
                 },
@@ -595,11 +710,16 @@ impl Simulation {
                 .map(|l| (l.counts.as_slice(), l.flat.as_slice())),
         );
         lists.max_growth = per_leaf.iter().map(|l| l.max_growth).fold(0.0, f64::max);
+        let candidates: u64 = per_leaf.iter().map(|l| l.candidates).sum();
+        let entries = lists.entries() as f64;
         self.lists = lists;
-        let per_leaf: Vec<Vec<HSolve>> = per_leaf.into_iter().map(|l| l.solves).collect();
+        let per_leaf: Vec<Vec<Option<HSolve>>> = per_leaf.into_iter().map(|l| l.solves).collect();
         let out = per_leaf.into_iter().flatten();
         let mut nsum = 0u64;
+        let mut n_active = 0u64;
         for (i, r) in out.enumerate() {
+            let Some(r) = r else { continue };
+            n_active += 1;
             match r {
                 Ok((h, s, omega)) => {
                     let pt = &mut self.particles;
@@ -622,17 +742,27 @@ impl Simulation {
                 }
             }
         }
-        self.stats.mean_neighbours = nsum as f64 / self.particles.len().max(1) as f64;
+        self.stats.mean_neighbours = nsum as f64 / n_active.max(1) as f64;
+        self.stats.candidates_per_entry = candidates as f64 / entries.max(1.0);
+        self.stats.updates += n_active;
         Ok(())
     }
 
-    fn force_pass(&mut self, tree: &KdTree) {
+    fn force_pass(&mut self, tree: &KdTree, active: Option<&[bool]>) {
         let eos = self.eos;
+        let is_active = |i: usize| active.is_none_or(|a| a[i]);
         let p = &mut self.particles;
+        // the sound speed at the new position of each active particle;
+        // inactive ones keep theirs, consistent with their density
         p.sound_speed
             .par_iter_mut()
             .zip(p.pos.par_iter())
-            .for_each(|(c, x)| *c = eos.sound_speed(x));
+            .enumerate()
+            .for_each(|(i, (c, x))| {
+                if is_active(i) {
+                    *c = eos.sound_speed(x)
+                }
+            });
         // per particle, once: gas theta P / (Omega rho^2) (eq. 11; dust: no
         // pressure), the pressure, and 1/h
         let pr: Vec<f64> = (0..p.len())
@@ -736,36 +866,50 @@ impl Simulation {
             };
             (a, dt)
         };
-        let res: Vec<(Vec3, f64)> = if self.lists.covers() {
+        let res: Vec<(usize, Vec3, f64)> = if self.lists.covers() {
             // the density pass's lists hold every symmetric neighbour
             let lists = &self.lists;
             (0..p.len())
                 .into_par_iter()
                 .with_min_len(256)
-                .map(|i| force_on(i, lists.of(i)))
+                .filter(|&i| is_active(i))
+                .map(|i| {
+                    let (a, dt) = force_on(i, lists.of(i));
+                    (i, a, dt)
+                })
                 .collect()
         } else {
             // some h grew past the lists' margin: walk the tree
-            let per_leaf: Vec<Vec<(Vec3, f64)>> = tree
+            let per_leaf: Vec<Vec<(usize, Vec3, f64)>> = tree
                 .leaves()
                 .par_iter()
                 .map_init(Vec::<u32>::new, |leaf_cand, &(node, start, end)| {
+                    if !(start..end).any(is_active) {
+                        return Vec::new();
+                    }
                     tree.leaf_candidates_symmetric(node, sq, leaf_cand);
-                    (start..end).map(|i| force_on(i, leaf_cand)).collect()
+                    (start..end)
+                        .filter(|&i| is_active(i))
+                        .map(|i| {
+                            let (a, dt) = force_on(i, leaf_cand);
+                            (i, a, dt)
+                        })
+                        .collect()
                 })
                 .collect();
             per_leaf.into_iter().flatten().collect()
         };
         let p = &mut self.particles;
-        for (i, (a, dt)) in res.into_iter().enumerate() {
+        for (i, a, dt) in res {
             p.acc_hydro[i] = a;
             p.dt_wanted[i] = dt;
         }
-        self.dt_next = p
-            .dt_wanted
-            .iter()
-            .copied()
-            .fold(self.params.dt_max, f64::min);
+        if active.is_none() {
+            self.dt_next = match self.params.block {
+                None => p.dt_wanted.iter().copied().fold(self.params.dt_max, f64::min),
+                Some(bp) => block::cycle_length(&p.dt_wanted, self.params.dt_max, bp),
+            };
+        }
     }
 
     /// Star gravity (and the uniform field) on every particle at the
@@ -777,25 +921,21 @@ impl Simulation {
         if star.is_none() && field.is_none() && vertical.is_none() {
             return;
         }
+        let ext = self.external_field();
         let p = &mut self.particles;
         p.acc_ext
             .par_iter_mut()
             .zip(p.pos.par_iter())
             .zip(p.phase.par_iter())
-            .for_each(|((a, x), ph)| {
-                *a = match star {
-                    Some(s) => gravity::point_mass_acceleration(x - s.pos, s.mass),
-                    None => Vec3::zeros(),
-                };
-                if let Some((fp, g)) = field {
-                    if fp == *ph {
-                        *a += g;
-                    }
-                }
-                if let Some(om) = vertical {
-                    a[2] -= om * om * x[2];
-                }
-            });
+            .for_each(|((a, x), ph)| *a = ext.at(*x, *ph));
+    }
+
+    fn external_field(&self) -> ExternalField {
+        ExternalField {
+            star: self.star.map(|s| (s.pos, s.mass)),
+            uniform: self.params.uniform_field,
+            vertical_omega: self.params.vertical_gravity_omega,
+        }
     }
 
     /// Acceleration of the star from the particles: `-sum m_j a_j / M`,
@@ -889,6 +1029,8 @@ impl Simulation {
         self.particles.retain_mask(&keep);
         let mut k = keep.iter();
         self.vel_pred.retain(|_| *k.next().expect("mask"));
+        self.block.retain(&keep);
+        self.tree = None;
     }
 
     /// Integrate the dust-gas drag over `dt` at the current positions, with
@@ -904,6 +1046,8 @@ impl Simulation {
     /// checkpoint); the predicted velocities are recomputed by the next step.
     pub(crate) fn restore(&mut self, particles: Particles, drag_pairs: DragPairs) {
         self.vel_pred = particles.vel.clone();
+        self.tree = None;
+        self.block = BlockState::default();
         self.particles = particles;
         self.drag_pairs = drag_pairs;
     }
@@ -965,7 +1109,11 @@ impl Simulation {
     ) -> Result<(), RunError> {
         while self.time < t_end * (1.0 - 1e-14) {
             let dt = self.dt_next.min(t_end - self.time);
-            self.advance(dt)?;
+            if self.params.block.is_some() {
+                self.advance_block(dt)?;
+            } else {
+                self.advance(dt)?;
+            }
             for o in observers.iter_mut() {
                 o.observe(self).map_err(RunError::Observer)?;
             }

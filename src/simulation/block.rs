@@ -1,0 +1,469 @@
+//! Hierarchical block timesteps: one step per particle, in power-of-two bins
+//! (as GADGET-2 and Phantom).
+//!
+//! [`Simulation::advance_block`] integrates one *cycle* of length T from a
+//! synchronised state to the next. Inside it time is counted in integer
+//! ticks, `2^levels` per cycle; particle i steps with `T / 2^bin_i`, from
+//! tick `t0_i` to tick `end_i`. The cycle opens with every particle's drag
+//! half and hydro half kick; then, at each tick where some step ends:
+//! 1. every particle (and the star) moves to the tick under the external
+//!    field: kick-drift-kick sub-cycles of the star's pull per particle, each
+//!    at most `star_dt_factor / Omega_K` (the operator-split star gravity of
+//!    the global step, at the finest cadence for everyone);
+//! 2. the tree is refitted to the new positions, or rebuilt with the arrays
+//!    re-sorted when it has degraded, a particle is to be accreted, or half
+//!    the particles are active;
+//! 3. every particle's velocity is predicted to the tick with the hydro
+//!    acceleration of its step, `v + a ((t - t0) - len/2)` (the kick of its
+//!    opening half is already in v);
+//! 4. density, h and force for the particles whose step ends; the others
+//!    enter the sums at their predicted position and velocity with their
+//!    last density, h and pressure;
+//! 5. for those particles: the closing half kick; a new bin from their
+//!    timestep criteria, at most `limiter_bins` coarser than any
+//!    neighbour's (Saitoh & Makino 2009; a dust particle no coarser than any
+//!    neighbour, so that its drag steps with the gas), and aligned so the
+//!    step ends on the cycle's grid; the closing and opening drag halves as
+//!    one implicit operator on the active dust particles' pairs; the opening
+//!    half kick;
+//! 6. neighbours whose steps are now too long are woken (Saitoh & Makino
+//!    2009): their step is cut to end at the next tick of the bin they need,
+//!    and their opening half kick corrected to the shortened length.
+//!
+//! A cycle ends with every particle active, so observers, snapshots and
+//! checkpoints only ever see synchronised states, and a resumed run repeats
+//! the cycle exactly. Every loop is a gather over particles or a sequential
+//! pass in index order, so the result is independent of the thread count.
+//!
+//! Known approximation: the drag applied at a woken dust particle's opening
+//! cannot be taken back, so its closing drag is cut instead; the step
+//! receives `max(len, drag_open)` of drag rather than `len`.
+
+use super::{RunError, Simulation, TreeMode};
+use crate::integrator::timestep;
+use crate::particles::{Phase, Vec3};
+use rayon::prelude::*;
+
+/// Parameters of the block timesteps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BlockParams {
+    /// Most bins below the cycle: the shortest step is `T / 2^max_levels`.
+    pub max_levels: u8,
+    /// A gas particle's bin may be at most this many bins coarser than any
+    /// neighbour's (2: steps within a factor of 4).
+    pub limiter_bins: u8,
+    /// Rebuild the tree when the tree candidates per neighbour-list entry
+    /// exceed this factor times their value after the last rebuild.
+    pub rebuild_degradation: f64,
+}
+
+impl Default for BlockParams {
+    fn default() -> Self {
+        BlockParams {
+            max_levels: 30,
+            limiter_bins: 2,
+            rebuild_degradation: 1.5,
+        }
+    }
+}
+
+/// The cycle length after a synchronised force evaluation: the longest step
+/// any particle wants, but no more than `dt_max` and no more than
+/// `2^max_levels` of the shortest.
+pub fn cycle_length(dt_wanted: &[f64], dt_max: f64, bp: BlockParams) -> f64 {
+    let finite = dt_wanted.iter().copied().filter(|d| d.is_finite());
+    let (lo, hi) = finite.fold((f64::INFINITY, 0.0f64), |(lo, hi), d| (lo.min(d), hi.max(d)));
+    if !lo.is_finite() {
+        return dt_max;
+    }
+    hi.min(dt_max)
+        .min(lo * 2f64.powi(bp.max_levels as i32))
+}
+
+/// The coarsest bin whose step `T / 2^k` does not exceed `dt` (at most
+/// `levels`).
+fn bin_for(dt: f64, t_cycle: f64, levels: u8) -> u8 {
+    if !(dt < t_cycle) {
+        return 0;
+    }
+    let mut k = (t_cycle / dt).log2().ceil().max(0.0) as u32;
+    // guard the rounding of log2 at exact powers of two
+    while k > 0 && t_cycle / 2f64.powi(k as i32 - 1) <= dt {
+        k -= 1;
+    }
+    while k < levels as u32 && t_cycle / 2f64.powi(k as i32) > dt {
+        k += 1;
+    }
+    k.min(levels as u32) as u8
+}
+
+/// Per-particle state inside a cycle (empty between cycles and with a
+/// global timestep).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct BlockState {
+    /// Tick at which the particle's step began.
+    pub t0: Vec<u64>,
+    /// Tick at which it ends.
+    pub end: Vec<u64>,
+    /// Its bin (the step it was given; a woken step is shorter).
+    pub bin: Vec<u8>,
+    /// Drag time applied at the step's opening.
+    pub drag_open: Vec<f64>,
+}
+
+impl BlockState {
+    pub fn permute(&mut self, order: &[u32]) {
+        if self.t0.is_empty() {
+            return;
+        }
+        fn perm<T: Copy>(v: &mut Vec<T>, order: &[u32]) {
+            *v = order.iter().map(|&i| v[i as usize]).collect();
+        }
+        perm(&mut self.t0, order);
+        perm(&mut self.end, order);
+        perm(&mut self.bin, order);
+        perm(&mut self.drag_open, order);
+    }
+
+    pub fn retain(&mut self, keep: &[bool]) {
+        if self.t0.is_empty() {
+            return;
+        }
+        fn ret<T>(v: &mut Vec<T>, keep: &[bool]) {
+            let mut k = keep.iter();
+            v.retain(|_| *k.next().expect("mask"));
+        }
+        ret(&mut self.t0, keep);
+        ret(&mut self.end, keep);
+        ret(&mut self.bin, keep);
+        ret(&mut self.drag_open, keep);
+    }
+}
+
+impl Simulation {
+    /// Integrate one block-timestep cycle of length `t_cycle` (see the
+    /// module documentation). Needs `params.block`; the state must be
+    /// synchronised (forces, timesteps and drag pairs of every particle
+    /// current), as [`Simulation::initialise`] and every cycle leave it.
+    pub fn advance_block(&mut self, t_cycle: f64) -> Result<(), RunError> {
+        if t_cycle.is_nan() || t_cycle <= 0.0 || t_cycle.is_infinite() {
+            return Err(RunError::TimestepCollapse {
+                dt: t_cycle,
+                step: self.step,
+            });
+        }
+        let bp = self.params.block.unwrap_or_default();
+        let n = self.particles.len();
+        let dt_min = self
+            .particles
+            .dt_wanted
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        let levels = if dt_min < t_cycle {
+            ((t_cycle / dt_min).log2().ceil() as u32).min(bp.max_levels as u32) as u8
+        } else {
+            0
+        };
+        let total: u64 = 1 << levels;
+        let tick_dt = t_cycle / total as f64;
+        // opening bins: the criteria, then the limiter to a fixed point
+        let mut bins: Vec<u8> = self
+            .particles
+            .dt_wanted
+            .iter()
+            .map(|&dt| bin_for(dt, t_cycle, levels))
+            .collect();
+        for _ in 0..=levels {
+            let limited = self.limit_bins(&bins, None, bp);
+            let changed = limited != bins;
+            bins = limited;
+            if !changed {
+                break;
+            }
+        }
+        self.block.t0 = vec![0; n];
+        self.block.end = bins.iter().map(|&b| 1u64 << (levels - b)).collect();
+        self.block.bin = bins;
+        let half: Vec<f64> = (0..n)
+            .map(|i| 0.5 * self.block.end[i] as f64 * tick_dt)
+            .collect();
+        self.block.drag_open = (0..n)
+            .map(|i| {
+                if self.particles.phase[i] == Phase::Dust {
+                    half[i]
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        // opening: the drag halves, then the hydro half kicks
+        if let Some(dp) = self.params.drag {
+            let p = &mut self.particles;
+            self.stats.drag_substeps =
+                self.drag_pairs
+                    .apply_per_dust(&mut p.vel, &p.mass, &self.block.drag_open, &dp);
+        }
+        {
+            let p = &mut self.particles;
+            p.vel
+                .par_iter_mut()
+                .zip(p.acc_hydro.par_iter())
+                .zip(half.par_iter())
+                .for_each(|((v, a), &h)| *v += a * h);
+        }
+        let mut t = 0u64;
+        let mut baseline = self.stats.candidates_per_entry;
+        while t < total {
+            let t_next = self.block.end.iter().copied().min().unwrap_or(total);
+            let inside = self.drift_block((t_next - t) as f64 * tick_dt);
+            t = t_next;
+            self.stats.ticks += 1;
+            let n_active = self.block.end.iter().filter(|&&e| e == t).count();
+            let degraded = baseline > 0.0
+                && self.stats.candidates_per_entry > bp.rebuild_degradation * baseline;
+            let rebuild = t == total || inside || 2 * n_active >= n || degraded;
+            if rebuild {
+                self.accrete();
+                self.check_finite()?;
+            }
+            self.predict_block(t, tick_dt);
+            let mode = if rebuild {
+                TreeMode::Rebuild
+            } else {
+                TreeMode::Refit
+            };
+            self.hydro_pass(Some(t), mode)?;
+            if rebuild {
+                baseline = self.stats.candidates_per_entry;
+            }
+            self.close_and_open(t, total, levels, tick_dt, bp);
+        }
+        self.block = BlockState::default();
+        self.time += t_cycle;
+        self.step += 1;
+        self.check_finite()
+    }
+
+    /// Bins after one limiter pass: each particle (or, with `only`, each
+    /// particle marked there) at least `bin_j - slack` for every neighbour
+    /// j (slack: `limiter_bins` for gas, 0 for dust). A gather over the
+    /// neighbour lists.
+    fn limit_bins(&self, bins: &[u8], only: Option<&[bool]>, bp: BlockParams) -> Vec<u8> {
+        let p = &self.particles;
+        let lists = &self.lists;
+        (0..bins.len())
+            .into_par_iter()
+            .with_min_len(1024)
+            .map(|i| {
+                if only.is_some_and(|o| !o[i]) || i >= lists.len() {
+                    return bins[i];
+                }
+                let slack = if p.phase[i] == Phase::Dust {
+                    0
+                } else {
+                    bp.limiter_bins
+                };
+                let need = lists
+                    .of(i)
+                    .iter()
+                    .map(|&j| bins[j as usize].saturating_sub(slack))
+                    .max()
+                    .unwrap_or(0);
+                bins[i].max(need)
+            })
+            .collect()
+    }
+
+    /// Move every particle and the star by `ds` under the external field,
+    /// each particle in its own kick-drift-kick sub-cycles of the star's
+    /// pull. Returns true if a particle is now inside the accretion radius.
+    fn drift_block(&mut self, ds: f64) -> bool {
+        let ext = self.external_field();
+        if !ext.any() {
+            let p = &mut self.particles;
+            crate::integrator::leapfrog::drift(&mut p.pos, &p.vel, ds, &self.domain);
+            return false;
+        }
+        let a_star0 = self.star_acceleration();
+        // the star's half kick, then its straight path during the step
+        let (xs0, vs_half, gm, fixed) = match self.star.as_mut() {
+            Some(s) => {
+                if !s.fixed {
+                    s.vel += a_star0 * (0.5 * ds);
+                }
+                (s.pos, if s.fixed { Vec3::zeros() } else { s.vel }, s.mass, s.fixed)
+            }
+            None => (Vec3::zeros(), Vec3::zeros(), 0.0, true),
+        };
+        let factor = self.params.star_dt_factor;
+        let domain = self.domain;
+        let periodic = domain.any_periodic();
+        let p = &mut self.particles;
+        p.pos
+            .par_iter_mut()
+            .zip(p.vel.par_iter_mut())
+            .zip(p.acc_ext.par_iter_mut())
+            .zip(p.phase.par_iter())
+            .with_min_len(512)
+            .for_each(|(((x, v), a), &ph)| {
+                let n_sub = match ext.star {
+                    Some(_) => {
+                        let dt_k = timestep::kepler_dt(factor, (*x - xs0).norm(), gm);
+                        (ds / dt_k).ceil().clamp(1.0, 1e6) as u32
+                    }
+                    None => 1,
+                };
+                let sub = ds / n_sub as f64;
+                let mut field = ext;
+                for k in 0..n_sub {
+                    *v += *a * (0.5 * sub);
+                    *x += *v * sub;
+                    if periodic {
+                        *x = domain.wrap(*x);
+                    }
+                    if let Some((_, m)) = ext.star {
+                        field.star = Some((xs0 + vs_half * ((k + 1) as f64 * sub), m));
+                    }
+                    *a = field.at(*x, ph);
+                    *v += *a * (0.5 * sub);
+                }
+            });
+        if let Some(s) = self.star.as_mut() {
+            if !fixed {
+                s.pos += vs_half * ds;
+            }
+        }
+        let a_star1 = self.star_acceleration();
+        if let Some(s) = self.star.as_mut() {
+            if !s.fixed {
+                s.vel += a_star1 * (0.5 * ds);
+            }
+        }
+        match self.star {
+            Some(s) => {
+                let r2 = s.accretion_radius * s.accretion_radius;
+                self.particles
+                    .pos
+                    .par_iter()
+                    .any(|x| (x - s.pos).norm_squared() < r2)
+            }
+            None => false,
+        }
+    }
+
+    /// Every particle's velocity predicted to tick `t` with the hydro
+    /// acceleration of its current step.
+    fn predict_block(&mut self, t: u64, tick_dt: f64) {
+        let p = &self.particles;
+        let b = &self.block;
+        self.vel_pred
+            .par_iter_mut()
+            .enumerate()
+            .with_min_len(1024)
+            .for_each(|(i, vp)| {
+                let since = (t - b.t0[i]) as f64 - 0.5 * (b.end[i] - b.t0[i]) as f64;
+                *vp = p.vel[i] + p.acc_hydro[i] * (since * tick_dt);
+            });
+    }
+
+    /// Close the steps that end at tick `t` and open the next ones; wake
+    /// neighbours whose steps are now too long.
+    fn close_and_open(&mut self, t: u64, total: u64, levels: u8, tick_dt: f64, bp: BlockParams) {
+        let n = self.particles.len();
+        let last = t == total;
+        let active: Vec<bool> = self.block.end.iter().map(|&e| e == t).collect();
+        let idx: Vec<usize> = (0..n).filter(|&i| active[i]).collect();
+        // closing half kick with the new acceleration, relaxation damping
+        for &i in &idx {
+            let len = (self.block.end[i] - self.block.t0[i]) as f64 * tick_dt;
+            let p = &mut self.particles;
+            p.vel[i] += p.acc_hydro[i] * (0.5 * len);
+            if let (Some(tau), Phase::Gas) = (self.params.gas_damping_time, p.phase[i]) {
+                p.vel[i] *= (-len / tau).exp();
+            }
+        }
+        // the next bins: criteria, limiter against the neighbours' bins,
+        // alignment to the tick
+        let mut new_bin = self.block.bin.clone();
+        if !last {
+            for &i in &idx {
+                new_bin[i] = bin_for(self.particles.dt_wanted[i], total as f64 * tick_dt, levels);
+            }
+            new_bin = self.limit_bins(&new_bin, Some(&active), bp);
+            for &i in &idx {
+                let mut k = new_bin[i];
+                while k < levels && t % (1u64 << (levels - k)) != 0 {
+                    k += 1;
+                }
+                new_bin[i] = k;
+            }
+        }
+        let new_len = |k: u8| (1u64 << (levels - k)) as f64 * tick_dt;
+        // drag: the closing half and the next opening half in one operator
+        if let Some(dp) = self.params.drag {
+            let mut dt = vec![0.0; n];
+            for &i in &idx {
+                if self.particles.phase[i] != Phase::Dust {
+                    continue;
+                }
+                let len = (self.block.end[i] - self.block.t0[i]) as f64 * tick_dt;
+                let closing = (len - self.block.drag_open[i]).max(0.0);
+                let opening = if last { 0.0 } else { 0.5 * new_len(new_bin[i]) };
+                dt[i] = closing + opening;
+            }
+            let p = &mut self.particles;
+            self.stats.drag_substeps = self.drag_pairs.apply_per_dust(&mut p.vel, &p.mass, &dt, &dp);
+        }
+        if last {
+            return;
+        }
+        // open the next steps
+        for &i in &idx {
+            let len = new_len(new_bin[i]);
+            let b = &mut self.block;
+            b.t0[i] = t;
+            b.end[i] = t + (1u64 << (levels - new_bin[i]));
+            b.bin[i] = new_bin[i];
+            b.drag_open[i] = if self.particles.phase[i] == Phase::Dust {
+                0.5 * len
+            } else {
+                0.0
+            };
+            let p = &mut self.particles;
+            p.vel[i] += p.acc_hydro[i] * (0.5 * len);
+        }
+        // wake inactive neighbours whose step is too long for the new bins
+        let mut need = vec![0u8; n];
+        for &i in &idx {
+            for &j in self.lists.of(i) {
+                let j = j as usize;
+                if active[j] {
+                    continue;
+                }
+                let slack = if self.particles.phase[j] == Phase::Dust {
+                    0
+                } else {
+                    bp.limiter_bins
+                };
+                need[j] = need[j].max(new_bin[i].saturating_sub(slack));
+            }
+        }
+        for j in 0..n {
+            if active[j] || need[j] <= self.block.bin[j] {
+                continue;
+            }
+            let step = 1u64 << (levels - need[j]);
+            let e = (t / step + 1) * step;
+            let b = &mut self.block;
+            if e < b.end[j] {
+                self.stats.woken += 1;
+                let shorter = (e - b.t0[j]) as f64 - (b.end[j] - b.t0[j]) as f64;
+                let p = &mut self.particles;
+                p.vel[j] += p.acc_hydro[j] * (0.5 * shorter * tick_dt);
+                b.end[j] = e;
+                b.bin[j] = need[j];
+            }
+        }
+    }
+}
