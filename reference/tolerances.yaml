@@ -166,3 +166,19 @@ settling_vs_terminal_velocity:
   value: 1.3e-1
   source: "the terminal-velocity solution of physics.md, v_z = -Omega^2 t_s(z) z (Garaud et al. 2004), for the same grains; measured max 1.10e-1"
   reason: "the terminal solution is the Omega t_s -> 0 limit: at Omega t_s = 0.21 the slow root of s^2 + s/t_s + Omega^2 = 0 decays 4.7% faster than Omega^2 t_s (8% lower rms after 8.5 / Omega), and grains start from rest (7% higher rms at the first sample, while they accelerate over t_s(z)); the full-equation entry above holds the engine to 5%"
+block_orbit_angular_momentum:
+  value: 5.0e-5
+  source: "tests/suite/block_timesteps.rs: orbit.yaml (2000-particle annulus, live star) with block timesteps, limiter_bins 2, one orbit; measured |dLz/Lz| = 1.98e-5"
+  reason: "block steps kick neighbours at different times, so the pair forces no longer cancel at each instant and the star's reaction is summed per tick while each particle sub-cycles its pull: angular momentum is conserved to the integration error, not to round-off as with the global step (1e-13 there). 2.5x the measured value."
+block_orbit_linear_momentum:
+  value: 2.0e-5
+  source: "same run; measured |dP| / sum m|v| = 9.1e-6"
+  reason: "as above, for the linear momentum; 2.2x the measured value."
+block_disk_sigma:
+  value: 0.15
+  source: "tests/suite/block_timesteps.rs: the paper disk at 2500 gas particles, 318 yr, block (limiter_bins 0) against global; measured max |Sigma_block/Sigma_global - 1| over 8 log annuli 20-250 AU = 0.118 (the 20-27 AU annulus; the others <= 0.043)"
+  reason: "the annuli hold ~190 particles (one particle = 0.5%), and the innermost is fed by the unresolved inner disk, whose evolution is chaotic: a global run with one particle moved by 1e-10 already differs by 2.9% there at 318 yr while the outer annuli are still identical. The bound is the measured value plus one Poisson sigma of the 27-particle difference."
+block_disk_angular_momentum:
+  value: 1.0e-4
+  source: "same runs; measured |Lz_block - Lz_global| / Lz = 3.0e-5 (total: gas, star orbit and accreted spin)"
+  reason: "3.3x the measured value. With limiter_bins 2 the same comparison gives 4.4e-3 (and 1.8e-3 to 2.2e-3 for limiter_bins 1 and 4): neighbours in different bins sample each other's forces at different phases of inner-disk orbits (Omega dt ~ 0.5 there), which is why the paper experiments use limiter_bins 0."

@@ -77,7 +77,11 @@ pub fn run_disk(n: usize, evaluations: usize) -> BenchResult {
         fixed: false,
         accreted: AccretionAccount::default(),
     };
-    let mut sim = Simulation::new(ic.particles, ic.domain, eos, Params::default(), Some(star));
+    let params = Params {
+        h_floor_scale_height: true,
+        ..Params::default()
+    };
+    let mut sim = Simulation::new(ic.particles, ic.domain, eos, params, Some(star));
     sim.initialise().expect("disk initialises");
     let t0 = Instant::now();
     let (mut density_s, mut force_s) = (0.0, 0.0);

@@ -294,12 +294,20 @@ impl DragPairs {
     /// back-reaction the dust particles are swept in index order on one
     /// thread (each sweep sees what the previous wrote); without it they run
     /// in parallel. Returns the largest sub-step count.
-    pub fn apply_per_dust(&self, vel: &mut [Vec3], mass: &[f64], dt: &[f64], dp: &DragParams) -> u32 {
+    pub fn apply_per_dust(
+        &self,
+        vel: &mut [Vec3],
+        mass: &[f64],
+        dt: &[f64],
+        dp: &DragParams,
+    ) -> u32 {
         if self.pairs.is_empty() {
             return 0;
         }
         match dp.scheme {
-            DragScheme::Monaghan1997 => self.sweep_per_dust::<ImplicitMonaghan1997>(vel, mass, dt, dp),
+            DragScheme::Monaghan1997 => {
+                self.sweep_per_dust::<ImplicitMonaghan1997>(vel, mass, dt, dp)
+            }
             DragScheme::Exponential => self.sweep_per_dust::<ExponentialPair>(vel, mass, dt, dp),
         }
     }

@@ -104,10 +104,16 @@ fn main() -> ExitCode {
             })
             .map(|s| {
                 println!(
-                    "finished: {} steps, t = {:.6e}, snapshot {}",
+                    "finished: {} steps, t = {:.6e}, snapshot {}\n  {:.1} s wall; {} particle updates in {} force evaluations ({} tree rebuilds, {} steps cut by the limiter): {:.0} updates/s",
                     s.steps,
                     s.time,
-                    s.snapshot.display()
+                    s.snapshot.display(),
+                    s.wall_s,
+                    s.stats.updates,
+                    s.stats.ticks.max(s.steps),
+                    s.stats.rebuilds,
+                    s.stats.woken,
+                    s.stats.updates as f64 / s.wall_s.max(1e-9)
                 )
             }),
         Command::Check { experiment } => Experiment::load(&experiment)

@@ -369,6 +369,11 @@ pub struct RunSummary {
     pub steps: u64,
     /// Final time.
     pub time: f64,
+    /// The engine's counters (updates, ticks, rebuilds) of this process's
+    /// part of the run (since the resume, if resumed).
+    pub stats: crate::simulation::PassStats,
+    /// Wall seconds of this process's part of the run.
+    pub wall_s: f64,
 }
 
 /// How to run.
@@ -415,6 +420,7 @@ pub fn run(
     provenance: &Provenance,
     opts: RunOptions,
 ) -> Result<RunSummary, String> {
+    let started = std::time::Instant::now();
     std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
     let mut sim = build(exp).map_err(|e| e.to_string())?;
     let ckpt = checkpoint_path(exp, out);
@@ -481,5 +487,7 @@ pub fn run(
         snapshot: path,
         steps: sim.step,
         time: sim.time,
+        stats: sim.stats,
+        wall_s: started.elapsed().as_secs_f64(),
     })
 }

@@ -20,3 +20,8 @@ physics:
 integrator:
   t_end: 50.26548245743669
   courant: 0.3
+  # block timesteps with neighbours in one bin (limiter_bins 0): at 2500
+  # particles over 318 yr this keeps the total angular momentum to 3e-5
+  # where limiter_bins 2 loses 4.4e-3 (tests/suite/block_timesteps.rs)
+  timesteps: { kind: block, limiter_bins: 0 }
+  checkpoint_every_wall_s: 120

@@ -974,8 +974,18 @@ impl Experiment {
             max_levels,
         } = i.timesteps
         {
-            c.count("integrator.timesteps.limiter_bins", limiter_bins as usize, 1, 8)?;
-            c.count("integrator.timesteps.max_levels", max_levels as usize, 1, 40)?;
+            c.count(
+                "integrator.timesteps.limiter_bins",
+                limiter_bins as usize,
+                0,
+                8,
+            )?;
+            c.count(
+                "integrator.timesteps.max_levels",
+                max_levels as usize,
+                1,
+                40,
+            )?;
         }
         Ok(())
     }

@@ -72,18 +72,19 @@ impl Default for BlockParams {
 /// `2^max_levels` of the shortest.
 pub fn cycle_length(dt_wanted: &[f64], dt_max: f64, bp: BlockParams) -> f64 {
     let finite = dt_wanted.iter().copied().filter(|d| d.is_finite());
-    let (lo, hi) = finite.fold((f64::INFINITY, 0.0f64), |(lo, hi), d| (lo.min(d), hi.max(d)));
+    let (lo, hi) = finite.fold((f64::INFINITY, 0.0f64), |(lo, hi), d| {
+        (lo.min(d), hi.max(d))
+    });
     if !lo.is_finite() {
         return dt_max;
     }
-    hi.min(dt_max)
-        .min(lo * 2f64.powi(bp.max_levels as i32))
+    hi.min(dt_max).min(lo * 2f64.powi(bp.max_levels as i32))
 }
 
 /// The coarsest bin whose step `T / 2^k` does not exceed `dt` (at most
 /// `levels`).
 fn bin_for(dt: f64, t_cycle: f64, levels: u8) -> u8 {
-    if !(dt < t_cycle) {
+    if dt >= t_cycle || dt.is_nan() {
         return 0;
     }
     let mut k = (t_cycle / dt).log2().ceil().max(0.0) as u32;
@@ -292,7 +293,12 @@ impl Simulation {
                 if !s.fixed {
                     s.vel += a_star0 * (0.5 * ds);
                 }
-                (s.pos, if s.fixed { Vec3::zeros() } else { s.vel }, s.mass, s.fixed)
+                (
+                    s.pos,
+                    if s.fixed { Vec3::zeros() } else { s.vel },
+                    s.mass,
+                    s.fixed,
+                )
             }
             None => (Vec3::zeros(), Vec3::zeros(), 0.0, true),
         };
@@ -393,7 +399,7 @@ impl Simulation {
             new_bin = self.limit_bins(&new_bin, Some(&active), bp);
             for &i in &idx {
                 let mut k = new_bin[i];
-                while k < levels && t % (1u64 << (levels - k)) != 0 {
+                while k < levels && !t.is_multiple_of(1u64 << (levels - k)) {
                     k += 1;
                 }
                 new_bin[i] = k;
@@ -413,7 +419,9 @@ impl Simulation {
                 dt[i] = closing + opening;
             }
             let p = &mut self.particles;
-            self.stats.drag_substeps = self.drag_pairs.apply_per_dust(&mut p.vel, &p.mass, &dt, &dp);
+            self.stats.drag_substeps = self
+                .drag_pairs
+                .apply_per_dust(&mut p.vel, &p.mass, &dt, &dp);
         }
         if last {
             return;

@@ -219,6 +219,9 @@ pub struct PassStats {
     pub woken: u64,
     /// Wall seconds in tree builds, refits and re-sorting so far.
     pub tree_s: f64,
+    /// Mean length of the force neighbour lists (symmetric, within
+    /// 2 max(h_i, h_j)) of the last pass's active particles.
+    pub mean_list: f64,
     /// Tree candidates per neighbour-list entry in the last density pass
     /// (grows as a refitted tree degrades).
     pub candidates_per_entry: f64,
@@ -492,6 +495,8 @@ impl Simulation {
                 &self.domain,
             );
         }
+        let n_active = active.map_or(self.particles.len(), |a| a.iter().filter(|&&x| x).count());
+        self.stats.mean_list = self.lists.entries() as f64 / n_active.max(1) as f64;
         let t2 = t0.elapsed().as_secs_f64();
         self.force_pass(&tree, active);
         self.stats.density_s = t1;
@@ -567,16 +572,31 @@ impl Simulation {
         Err(p.id[i])
     }
 
-    /// Density sums of particle i at a fixed h (the h floor), Omega = 1.
-    fn sums_at(&self, i: usize, tree: &KdTree, h: f64) -> (f64, density::DensitySums, f64) {
+    /// Density sums of particle i at a fixed h (the h floor), Omega = 1,
+    /// over `cand` (index, distance) when it is complete within `radius`
+    /// and that covers the support, else over a tree walk.
+    fn sums_at(
+        &self,
+        i: usize,
+        tree: &KdTree,
+        h: f64,
+        cand: &[(u32, f64)],
+        radius: f64,
+    ) -> (f64, density::DensitySums, f64) {
         let p = &self.particles;
         let all_phases = self.params.h_from == HFrom::AllPhases;
         let phase_i = p.phase[i];
         let mut s = density::DensitySums::default();
         let hinv = 1.0 / h;
-        tree.for_each_within(p.pos[i], K::SUPPORT_Q * h, |j, _, r2| {
-            self.add_neighbour(&mut s, phase_i, j, r2.sqrt(), hinv, all_phases);
-        });
+        if K::SUPPORT_Q * h <= radius {
+            for &(j, r) in cand {
+                self.add_neighbour(&mut s, phase_i, j as usize, r, hinv, all_phases);
+            }
+        } else {
+            tree.for_each_within(p.pos[i], K::SUPPORT_Q * h, |j, _, r2| {
+                self.add_neighbour(&mut s, phase_i, j, r2.sqrt(), hinv, all_phases);
+            });
+        }
         (h, s, 1.0)
     }
 
@@ -688,7 +708,7 @@ impl Simulation {
                                 let h_min =
                                     self.eos.sound_speed(&xi) / gravity::kepler_omega(big_r, gm);
                                 if h < h_min {
-                                    Ok(self.sums_at(i, tree, h_min))
+                                    Ok(self.sums_at(i, tree, h_min, cand, list_q * hi))
                                 } else {
                                     r
                                 }
@@ -906,7 +926,11 @@ impl Simulation {
         }
         if active.is_none() {
             self.dt_next = match self.params.block {
-                None => p.dt_wanted.iter().copied().fold(self.params.dt_max, f64::min),
+                None => p
+                    .dt_wanted
+                    .iter()
+                    .copied()
+                    .fold(self.params.dt_max, f64::min),
                 Some(bp) => block::cycle_length(&p.dt_wanted, self.params.dt_max, bp),
             };
         }

@@ -4,6 +4,7 @@
 
 mod common;
 
+mod block_timesteps;
 mod config_errors;
 mod determinism;
 mod disk_ics;

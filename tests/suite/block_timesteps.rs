@@ -1,0 +1,177 @@
+//! Block timesteps against the global step.
+//!
+//! Claims: with every particle in one bin a block cycle is the global step,
+//! bit for bit; on the orbiting annulus the block integrator conserves
+//! angular momentum; on the paper's gas disk it gives the global run's
+//! Sigma(r) and angular momentum; it is bitwise independent of the thread
+//! count.
+use crate::common::{experiment, tol};
+use dustsph::analysis;
+use dustsph::config::{Experiment, TimestepsConfig};
+use dustsph::particles::Phase;
+use dustsph::runner;
+use dustsph::simulation::Simulation;
+
+fn block(e: &mut Experiment, limiter_bins: u8) {
+    e.integrator.timesteps = TimestepsConfig::Block {
+        limiter_bins,
+        max_levels: 30,
+    };
+}
+
+fn bits(sim: &Simulation) -> Vec<u64> {
+    let p = &sim.particles;
+    let mut v = vec![];
+    for i in 0..p.len() {
+        v.extend(p.pos[i].iter().chain(p.vel[i].iter()).map(|x| x.to_bits()));
+        v.push(p.h[i].to_bits());
+        v.push(p.rho[i].to_bits());
+        v.push(p.id[i]);
+    }
+    if let Some(s) = sim.star {
+        v.extend(s.pos.iter().chain(s.vel.iter()).map(|x| x.to_bits()));
+    }
+    v
+}
+
+fn run(e: &Experiment, t_end: f64) -> Simulation {
+    let mut sim = runner::build(e).unwrap();
+    sim.run_until(t_end, &mut []).unwrap();
+    sim
+}
+
+/// With dt_max below every particle's own criterion, every particle sits
+/// in the one bin of a cycle of length dt_max: the block integrator must
+/// then perform the global step's operations exactly.
+#[test]
+fn one_bin_block_cycles_are_the_global_step_bit_for_bit() {
+    for (rel, t_end, drag) in [
+        ("experiments/verification/soundwave.yaml", 0.2, false),
+        ("experiments/verification/dustywave.yaml", 0.1, true),
+    ] {
+        let mut g = experiment(rel);
+        if drag {
+            // one sweep per half step and no back-reaction: the global
+            // sweep order and the per-dust order are then the same
+            let d = g.physics.drag.as_mut().unwrap();
+            d.back_reaction = false;
+        }
+        let dt0 = runner::build(&g).unwrap().dt_next;
+        g.integrator.dt_max = Some(0.5 * dt0);
+        let mut b = g.clone();
+        block(&mut b, 2);
+        let (sg, sb) = (run(&g, t_end), run(&b, t_end));
+        println!(
+            "{rel}: global {} steps, block {} cycles, {} ticks",
+            sg.step, sb.step, sb.stats.ticks
+        );
+        assert!(sg.step > 10, "{rel}: {} steps", sg.step);
+        assert_eq!(sg.step, sb.step, "{rel}: step counts");
+        assert!(bits(&sg) == bits(&sb), "{rel}: block and global differ");
+    }
+}
+
+fn angular_momentum_z(sim: &Simulation) -> f64 {
+    sim.total_angular_momentum()[2]
+}
+
+#[test]
+fn block_orbit_conserves_angular_momentum() {
+    let mut e = experiment("experiments/verification/orbit.yaml");
+    block(&mut e, 2);
+    let mut sim = runner::build(&e).unwrap();
+    let l0 = angular_momentum_z(&sim);
+    let p0 = sim.total_momentum().norm();
+    let m_v: f64 = {
+        let p = &sim.particles;
+        (0..p.len()).map(|i| p.mass[i] * p.vel[i].norm()).sum()
+    };
+    sim.run_until(std::f64::consts::TAU, &mut []).unwrap();
+    let dl = ((angular_momentum_z(&sim) - l0) / l0).abs();
+    let dp = (sim.total_momentum().norm() - p0).abs() / m_v;
+    println!(
+        "block orbit, 1 orbit: |dLz/Lz| = {dl:.3e}, |dP|/sum m|v| = {dp:.3e}, {} updates, {} ticks",
+        sim.stats.updates, sim.stats.ticks
+    );
+    assert!(dl < tol("block_orbit_angular_momentum"), "dL/L = {dl:e}");
+    assert!(dp < tol("block_orbit_linear_momentum"), "dP = {dp:e}");
+}
+
+/// Sigma in log annuli (code units) and the gas angular momentum.
+fn disk_state(sim: &Simulation, r_lo: f64, r_hi: f64, bins: usize) -> (Vec<f64>, f64) {
+    let p = &sim.particles;
+    let c = sim.star.map(|s| s.pos).unwrap_or_default();
+    let gas: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas).collect();
+    let r: Vec<f64> = gas
+        .iter()
+        .map(|&i| ((p.pos[i][0] - c[0]).powi(2) + (p.pos[i][1] - c[1]).powi(2)).sqrt())
+        .collect();
+    let z: Vec<f64> = gas.iter().map(|&i| p.pos[i][2]).collect();
+    let m: Vec<f64> = gas.iter().map(|&i| p.mass[i]).collect();
+    let prof = analysis::radial_profile(&r, &z, &m, r_lo, r_hi, bins);
+    assert_eq!(prof.sigma.len(), bins, "an empty annulus");
+    (prof.sigma, angular_momentum_z(sim))
+}
+
+/// The paper's gas disk at 2500 particles for 318 yr (2 code units), as
+/// the paper experiments run it (limiter_bins 0): the block run's total
+/// angular momentum equals the global run's, and its Sigma(r) between 20
+/// and 250 AU (8 log annuli of ~190 particles) agrees with the global
+/// run's, for at least 3x fewer particle updates. Printed beside it: a
+/// global run with one particle displaced by 1e-10 of its radius, which
+/// shows how far the chaos of the inner disk has spread by then.
+#[test]
+fn block_disk_matches_the_global_disk() {
+    let mut g = experiment("experiments/paper/disk_relax_n2500.yaml");
+    g.integrator.t_end = 2.0;
+    let mut b = g.clone();
+    block(&mut b, 0);
+    let sg2 = {
+        let mut sim = runner::build(&g).unwrap();
+        sim.particles.pos[0] *= 1.0 + 1e-10;
+        sim.initialise().unwrap();
+        sim.run_until(2.0, &mut []).unwrap();
+        sim
+    };
+    let (sg, sb) = (run(&g, 2.0), run(&b, 2.0));
+    let (sig_g, lg) = disk_state(&sg, 0.2, 2.5, 8);
+    let (sig_b, lb) = disk_state(&sb, 0.2, 2.5, 8);
+    let (sig_g2, _) = disk_state(&sg2, 0.2, 2.5, 8);
+    let maxdev = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x / y - 1.0).abs())
+            .fold(0.0, f64::max)
+    };
+    let dev = maxdev(&sig_b, &sig_g);
+    let dev_ref = maxdev(&sig_g2, &sig_g);
+    let dl = ((lb - lg) / lg).abs();
+    println!(
+        "paper disk 2500, t = 2 (318 yr): Sigma 20-250 AU block/global max |ratio - 1| = {dev:.3e} (global, one particle moved by 1e-10: {dev_ref:.3e}); |dLz/Lz| block vs global = {dl:.3e}; updates global {} block {} ({} ticks, {} rebuilds, {} woken)",
+        sg.stats.updates, sb.stats.updates, sb.stats.ticks, sb.stats.rebuilds, sb.stats.woken
+    );
+    assert!(dev < tol("block_disk_sigma"), "Sigma deviation {dev:e}");
+    assert!(dl < tol("block_disk_angular_momentum"), "dL/L {dl:e}");
+    assert!(
+        3 * sb.stats.updates < sg.stats.updates,
+        "block steps should save work"
+    );
+}
+
+#[test]
+fn block_run_is_bitwise_identical_on_one_and_two_threads() {
+    let go = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let mut e = experiment("experiments/verification/orbit.yaml");
+            block(&mut e, 2);
+            run(&e, 1.0)
+        })
+    };
+    let (a, b) = (go(1), go(2));
+    assert!(a.stats.ticks > 10);
+    assert!(bits(&a) == bits(&b), "1- and 2-thread block runs differ");
+}
