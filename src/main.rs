@@ -65,14 +65,22 @@ enum Command {
         /// HDF5 snapshot.
         snapshot: PathBuf,
     },
-    /// Benchmark density + force evaluations on the paper's disk.
+    /// Benchmark the paper's disk with dust: cost per particle update,
+    /// neighbour counts, steps per orbit, projected wall time of the paper's
+    /// runs (see the `bench` module).
     Bench {
-        /// Particle counts.
+        /// Gas particle counts (one dust particle is added per gas particle).
         #[arg(long, value_delimiter = ',', default_value = "25000,160000")]
         sizes: Vec<usize>,
-        /// Evaluations per size.
-        #[arg(long, default_value_t = 5)]
+        /// Full evaluations timed per size.
+        #[arg(long, default_value_t = 3)]
         evaluations: usize,
+        /// Simulated time of the timed block-timestep stretch, code units.
+        #[arg(long, default_value_t = 0.02)]
+        sim_time: f64,
+        /// The bench experiment.
+        #[arg(long, default_value = "experiments/paper/bench_disk.yaml")]
+        experiment: PathBuf,
     },
 }
 
@@ -123,13 +131,44 @@ fn main() -> ExitCode {
             .map_err(|e| e.to_string())
             .and_then(|exp| dustsph::verification::report(&exp).map(|s| println!("{s}"))),
         Command::Inspect { snapshot } => snapshot::inspect(&snapshot).map(|s| print!("{s}")),
-        Command::Bench { sizes, evaluations } => {
+        Command::Bench {
+            sizes,
+            evaluations,
+            sim_time,
+            experiment,
+        } => (|| -> Result<(), String> {
+            use dustsph::bench;
+            let mut low = None;
+            let mut high = None;
             for n in sizes {
-                let r = dustsph::bench::run_disk(n, evaluations);
-                println!("{}", dustsph::bench::report(&r));
+                let dusty = bench::experiment(&experiment, n, true)?;
+                let gas = bench::experiment(&experiment, n, false)?;
+                let ev = bench::evaluations(&dusty, evaluations)?;
+                let mut plain = dusty.clone();
+                plain.physics.h_floor_scale_height = false;
+                let ev_plain = bench::evaluations(&plain, evaluations)?;
+                let sg = bench::stepping(&gas, sim_time)?;
+                let sd = bench::stepping(&dusty, sim_time)?;
+                print!("{}", bench::report(n, &ev, &sg, &sd));
+                println!(
+                    "evaluations without the h floor (h from the number density alone): mean neighbours {:.1} (inside 2h), {:.1} (inside 2 max(h_i, h_j)); {:.0} particle-updates/s; {:.0} ns thread time per particle update",
+                    ev_plain.mean_neighbours,
+                    ev_plain.mean_list,
+                    ev_plain.updates_per_s(),
+                    ev_plain.ns_per_update()
+                );
+                if n <= 50_000 {
+                    low = Some((sg, sd));
+                } else {
+                    high = Some((sg, sd));
+                }
             }
+            print!(
+                "{}",
+                bench::report_matrix(low.as_ref().map(|(a, b)| (a, b)), high.as_ref().map(|(a, b)| (a, b)))
+            );
             Ok(())
-        }
+        })(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

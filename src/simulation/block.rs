@@ -168,21 +168,21 @@ impl Simulation {
         };
         let total: u64 = 1 << levels;
         let tick_dt = t_cycle / total as f64;
-        // opening bins: the criteria, then the limiter to a fixed point
-        let mut bins: Vec<u8> = self
+        // opening bins: the criteria, then one limiter pass against the
+        // neighbours' (the rule of every later step start: one hop, since
+        // the symmetric lists of large-h particles reach across the disk and
+        // a fixed point would put every particle in the finest bin)
+        let wanted: Vec<u8> = self
             .particles
             .dt_wanted
             .iter()
             .map(|&dt| bin_for(dt, t_cycle, levels))
             .collect();
-        for _ in 0..=levels {
-            let limited = self.limit_bins(&bins, None, bp);
-            let changed = limited != bins;
-            bins = limited;
-            if !changed {
-                break;
-            }
-        }
+        let bins = self.limit_bins(&wanted, None, bp);
+        self.opening_steps = bins
+            .iter()
+            .map(|&b| t_cycle / 2f64.powi(b as i32))
+            .collect();
         self.block.t0 = vec![0; n];
         self.block.end = bins.iter().map(|&b| 1u64 << (levels - b)).collect();
         self.block.bin = bins;
@@ -200,10 +200,12 @@ impl Simulation {
             .collect();
         // opening: the drag halves, then the hydro half kicks
         if let Some(dp) = self.params.drag {
+            let t_drag = std::time::Instant::now();
             let p = &mut self.particles;
             self.stats.drag_substeps =
                 self.drag_pairs
                     .apply_per_dust(&mut p.vel, &p.mass, &self.block.drag_open, &dp);
+            self.stats.drag_s += t_drag.elapsed().as_secs_f64();
         }
         {
             let p = &mut self.particles;

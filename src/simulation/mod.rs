@@ -209,6 +209,8 @@ pub struct PassStats {
     pub force_s: f64,
     /// Drag sub-steps of the last half-step drag operator.
     pub drag_substeps: u32,
+    /// Wall seconds in block-timestep drag sweeps so far.
+    pub drag_s: f64,
     /// Particle updates (density + force) so far.
     pub updates: u64,
     /// Tree rebuilds so far.
@@ -256,6 +258,9 @@ pub struct Simulation {
     tree: Option<KdTree>,
     /// Per-particle block-timestep state (empty with a global timestep).
     block: BlockState,
+    /// Each particle's step at the opening of the last block cycle, in
+    /// particle order of that moment (empty with a global timestep).
+    pub opening_steps: Vec<f64>,
 }
 
 /// The accelerations that do not come from the particles: the star's pull,
@@ -437,6 +442,7 @@ impl Simulation {
             lists: NeighbourLists::default(),
             tree: None,
             block: BlockState::default(),
+            opening_steps: Vec::new(),
         }
     }
 
@@ -634,6 +640,7 @@ impl Simulation {
     fn density_pass(&mut self, tree: &KdTree, active: Option<&[bool]>) -> Result<(), RunError> {
         let p = &self.particles;
         let domain = self.domain;
+        let eta = self.params.eta;
         let sq = K::SUPPORT_Q;
         let leaves = tree.leaves();
         // the paper's h_code = max(H, h): (star position, GM) when enabled
@@ -700,20 +707,23 @@ impl Simulation {
                         let before = out.flat.len();
                         out.flat.extend(cand.iter().map(|&(j, _)| j));
                         out.counts.push((out.flat.len() - before) as u32);
-                        let r = self.solve_h(i, tree, cand, list_q * hi);
-                        let r = match (r, floor) {
-                            (Ok((h, _, _)), Some((xs, gm))) => {
-                                let d = xi - xs;
-                                let big_r = (d[0] * d[0] + d[1] * d[1]).sqrt();
-                                let h_min =
-                                    self.eos.sound_speed(&xi) / gravity::kepler_omega(big_r, gm);
-                                if h < h_min {
-                                    Ok(self.sums_at(i, tree, h_min, cand, list_q * hi))
-                                } else {
-                                    r
-                                }
-                            }
-                            _ => r,
+                        // the paper's floor h >= H = c_s / Omega_K: g(h) = h -
+                        // eta n(h)^(-1/3) rises with h, so the solution lies
+                        // below H exactly when g(H) >= 0; then h = H without
+                        // a Newton solve (most of the disk, once dust is in)
+                        let h_min = floor.map(|(xs, gm)| {
+                            let d = xi - xs;
+                            let big_r = (d[0] * d[0] + d[1] * d[1]).sqrt();
+                            self.eos.sound_speed(&xi) / gravity::kepler_omega(big_r, gm)
+                        });
+                        let floored = h_min.and_then(|h_min| {
+                            let r = self.sums_at(i, tree, h_min, cand, list_q * hi);
+                            (r.1.number_density >= density::target_number_density(eta, h_min))
+                                .then_some(r)
+                        });
+                        let r = match floored {
+                            Some(r) => Ok(r),
+                            None => self.solve_h(i, tree, cand, list_q * hi),
                         };
                         if let Ok((h, _, _)) = r {
                             out.max_growth = out.max_growth.max(h / hi);

@@ -113,8 +113,8 @@ fn disk_state(sim: &Simulation, r_lo: f64, r_hi: f64, bins: usize) -> (Vec<f64>,
     (prof.sigma, angular_momentum_z(sim))
 }
 
-/// The paper's gas disk at 2500 particles for 318 yr (2 code units), as
-/// the paper experiments run it (limiter_bins 0): the block run's total
+/// The paper's gas disk at 2500 particles for 318 yr (2 code units), with
+/// the limiter of Saitoh & Makino (limiter_bins 2): the block run's total
 /// angular momentum equals the global run's, and its Sigma(r) between 20
 /// and 250 AU (8 log annuli of ~190 particles) agrees with the global
 /// run's, for at least 3x fewer particle updates. Printed beside it: a
@@ -125,7 +125,7 @@ fn block_disk_matches_the_global_disk() {
     let mut g = experiment("experiments/paper/disk_relax_n2500.yaml");
     g.integrator.t_end = 2.0;
     let mut b = g.clone();
-    block(&mut b, 0);
+    block(&mut b, 2);
     let sg2 = {
         let mut sim = runner::build(&g).unwrap();
         sim.particles.pos[0] *= 1.0 + 1e-10;

@@ -1,0 +1,25 @@
+# The benchmark of `dustsph bench`: the paper's disk (reference/paper.yaml)
+# with one 1 mm dust particle laid on each gas particle, Epstein/Stokes
+# drag with the paper's sub-cycles, the h floor, and the block timesteps of
+# the paper experiments. `dustsph bench --sizes` replaces n_gas.
+name: bench_disk
+description: paper disk with 1 mm dust, for dustsph bench
+seed: 2005
+setup:
+  kind: disk
+  n_gas: 12500
+  r_in: 0.005
+  r_out: 3.0
+  sigma_index: 1.5
+  disk_mass: 0.01
+add_dust: { grains: { size_cm: 0.1, density_g_cm3: 1.0 }, dust_to_gas: 0.01, per_gas: 1 }
+physics:
+  eos: { kind: locally_isothermal, c0: 0.1, q: 0.375 }
+  viscosity: { alpha: 0.1, beta: 0.0 }
+  star: { mass: 1.0, accretion_radius: 0.004 }
+  h_floor_scale_height: true
+  drag: { law: { kind: physical }, subcycles: { kind: paper } }
+integrator:
+  t_end: 0.05
+  courant: 0.3
+  timesteps: { kind: block, limiter_bins: 2 }
