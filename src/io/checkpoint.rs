@@ -104,7 +104,14 @@ fn write_file(path: &Path, sim: &Simulation, exp: &Experiment) -> hdf5::Result<(
         .create("pair_r")?;
     let s: Vec<f64> = dp.pairs.iter().map(|q| q.s).collect();
     g.new_dataset_builder().with_data(&s).create("pair_s")?;
-    let scalars = [sim.time, sim.dt_next, dp.max_rate, dp.min_grain_size_cm];
+    // the last: the block integrator's tree-degradation baseline
+    let scalars = [
+        sim.time,
+        sim.dt_next,
+        dp.max_rate,
+        dp.min_grain_size_cm,
+        sim.stats.candidates_per_entry,
+    ];
     g.new_dataset_builder()
         .with_data(&scalars)
         .create("scalars")?;
@@ -193,6 +200,12 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
     let r: Vec<f64> = g.dataset("pair_r").and_then(|d| d.read_raw()).map_err(h)?;
     let s: Vec<f64> = g.dataset("pair_s").and_then(|d| d.read_raw()).map_err(h)?;
     let sc: Vec<f64> = g.dataset("scalars").and_then(|d| d.read_raw()).map_err(h)?;
+    if sc.len() != 5 {
+        return Err(format!(
+            "{} scalars where this version writes 5: a checkpoint of an older dustsph; rerun without --resume",
+            sc.len()
+        ));
+    }
     let step: Vec<u64> = g.dataset("step").and_then(|d| d.read_raw()).map_err(h)?;
     let pairs = DragPairs {
         start: start.iter().map(|&x| x as usize).collect(),
@@ -238,6 +251,7 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
     }
     sim.time = sc[0];
     sim.dt_next = sc[1];
+    sim.stats.candidates_per_entry = sc[4];
     sim.step = step[0];
     sim.restore(p, pairs);
     Ok(())

@@ -10,6 +10,7 @@
 //! ([`NeighbourLists::covers`]); otherwise the caller walks the tree.
 
 use crate::domain::Domain;
+use crate::neighbours::KdTree;
 use crate::particles::Vec3;
 use rayon::prelude::*;
 
@@ -23,6 +24,9 @@ pub struct NeighbourLists {
     list: Vec<u32>,
     /// Largest h_new / h_old of the pass that built the lists.
     pub max_growth: f64,
+    /// True if each list is exactly the symmetric neighbour set (other
+    /// than the particle itself) at the current positions and h.
+    pub exact: bool,
 }
 
 impl NeighbourLists {
@@ -33,6 +37,7 @@ impl NeighbourLists {
             start: vec![0],
             list: Vec::new(),
             max_growth: 0.0,
+            exact: false,
         };
         for (counts, flat) in chunks {
             let mut at = 0;
@@ -107,6 +112,32 @@ impl NeighbourLists {
             .collect();
         let mut out = Self::from_chunks(parts.iter().map(|(c, f)| (c.as_slice(), f.as_slice())));
         out.max_growth = 1.0;
+        out.exact = true;
+        out
+    }
+
+    /// The exact symmetric neighbour sets of every particle from a tree
+    /// over the current positions and h (each list in the tree's visit
+    /// order).
+    pub fn symmetric(tree: &KdTree, pos: &[Vec3], h: &[f64], support: f64) -> Self {
+        let per: Vec<Vec<u32>> = (0..pos.len())
+            .into_par_iter()
+            .with_min_len(256)
+            .map(|i| {
+                let mut v = Vec::new();
+                tree.for_each_symmetric(pos[i], h[i], support, |j, _, _| {
+                    if j != i {
+                        v.push(j as u32)
+                    }
+                });
+                v
+            })
+            .collect();
+        let counts: Vec<u32> = per.iter().map(|v| v.len() as u32).collect();
+        let flat: Vec<u32> = per.concat();
+        let mut out = Self::from_chunks(std::iter::once((counts.as_slice(), flat.as_slice())));
+        out.max_growth = 1.0;
+        out.exact = true;
         out
     }
 }

@@ -11,8 +11,8 @@
 //!    at most `star_dt_factor / Omega_K` (the operator-split star gravity of
 //!    the global step, at the finest cadence for everyone);
 //! 2. the tree is refitted to the new positions, or rebuilt with the arrays
-//!    re-sorted when it has degraded, a particle is to be accreted, or half
-//!    the particles are active;
+//!    re-sorted at the cycle's first tick, and when it has degraded, a
+//!    particle is to be accreted, or half the particles are active;
 //! 3. every particle's velocity is predicted to the tick with the hydro
 //!    acceleration of its step, `v + a ((t - t0) - len/2)` (the kick of its
 //!    opening half is already in v);
@@ -41,6 +41,8 @@
 
 use super::{RunError, Simulation, TreeMode};
 use crate::integrator::timestep;
+use crate::kernel::Kernel;
+use crate::neighbours::{KdTree, NeighbourLists};
 use crate::particles::{Phase, Vec3};
 use rayon::prelude::*;
 
@@ -172,6 +174,18 @@ impl Simulation {
         // neighbours' (the rule of every later step start: one hop, since
         // the symmetric lists of large-h particles reach across the disk and
         // a fixed point would put every particle in the finest bin)
+        if !(self.lists.exact && self.lists.len() == n) {
+            // after a restore, or when the last pass walked the tree: the
+            // exact symmetric sets, so that the limiter sees the same
+            // neighbours as an uninterrupted run would
+            let tree = KdTree::build(&self.particles.pos, &self.particles.h, self.domain);
+            self.lists = NeighbourLists::symmetric(
+                &tree,
+                &self.particles.pos,
+                &self.particles.h,
+                crate::kernel::CubicSpline::SUPPORT_Q,
+            );
+        }
         let wanted: Vec<u8> = self
             .particles
             .dt_wanted
@@ -216,6 +230,8 @@ impl Simulation {
                 .for_each(|((v, a), &h)| *v += a * h);
         }
         let mut t = 0u64;
+        let ticks_at_opening = self.stats.ticks;
+        // from the last pass of the previous cycle (a checkpoint keeps it)
         let mut baseline = self.stats.candidates_per_entry;
         while t < total {
             let t_next = self.block.end.iter().copied().min().unwrap_or(total);
@@ -225,7 +241,11 @@ impl Simulation {
             let n_active = self.block.end.iter().filter(|&&e| e == t).count();
             let degraded = baseline > 0.0
                 && self.stats.candidates_per_entry > bp.rebuild_degradation * baseline;
-            let rebuild = t == total || inside || 2 * n_active >= n || degraded;
+            // the first tick of a cycle always rebuilds: the tree then
+            // never carries over a cycle boundary, so a run resumed from a
+            // checkpoint (which holds no tree) repeats the cycle exactly
+            let first = self.stats.ticks == ticks_at_opening + 1;
+            let rebuild = first || t == total || inside || 2 * n_active >= n || degraded;
             if rebuild {
                 self.accrete();
                 self.check_finite()?;

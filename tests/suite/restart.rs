@@ -1,7 +1,8 @@
 //! A run killed with SIGKILL at an arbitrary moment resumes from its last
 //! checkpoint (`dustsph run --resume`) and ends bitwise identical to the
 //! uninterrupted run: gas around a live star with accretion, and the dusty
-//! wave (drag pairs with back-reaction).
+//! wave (drag pairs with back-reaction), and the orbit with block
+//! timesteps (checkpoints at the synchronised ends of block cycles).
 use crate::common::root;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -85,15 +86,23 @@ fn run(exp: &Path, out: &Path, resume: bool) {
 }
 
 fn kill_and_resume(source: &str, t_end: f64, name: &str) {
-    let dir = std::env::temp_dir().join(format!("dustsph_restart_{name}_{}", std::process::id()));
+    kill_and_resume_with(source, t_end, name, "");
+}
+
+/// As [`kill_and_resume`], with `extra` lines added under `integrator:`.
+fn kill_and_resume_with(source: &str, t_end: f64, name: &str, extra: &str) {
+    // one directory per variant: the tests run in parallel
+    let dir = std::env::temp_dir().join(format!(
+        "dustsph_restart_{name}_{}_{}",
+        extra.len(),
+        std::process::id()
+    ));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let text = std::fs::read_to_string(root().join(source)).unwrap();
     let text = text.replace(
         "integrator:\n",
-        "integrator:
-  checkpoint_every_steps: 1
-",
+        &format!("integrator:\n  checkpoint_every_steps: 1\n{extra}"),
     );
     let re = with_t_end(&text, t_end);
     let exp = dir.join("exp.yaml");
@@ -158,4 +167,14 @@ fn orbit_killed_with_sigkill_resumes_bitwise() {
 #[test]
 fn dusty_wave_killed_with_sigkill_resumes_bitwise() {
     kill_and_resume("experiments/verification/dustywave.yaml", 0.4, "dustywave");
+}
+
+#[test]
+fn block_timestep_orbit_killed_with_sigkill_resumes_bitwise() {
+    kill_and_resume_with(
+        "experiments/verification/orbit.yaml",
+        40.0,
+        "orbit",
+        "  timesteps: { kind: block, limiter_bins: 2 }\n",
+    );
 }
