@@ -52,7 +52,7 @@ test: deps pydeps
 
 bench: deps
 	$(CARGO) build --release
-	./target/release/dustsph bench --sizes 25000,160000 --evaluations 5
+	./target/release/dustsph bench --sizes 25000,160000 --evaluations 3 --sim-time 0.02
 
 clean:
 	$(CARGO) clean

@@ -20,7 +20,7 @@
 use crate::config::{Experiment, SetupConfig};
 use crate::drag_step::paper_subcycles;
 use crate::runner;
-use crate::simulation::Simulation;
+use crate::simulation::{cycle_length, Simulation};
 use std::path::Path;
 use std::time::Instant;
 
@@ -80,7 +80,8 @@ pub struct Stepping {
     pub ticks: u64,
     /// Wall seconds in drag sweeps.
     pub drag_s: f64,
-    /// Steps per orbit of the particles between 90 and 110 AU (median).
+    /// Steps per orbit of the particles between 90 and 110 AU (median, from
+    /// their timestep criteria at t = 0 on the block grid).
     pub steps_per_orbit_100au: f64,
     /// Steps per orbit at 100 AU that one global timestep would need.
     pub global_steps_per_orbit: f64,
@@ -142,21 +143,30 @@ pub fn stepping(exp: &Experiment, sim_time: f64) -> Result<Stepping, String> {
         .copied()
         .fold(f64::INFINITY, f64::min);
     let (u0, k0, d0) = (sim.stats.updates, sim.stats.ticks, sim.stats.drag_s);
-    let mut per_orbit = Vec::new();
+    // steps per orbit at 90-110 AU: each particle's timestep criterion at
+    // t = 0 on the power-of-two grid of an unclipped cycle (the limiter
+    // acts near the inner edge, not here)
+    let t_cycle = match sim.params.block {
+        Some(bp) => cycle_length(&sim.particles.dt_wanted, sim.params.dt_max, bp),
+        None => global_dt,
+    };
+    let mut per_orbit: Vec<f64> = {
+        let p = &sim.particles;
+        (0..p.len())
+            .filter(|&i| {
+                let r = (p.pos[i][0].powi(2) + p.pos[i][1].powi(2)).sqrt();
+                (0.9..1.1).contains(&r) && p.dt_wanted[i].is_finite()
+            })
+            .map(|i| {
+                let k = (t_cycle / p.dt_wanted[i]).log2().ceil().max(0.0);
+                std::f64::consts::TAU / (t_cycle / 2f64.powf(k))
+            })
+            .collect()
+    };
     let t0 = Instant::now();
     while sim.time < sim_time * (1.0 - 1e-14) {
         let dt = sim.dt_next.min(sim_time - sim.time);
-        let pos = sim.particles.pos.clone();
         sim.advance_block(dt).map_err(|e| e.to_string())?;
-        if per_orbit.is_empty() {
-            // the opening steps of the first cycle, at 90-110 AU
-            for (x, &step) in pos.iter().zip(&sim.opening_steps) {
-                let r = (x[0] * x[0] + x[1] * x[1]).sqrt();
-                if (0.9..1.1).contains(&r) {
-                    per_orbit.push(std::f64::consts::TAU / step);
-                }
-            }
-        }
     }
     let wall_s = t0.elapsed().as_secs_f64();
     per_orbit.sort_by(f64::total_cmp);

@@ -20,8 +20,10 @@ physics:
 integrator:
   t_end: 50.26548245743669
   courant: 0.3
-  # block timesteps with neighbours in one bin (limiter_bins 0): at 2500
-  # particles over 318 yr this keeps the total angular momentum to 3e-5
-  # where limiter_bins 2 loses 4.4e-3 (tests/suite/block_timesteps.rs)
+  # block timesteps. limiter_bins 0 is the setting of the measured 25 000-
+  # particle relaxation (reports/relax_n25000_block_sigma.txt, commit
+  # da8bd41); at 2500 particles limiter_bins 2 makes 2.8x fewer updates for
+  # an angular-momentum error of the same size (1.1e-3 against 1.9e-3 over
+  # 318 yr, tests/suite/block_timesteps.rs)
   timesteps: { kind: block, limiter_bins: 0 }
   checkpoint_every_wall_s: 120

@@ -193,10 +193,6 @@ impl Simulation {
             .map(|&dt| bin_for(dt, t_cycle, levels))
             .collect();
         let bins = self.limit_bins(&wanted, None, bp);
-        self.opening_steps = bins
-            .iter()
-            .map(|&b| t_cycle / 2f64.powi(b as i32))
-            .collect();
         self.block.t0 = vec![0; n];
         self.block.end = bins.iter().map(|&b| 1u64 << (levels - b)).collect();
         self.block.bin = bins;

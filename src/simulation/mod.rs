@@ -26,8 +26,8 @@ use rayon::prelude::*;
 use std::fmt;
 
 mod block;
-pub use block::BlockParams;
 use block::BlockState;
+pub use block::{cycle_length, BlockParams};
 
 /// The kernel used throughout.
 pub type K = CubicSpline;
@@ -258,9 +258,6 @@ pub struct Simulation {
     tree: Option<KdTree>,
     /// Per-particle block-timestep state (empty with a global timestep).
     block: BlockState,
-    /// Each particle's step at the opening of the last block cycle, in
-    /// particle order of that moment (empty with a global timestep).
-    pub opening_steps: Vec<f64>,
 }
 
 /// The accelerations that do not come from the particles: the star's pull,
@@ -442,7 +439,6 @@ impl Simulation {
             lists: NeighbourLists::default(),
             tree: None,
             block: BlockState::default(),
-            opening_steps: Vec::new(),
         }
     }
 
