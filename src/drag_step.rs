@@ -335,24 +335,7 @@ impl DragPairs {
                 let (n, ds) = plan(i);
                 most = most.max(n);
                 for _ in 0..n {
-                    for pr in &self.pairs[self.start[i]..self.start[i + 1]] {
-                        let g = pr.gas as usize;
-                        let kick = S::update(
-                            &PairState {
-                                v_dust: vel[i],
-                                v_gas: vel[g],
-                                m_dust: mass[i],
-                                m_gas: mass[g],
-                                r: pr.r,
-                                s: pr.s,
-                            },
-                            ds,
-                            true,
-                            ow,
-                        );
-                        vel[i] += kick.dv_dust;
-                        vel[g] += kick.dv_gas;
-                    }
+                    self.sweep_two_way::<S>(i, vel, mass, ds, ow);
                 }
             }
         } else {
@@ -366,23 +349,7 @@ impl DragPairs {
                     }
                     let mut vi = v[i];
                     for _ in 0..n {
-                        for pr in &self.pairs[self.start[i]..self.start[i + 1]] {
-                            let g = pr.gas as usize;
-                            let kick = S::update(
-                                &PairState {
-                                    v_dust: vi,
-                                    v_gas: v[g],
-                                    m_dust: mass[i],
-                                    m_gas: mass[g],
-                                    r: pr.r,
-                                    s: pr.s,
-                                },
-                                ds,
-                                false,
-                                ow,
-                            );
-                            vi += kick.dv_dust;
-                        }
+                        vi = self.sweep_one_way::<S>(i, vi, v, mass, ds, ow);
                     }
                     Some((i, vi, n))
                 })
@@ -395,55 +362,82 @@ impl DragPairs {
         most
     }
 
+    /// One sweep of dust particle i's pairs over `ds` with back-reaction:
+    /// each pair update reads the velocities the previous one wrote.
+    #[inline]
+    fn sweep_two_way<S: PairScheme>(
+        &self,
+        i: usize,
+        vel: &mut [Vec3],
+        mass: &[f64],
+        ds: f64,
+        ow: OneWayDenominator,
+    ) {
+        for pr in &self.pairs[self.start[i]..self.start[i + 1]] {
+            let g = pr.gas as usize;
+            let kick = S::update(
+                &PairState {
+                    v_dust: vel[i],
+                    v_gas: vel[g],
+                    m_dust: mass[i],
+                    m_gas: mass[g],
+                    r: pr.r,
+                    s: pr.s,
+                },
+                ds,
+                true,
+                ow,
+            );
+            vel[i] += kick.dv_dust;
+            vel[g] += kick.dv_gas;
+        }
+    }
+
+    /// One sweep of dust particle i's pairs over `ds` without back-reaction,
+    /// from dust velocity `vi` against the gas velocities `v`; returns the
+    /// new dust velocity.
+    #[inline]
+    fn sweep_one_way<S: PairScheme>(
+        &self,
+        i: usize,
+        mut vi: Vec3,
+        v: &[Vec3],
+        mass: &[f64],
+        ds: f64,
+        ow: OneWayDenominator,
+    ) -> Vec3 {
+        for pr in &self.pairs[self.start[i]..self.start[i + 1]] {
+            let g = pr.gas as usize;
+            let kick = S::update(
+                &PairState {
+                    v_dust: vi,
+                    v_gas: v[g],
+                    m_dust: mass[i],
+                    m_gas: mass[g],
+                    r: pr.r,
+                    s: pr.s,
+                },
+                ds,
+                false,
+                ow,
+            );
+            vi += kick.dv_dust;
+        }
+        vi
+    }
+
     fn sweep<S: PairScheme>(&self, vel: &mut [Vec3], mass: &[f64], dt: f64, dp: &DragParams) {
         let (br, ow) = (dp.back_reaction, dp.one_way);
         if br {
             for i in 0..self.start.len() - 1 {
-                for pr in &self.pairs[self.start[i]..self.start[i + 1]] {
-                    let g = pr.gas as usize;
-                    let kick = S::update(
-                        &PairState {
-                            v_dust: vel[i],
-                            v_gas: vel[g],
-                            m_dust: mass[i],
-                            m_gas: mass[g],
-                            r: pr.r,
-                            s: pr.s,
-                        },
-                        dt,
-                        true,
-                        ow,
-                    );
-                    vel[i] += kick.dv_dust;
-                    vel[g] += kick.dv_gas;
-                }
+                self.sweep_two_way::<S>(i, vel, mass, dt, ow);
             }
         } else {
             // gas untouched: each dust particle sweeps its own pairs
             let v: &[Vec3] = vel;
             let new: Vec<Vec3> = (0..v.len())
                 .into_par_iter()
-                .map(|i| {
-                    let mut vi = v[i];
-                    for pr in &self.pairs[self.start[i]..self.start[i + 1]] {
-                        let g = pr.gas as usize;
-                        let kick = S::update(
-                            &PairState {
-                                v_dust: vi,
-                                v_gas: v[g],
-                                m_dust: mass[i],
-                                m_gas: mass[g],
-                                r: pr.r,
-                                s: pr.s,
-                            },
-                            dt,
-                            false,
-                            ow,
-                        );
-                        vi += kick.dv_dust;
-                    }
-                    vi
-                })
+                .map(|i| self.sweep_one_way::<S>(i, v[i], v, mass, dt, ow))
                 .collect();
             vel.copy_from_slice(&new);
         }

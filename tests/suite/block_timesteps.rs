@@ -5,7 +5,7 @@
 //! angular momentum; on the paper's gas disk it gives the global run's
 //! Sigma(r) and angular momentum; it is bitwise independent of the thread
 //! count.
-use crate::common::{experiment, tol};
+use crate::common::{experiment, state_bits, tol};
 use dustsph::analysis;
 use dustsph::config::{Experiment, TimestepsConfig};
 use dustsph::particles::Phase;
@@ -17,21 +17,6 @@ fn block(e: &mut Experiment, limiter_bins: u8) {
         limiter_bins,
         max_levels: 30,
     };
-}
-
-fn bits(sim: &Simulation) -> Vec<u64> {
-    let p = &sim.particles;
-    let mut v = vec![];
-    for i in 0..p.len() {
-        v.extend(p.pos[i].iter().chain(p.vel[i].iter()).map(|x| x.to_bits()));
-        v.push(p.h[i].to_bits());
-        v.push(p.rho[i].to_bits());
-        v.push(p.id[i]);
-    }
-    if let Some(s) = sim.star {
-        v.extend(s.pos.iter().chain(s.vel.iter()).map(|x| x.to_bits()));
-    }
-    v
 }
 
 fn run(e: &Experiment, t_end: f64) -> Simulation {
@@ -67,7 +52,10 @@ fn one_bin_block_cycles_are_the_global_step_bit_for_bit() {
         );
         assert!(sg.step > 10, "{rel}: {} steps", sg.step);
         assert_eq!(sg.step, sb.step, "{rel}: step counts");
-        assert!(bits(&sg) == bits(&sb), "{rel}: block and global differ");
+        assert!(
+            state_bits(&sg) == state_bits(&sb),
+            "{rel}: block and global differ"
+        );
     }
 }
 
@@ -173,5 +161,8 @@ fn block_run_is_bitwise_identical_on_one_and_two_threads() {
     };
     let (a, b) = (go(1), go(2));
     assert!(a.stats.ticks > 10);
-    assert!(bits(&a) == bits(&b), "1- and 2-thread block runs differ");
+    assert!(
+        state_bits(&a) == state_bits(&b),
+        "1- and 2-thread block runs differ"
+    );
 }

@@ -1,5 +1,5 @@
 //! The same run on 1 and 2 threads ends bitwise identical.
-use crate::common::experiment;
+use crate::common::{experiment, state_bits};
 use dustsph::runner;
 use dustsph::simulation::Simulation;
 
@@ -16,29 +16,16 @@ fn run_on(threads: usize, rel: &str, t_end: f64) -> Simulation {
     })
 }
 
-fn bits(sim: &Simulation) -> Vec<u64> {
-    let p = &sim.particles;
-    let mut v = vec![];
-    for i in 0..p.len() {
-        v.extend(p.pos[i].iter().chain(p.vel[i].iter()).map(|x| x.to_bits()));
-        v.push(p.h[i].to_bits());
-        v.push(p.rho[i].to_bits());
-        v.push(p.id[i]);
-    }
-    if let Some(s) = sim.star {
-        v.extend(s.pos.iter().chain(s.vel.iter()).map(|x| x.to_bits()));
-        v.push(s.mass.to_bits());
-    }
-    v
-}
-
 #[test]
 fn disk_run_is_bitwise_identical_on_one_and_two_threads() {
     let a = run_on(1, "experiments/verification/orbit.yaml", 3.0);
     let b = run_on(2, "experiments/verification/orbit.yaml", 3.0);
     assert!(a.step > 10);
     assert_eq!(a.step, b.step);
-    assert!(bits(&a) == bits(&b), "1- and 2-thread runs differ");
+    assert!(
+        state_bits(&a) == state_bits(&b),
+        "1- and 2-thread runs differ"
+    );
 }
 
 #[test]
@@ -46,7 +33,10 @@ fn periodic_shock_tube_is_bitwise_identical_on_one_and_two_threads() {
     let a = run_on(1, "experiments/verification/shocktube.yaml", 0.02);
     let b = run_on(2, "experiments/verification/shocktube.yaml", 0.02);
     assert_eq!(a.step, b.step);
-    assert!(bits(&a) == bits(&b), "1- and 2-thread runs differ");
+    assert!(
+        state_bits(&a) == state_bits(&b),
+        "1- and 2-thread runs differ"
+    );
 }
 
 #[test]
@@ -72,7 +62,7 @@ fn dusty_runs_are_bitwise_identical_on_one_and_two_threads() {
         assert!(a.step > 5);
         assert_eq!(a.step, b.step);
         assert!(
-            bits(&a) == bits(&b),
+            state_bits(&a) == state_bits(&b),
             "back-reaction {back_reaction}: 1- and 2-thread runs differ"
         );
     }

@@ -38,3 +38,21 @@ pub fn experiment(rel: &str) -> Experiment {
     let p = root().join(rel);
     Experiment::load(Path::new(&p)).unwrap_or_else(|e| panic!("{e}"))
 }
+
+/// Every particle's position, velocity, h, density and id, and the star's
+/// state, as bits: two runs are the same run when these are equal.
+pub fn state_bits(sim: &dustsph::simulation::Simulation) -> Vec<u64> {
+    let p = &sim.particles;
+    let mut v = vec![];
+    for i in 0..p.len() {
+        v.extend(p.pos[i].iter().chain(p.vel[i].iter()).map(|x| x.to_bits()));
+        v.push(p.h[i].to_bits());
+        v.push(p.rho[i].to_bits());
+        v.push(p.id[i]);
+    }
+    if let Some(s) = sim.star {
+        v.extend(s.pos.iter().chain(s.vel.iter()).map(|x| x.to_bits()));
+        v.push(s.mass.to_bits());
+    }
+    v
+}
