@@ -3,7 +3,7 @@
 
 use crate::analysis;
 use crate::io::snapshot;
-use crate::particles::Phase;
+use crate::particles::{Particles, Phase, Vec3};
 use std::path::Path;
 
 /// Sigma(r) of a later snapshot against an earlier one.
@@ -21,6 +21,27 @@ pub struct SigmaComparison {
     pub time_yr: (f64, f64),
 }
 
+/// The gas's radial profile about `centre` (cylindrical radius and height
+/// measured from it) in `bins` logarithmic annuli from `r_lo` to `r_hi`,
+/// code units.
+pub fn gas_profile(
+    p: &Particles,
+    centre: Vec3,
+    r_lo: f64,
+    r_hi: f64,
+    bins: usize,
+) -> analysis::RadialProfile {
+    let c = centre;
+    let gas: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas).collect();
+    let r: Vec<f64> = gas
+        .iter()
+        .map(|&i| ((p.pos[i][0] - c[0]).powi(2) + (p.pos[i][1] - c[1]).powi(2)).sqrt())
+        .collect();
+    let z: Vec<f64> = gas.iter().map(|&i| p.pos[i][2] - c[2]).collect();
+    let m: Vec<f64> = gas.iter().map(|&i| p.mass[i]).collect();
+    analysis::radial_profile(&r, &z, &m, r_lo, r_hi, bins)
+}
+
 /// Compare the gas surface density of `later` with `earlier` in `bins`
 /// logarithmic annuli between `r_lo_au` and `r_hi_au`.
 pub fn compare_sigma(
@@ -33,16 +54,8 @@ pub fn compare_sigma(
     let a = snapshot::read(earlier)?;
     let b = snapshot::read(later)?;
     let prof = |l: &snapshot::Loaded| {
-        let p = &l.particles;
         let c = l.star.map(|s| s.pos).unwrap_or_default();
-        let gas: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas).collect();
-        let r: Vec<f64> = gas
-            .iter()
-            .map(|&i| ((p.pos[i][0] - c[0]).powi(2) + (p.pos[i][1] - c[1]).powi(2)).sqrt())
-            .collect();
-        let z: Vec<f64> = gas.iter().map(|&i| p.pos[i][2] - c[2]).collect();
-        let m: Vec<f64> = gas.iter().map(|&i| p.mass[i]).collect();
-        analysis::radial_profile(&r, &z, &m, r_lo_au / 100.0, r_hi_au / 100.0, bins)
+        gas_profile(&l.particles, c, r_lo_au / 100.0, r_hi_au / 100.0, bins)
     };
     let (pa, pb) = (prof(&a), prof(&b));
     if pa.sigma.len() != bins || pb.sigma.len() != bins {

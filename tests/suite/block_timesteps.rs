@@ -6,9 +6,8 @@
 //! Sigma(r) and angular momentum; it is bitwise independent of the thread
 //! count.
 use crate::common::{experiment, state_bits, tol};
-use dustsph::analysis;
 use dustsph::config::{Experiment, TimestepsConfig};
-use dustsph::particles::Phase;
+use dustsph::diagnostics;
 use dustsph::runner;
 use dustsph::simulation::Simulation;
 
@@ -87,16 +86,8 @@ fn block_orbit_conserves_angular_momentum() {
 
 /// Sigma in log annuli (code units) and the gas angular momentum.
 fn disk_state(sim: &Simulation, r_lo: f64, r_hi: f64, bins: usize) -> (Vec<f64>, f64) {
-    let p = &sim.particles;
     let c = sim.star.map(|s| s.pos).unwrap_or_default();
-    let gas: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas).collect();
-    let r: Vec<f64> = gas
-        .iter()
-        .map(|&i| ((p.pos[i][0] - c[0]).powi(2) + (p.pos[i][1] - c[1]).powi(2)).sqrt())
-        .collect();
-    let z: Vec<f64> = gas.iter().map(|&i| p.pos[i][2]).collect();
-    let m: Vec<f64> = gas.iter().map(|&i| p.mass[i]).collect();
-    let prof = analysis::radial_profile(&r, &z, &m, r_lo, r_hi, bins);
+    let prof = diagnostics::gas_profile(&sim.particles, c, r_lo, r_hi, bins);
     assert_eq!(prof.sigma.len(), bins, "an empty annulus");
     (prof.sigma, angular_momentum_z(sim))
 }
