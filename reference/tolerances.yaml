@@ -167,18 +167,22 @@ settling_vs_terminal_velocity:
   source: "the terminal-velocity solution of physics.md, v_z = -Omega^2 t_s(z) z (Garaud et al. 2004), for the same grains; measured max 1.10e-1"
   reason: "the terminal solution is the Omega t_s -> 0 limit: at Omega t_s = 0.21 the slow root of s^2 + s/t_s + Omega^2 = 0 decays 4.7% faster than Omega^2 t_s (8% lower rms after 8.5 / Omega), and grains start from rest (7% higher rms at the first sample, while they accelerate over t_s(z)); the full-equation entry above holds the engine to 5%"
 block_orbit_angular_momentum:
-  value: 5.0e-5
-  source: "tests/suite/block_timesteps.rs: orbit.yaml (2000-particle annulus, live star) with block timesteps, limiter_bins 2, one orbit; measured |dLz/Lz| = 1.98e-5"
-  reason: "block steps kick neighbours at different times, so the pair forces no longer cancel at each instant and the star's reaction is summed per tick while each particle sub-cycles its pull: angular momentum is conserved to the integration error, not to round-off as with the global step (1e-13 there). 2.5x the measured value."
+  value: 1.0e-8
+  source: "tests/suite/block_timesteps.rs: orbit.yaml (2000-particle annulus, live star) with block timesteps, limiter_bins 2, one orbit; measured |dLz/Lz| = 5.7e-10 with pair kicks (simulation/pair_kicks.rs); 1.98e-5 before them"
+  reason: "TIGHTENED from 5e-5 (issue 10): every pair is kicked with the same weight at the same tick, so the pair torques cancel; what remains is the star seen on its predicted path by each particle's own sub-cycles (a torque of (x_star,predicted - x_star) x F) and the pair corrections of woken steps; 17x the measured value, far below the 2e-5 of per-particle kicks"
 block_orbit_linear_momentum:
-  value: 2.0e-5
-  source: "same run; measured |dP| / sum m|v| = 9.1e-6"
-  reason: "as above, for the linear momentum; 2.2x the measured value."
+  value: 1.0e-12
+  source: "exact: pair kicks with one weight per pair and the star's reaction summed from each particle's impulse; same run, measured |dP| / sum m|v| = 6.0e-16 (9.1e-6 before issue 10)"
+  reason: "TIGHTENED from 2e-5 (issue 10): round-off, as orbit_linear_momentum for the global step"
 block_disk_sigma:
   value: 0.2
   source: "tests/suite/block_timesteps.rs: the paper disk at 2500 gas particles, 318 yr, block (limiter_bins 2) against global; measured max |Sigma_block/Sigma_global - 1| over 8 log annuli 20-250 AU = 0.147 (0.098 with limiter_bins 0)"
   reason: "the annuli hold ~190 particles (one particle = 0.5%) and the innermost is fed by the unresolved inner disk, whose evolution is chaotic: a global run with one particle moved by 1e-10 already differs by 2.9% there at 318 yr while the outer annuli are still identical. The bound is the measured value plus about one Poisson sigma of the ~30-particle difference (5%). It is a coarse check; the angular momentum below is the sharp one."
 block_disk_angular_momentum:
-  value: 3.0e-3
-  source: "same runs; measured |Lz_block - Lz_global| / Lz = 1.12e-3 (total: gas, star orbit and accreted spin); 1.9e-3 with limiter_bins 0; 4.4e-3 (limiter 2) with an earlier opening rule that iterated the limiter to a fixed point"
-  reason: "block steps kick neighbours at different times; in the inner disk (Omega dt ~ 0.5 at the Courant step there, since h >> H) a coarse neighbour samples the forces of a fast one at different orbital phases, so pair torques do not cancel. The error is erratic in size between variants (1.1e-3 to 4.4e-3), so the bound is 2.7x this version's value and below the largest variant's. A timestep of 0.25/Omega_K for every particle cut it to 2.5e-4 at 16x the ticks (not adopted)."
+  value: 1.0e-5
+  source: "tests/suite/block_timesteps.rs: the paper disk at 2500 gas, 318 yr, block (limiter_bins 2) against global (which conserves Lz to 1.4e-11); measured |Lz_block - Lz_global| / Lz = 1.18e-6 with pair kicks; 1.12e-3 with per-particle kicks before issue 10"
+  reason: "TIGHTENED from 3e-3 (issue 10): pair kicks cancel the pair torques that per-particle kicks in different bins left; the remainder is the star's predicted path in the particles' sub-cycles and the waking corrections (pair force at the waking tick instead of at the pair's opening). 8.5x the measured value; a per-particle kick gives 1e-3"
+block_disk_linear_momentum:
+  value: 1.0e-12
+  source: "exact: pair kicks (simulation/pair_kicks.rs: both particles of a pair kicked with one weight at one tick) and the star's reaction summed from the impulse each particle received in its own sub-cycles of the star's pull (simulation/block.rs::drift_block) conserve momentum to round-off; tests/suite/block_timesteps.rs, paper disk 2500 gas, 318 yr, live star, 76 particles accreted; measured 1.5e-15 (global step 1.6e-15)"
+  reason: "issue 10: round-off relative to sum m|v| (~2000 ticks of sums over 2500 terms at 1e-16 each gives < 1e-13). Measured with the fixes reverted: 4.2e-1 (per-particle kicks and two end samples of the star's reaction per tick), 3.2e-3 (exact star reaction, per-particle hydro kicks)"

@@ -3,8 +3,9 @@
 //! uninterrupted run.
 //!
 //! Everything the next step reads is stored as it is in memory (engine
-//! order, every per-particle field, the drag pair list, the star, time, step
-//! and the next timestep), so a resume recomputes nothing. The resolved
+//! order, every per-particle field, the predicted velocities of the last
+//! force evaluation, the drag pair list, the star, time, step and the next
+//! timestep), so a resume recomputes nothing. The resolved
 //! config is stored too; a resume with a different config is refused.
 //! Written atomically (temporary file, fsync, rename).
 
@@ -88,6 +89,9 @@ fn write_file(path: &Path, sim: &Simulation, exp: &Experiment) -> hdf5::Result<(
     g.new_dataset_builder()
         .with_data(&p.drag_regime)
         .create("drag_regime")?;
+    g.new_dataset_builder()
+        .with_data(&flat(&sim.vel_pred))
+        .create("vel_pred")?;
     let phase: Vec<u8> = p.phase.iter().map(|ph| ph.code()).collect();
     g.new_dataset_builder().with_data(&phase).create("phase")?;
     g.new_dataset_builder().with_data(&p.id).create("id")?;
@@ -253,7 +257,17 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
     sim.dt_next = sc[1];
     sim.stats.candidates_per_entry = sc[4];
     sim.step = step[0];
-    sim.restore(p, pairs);
+    let vel_pred: Vec<f64> = g
+        .dataset("vel_pred")
+        .and_then(|d| d.read_raw())
+        .map_err(|_| {
+            "no vel_pred: a checkpoint of an older dustsph; rerun without --resume".to_string()
+        })?;
+    let vel_pred = unflat(&vel_pred);
+    if vel_pred.len() != n {
+        return Err("inconsistent array lengths".into());
+    }
+    sim.restore(p, pairs, Some(vel_pred));
     Ok(())
 }
 

@@ -120,11 +120,26 @@ impl NeighbourLists {
     /// over the current positions and h (each list in the tree's visit
     /// order).
     pub fn symmetric(tree: &KdTree, pos: &[Vec3], h: &[f64], support: f64) -> Self {
+        Self::symmetric_of(tree, pos, h, support, None)
+    }
+
+    /// As [`Self::symmetric`], for the particles marked in `only` (all for
+    /// `None`); the others get empty lists.
+    pub fn symmetric_of(
+        tree: &KdTree,
+        pos: &[Vec3],
+        h: &[f64],
+        support: f64,
+        only: Option<&[bool]>,
+    ) -> Self {
         let per: Vec<Vec<u32>> = (0..pos.len())
             .into_par_iter()
             .with_min_len(256)
             .map(|i| {
                 let mut v = Vec::new();
+                if only.is_some_and(|o| !o[i]) {
+                    return v;
+                }
                 tree.for_each_symmetric(pos[i], h[i], support, |j, _, _| {
                     if j != i {
                         v.push(j as u32)

@@ -39,12 +39,19 @@
 //! cannot be taken back, so its closing drag is cut instead; the step
 //! receives `max(len, drag_open)` of drag rather than `len`.
 
-use super::{RunError, Simulation, TreeMode};
+use super::pair_kicks::PairClock;
+use super::{ExternalField, RunError, Simulation, TreeMode};
 use crate::integrator::timestep;
 use crate::kernel::Kernel;
 use crate::neighbours::{KdTree, NeighbourLists};
 use crate::particles::{Phase, Vec3};
 use rayon::prelude::*;
+
+/// Particles per work unit of the drift (the inner disk's sub-cycles make
+/// some particles 10^4 times dearer than others: small units balance them).
+/// The star's reaction is summed per unit in index order, so this fixes the
+/// result's bits whatever the thread count.
+const DRIFT_CHUNK: usize = 256;
 
 /// Parameters of the block timesteps.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -174,10 +181,10 @@ impl Simulation {
         // neighbours' (the rule of every later step start: one hop, since
         // the symmetric lists of large-h particles reach across the disk and
         // a fixed point would put every particle in the finest bin)
-        if !(self.lists.exact && self.lists.len() == n) {
-            // after a restore, or when the last pass walked the tree: the
-            // exact symmetric sets, so that the limiter sees the same
-            // neighbours as an uninterrupted run would
+        // the exact symmetric sets from a tree of this state, every cycle:
+        // the limiter and the opening pair kicks then see the same
+        // neighbours, in the same order, as a run resumed here would
+        {
             let tree = KdTree::build(&self.particles.pos, &self.particles.h, self.domain);
             self.lists = NeighbourLists::symmetric(
                 &tree,
@@ -186,6 +193,8 @@ impl Simulation {
                 crate::kernel::CubicSpline::SUPPORT_Q,
             );
         }
+        // the pair terms of the last force evaluation (same inputs, same bits)
+        self.force_prep = super::force::ForcePrep::of(&self.particles);
         let wanted: Vec<u8> = self
             .particles
             .dt_wanted
@@ -224,6 +233,19 @@ impl Simulation {
                 .zip(p.acc_hydro.par_iter())
                 .zip(half.par_iter())
                 .for_each(|((v, a), &h)| *v += a * h);
+        }
+        if levels > 0 {
+            let (t0_prev, active) = (vec![0u64; n], vec![true; n]);
+            let end = std::mem::take(&mut self.block.end);
+            self.pair_kick_corrections(&PairClock {
+                t: 0,
+                tick_dt,
+                t0_prev: &t0_prev,
+                end: &end,
+                active: &active,
+                last: false,
+            });
+            self.block.end = end;
         }
         let mut t = 0u64;
         let ticks_at_opening = self.stats.ticks;
@@ -297,6 +319,15 @@ impl Simulation {
     /// Move every particle and the star by `ds` under the external field,
     /// each particle in its own kick-drift-kick sub-cycles of the star's
     /// pull. Returns true if a particle is now inside the accretion radius.
+    ///
+    /// The star's reaction is exact: each particle sums the impulse per
+    /// unit mass the star gave it (`j`) and its time integral over the tick
+    /// (`k`), and the star receives `-sum m j / M` in velocity and
+    /// `v0 ds - sum m k / M` in position. Total linear momentum and the
+    /// centre-of-mass motion are then conserved to round-off whatever the
+    /// particles' sub-cycles (which sample the star on the predicted path
+    /// `x0 + v0 t + a0 t^2 / 2`). The sums run over fixed chunks in index
+    /// order, so they do not depend on the thread count.
     fn drift_block(&mut self, ds: f64) -> bool {
         let ext = self.external_field();
         if !ext.any() {
@@ -304,76 +335,87 @@ impl Simulation {
             crate::integrator::leapfrog::drift(&mut p.pos, &p.vel, ds, &self.domain);
             return false;
         }
-        let a_star0 = self.star_acceleration();
-        // the star's half kick, then its straight path during the step
-        let (xs0, vs_half, gm, fixed) = match self.star.as_mut() {
-            Some(s) => {
-                if !s.fixed {
-                    s.vel += a_star0 * (0.5 * ds);
-                }
-                (
-                    s.pos,
-                    if s.fixed { Vec3::zeros() } else { s.vel },
-                    s.mass,
-                    s.fixed,
-                )
-            }
-            None => (Vec3::zeros(), Vec3::zeros(), 0.0, true),
+        // the star's path during the tick, as the particles see it
+        let (xs0, vs0, as0, gm) = match self.star {
+            Some(s) if !s.fixed => (s.pos, s.vel, self.star_acceleration(), s.mass),
+            Some(s) => (s.pos, Vec3::zeros(), Vec3::zeros(), s.mass),
+            None => (Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), 0.0),
         };
+        let with_star = ext.star.is_some();
+        // the fields that do not come from the star
+        let rest = ExternalField { star: None, ..ext };
+        let rest_any = rest.any();
         let factor = self.params.star_dt_factor;
         let domain = self.domain;
         let periodic = domain.any_periodic();
         let p = &mut self.particles;
-        p.pos
-            .par_iter_mut()
-            .zip(p.vel.par_iter_mut())
-            .zip(p.acc_ext.par_iter_mut())
-            .zip(p.phase.par_iter())
-            .with_min_len(512)
-            .for_each(|(((x, v), a), &ph)| {
-                let n_sub = match ext.star {
-                    Some(_) => {
+        let parts: Vec<(Vec3, Vec3)> = p
+            .pos
+            .par_chunks_mut(DRIFT_CHUNK)
+            .zip(p.vel.par_chunks_mut(DRIFT_CHUNK))
+            .zip(p.acc_ext.par_chunks_mut(DRIFT_CHUNK))
+            .zip(p.phase.par_chunks(DRIFT_CHUNK))
+            .zip(p.mass.par_chunks(DRIFT_CHUNK))
+            .map(|((((xs, vs), acs), phs), ms)| {
+                // sum of m j and of m k over the chunk, in index order
+                let (mut mj, mut mk) = (Vec3::zeros(), Vec3::zeros());
+                for ((((x, v), a), &ph), &m) in xs.iter_mut().zip(vs).zip(acs).zip(phs).zip(ms)
+                {
+                    let n_sub = if with_star {
                         let dt_k = timestep::kepler_dt(factor, (*x - xs0).norm(), gm);
                         (ds / dt_k).ceil().clamp(1.0, 1e6) as u32
+                    } else {
+                        1
+                    };
+                    let sub = ds / n_sub as f64;
+                    // the star's part of the stored acceleration
+                    let mut a_s = if rest_any { *a - rest.at(*x, ph) } else { *a };
+                    let (mut j, mut k) = (Vec3::zeros(), Vec3::zeros());
+                    for s in 0..n_sub {
+                        *v += *a * (0.5 * sub);
+                        j += a_s * (0.5 * sub);
+                        k += j * sub;
+                        *x += *v * sub;
+                        if periodic {
+                            *x = domain.wrap(*x);
+                        }
+                        let a_r = if rest_any {
+                            rest.at(*x, ph)
+                        } else {
+                            Vec3::zeros()
+                        };
+                        a_s = if with_star {
+                            let t = (s + 1) as f64 * sub;
+                            let xs = xs0 + vs0 * t + as0 * (0.5 * t * t);
+                            crate::physics::gravity::point_mass_acceleration(*x - xs, gm)
+                        } else {
+                            Vec3::zeros()
+                        };
+                        *a = a_s + a_r;
+                        *v += *a * (0.5 * sub);
+                        j += a_s * (0.5 * sub);
                     }
-                    None => 1,
-                };
-                let sub = ds / n_sub as f64;
-                let mut field = ext;
-                for k in 0..n_sub {
-                    *v += *a * (0.5 * sub);
-                    *x += *v * sub;
-                    if periodic {
-                        *x = domain.wrap(*x);
-                    }
-                    if let Some((_, m)) = ext.star {
-                        field.star = Some((xs0 + vs_half * ((k + 1) as f64 * sub), m));
-                    }
-                    *a = field.at(*x, ph);
-                    *v += *a * (0.5 * sub);
+                    mj += j * m;
+                    mk += k * m;
                 }
-            });
-        if let Some(s) = self.star.as_mut() {
-            if !fixed {
-                s.pos += vs_half * ds;
-            }
+                (mj, mk)
+            })
+            .collect();
+        let Some(s) = self.star.as_mut() else {
+            return false;
+        };
+        if !s.fixed {
+            let (mj, mk) = parts
+                .iter()
+                .fold((Vec3::zeros(), Vec3::zeros()), |(a, b), (c, d)| (a + c, b + d));
+            s.pos += vs0 * ds - mk / s.mass;
+            s.vel -= mj / s.mass;
         }
-        let a_star1 = self.star_acceleration();
-        if let Some(s) = self.star.as_mut() {
-            if !s.fixed {
-                s.vel += a_star1 * (0.5 * ds);
-            }
-        }
-        match self.star {
-            Some(s) => {
-                let r2 = s.accretion_radius * s.accretion_radius;
-                self.particles
-                    .pos
-                    .par_iter()
-                    .any(|x| (x - s.pos).norm_squared() < r2)
-            }
-            None => false,
-        }
+        let (xs, r2) = (s.pos, s.accretion_radius * s.accretion_radius);
+        self.particles
+            .pos
+            .par_iter()
+            .any(|x| (x - xs).norm_squared() < r2)
     }
 
     /// Every particle's velocity predicted to tick `t` with the hydro
@@ -392,12 +434,13 @@ impl Simulation {
     }
 
     /// Close the steps that end at tick `t` and open the next ones; wake
-    /// neighbours whose steps are now too long.
+    /// neighbours whose steps are now too long; then the pair kicks.
     fn close_and_open(&mut self, t: u64, total: u64, levels: u8, tick_dt: f64, bp: BlockParams) {
         let n = self.particles.len();
         let last = t == total;
         let active: Vec<bool> = self.block.end.iter().map(|&e| e == t).collect();
         let idx: Vec<usize> = (0..n).filter(|&i| active[i]).collect();
+        let t0_prev = self.block.t0.clone();
         // closing half kick with the new acceleration, relaxation damping
         for &i in &idx {
             let len = (self.block.end[i] - self.block.t0[i]) as f64 * tick_dt;
@@ -441,11 +484,37 @@ impl Simulation {
                 .drag_pairs
                 .apply_per_dust(&mut p.vel, &p.mass, &dt, &dp);
         }
-        if last {
-            return;
+        if !last {
+            self.open_and_wake(t, levels, tick_dt, bp, &idx, &active, &new_bin);
         }
-        // open the next steps
-        for &i in &idx {
+        let end = std::mem::take(&mut self.block.end);
+        self.pair_kick_corrections(&PairClock {
+            t,
+            tick_dt,
+            t0_prev: &t0_prev,
+            end: &end,
+            active: &active,
+            last,
+        });
+        self.block.end = end;
+    }
+
+    /// Open the next steps of the particles active at `t` (bins `new_bin`)
+    /// and wake the inactive neighbours whose steps are now too long.
+    #[allow(clippy::too_many_arguments)]
+    fn open_and_wake(
+        &mut self,
+        t: u64,
+        levels: u8,
+        tick_dt: f64,
+        bp: BlockParams,
+        idx: &[usize],
+        active: &[bool],
+        new_bin: &[u8],
+    ) {
+        let n = self.particles.len();
+        let new_len = |k: u8| (1u64 << (levels - k)) as f64 * tick_dt;
+        for &i in idx {
             let len = new_len(new_bin[i]);
             let b = &mut self.block;
             b.t0[i] = t;
@@ -461,7 +530,7 @@ impl Simulation {
         }
         // wake inactive neighbours whose step is too long for the new bins
         let mut need = vec![0u8; n];
-        for &i in &idx {
+        for &i in idx {
             for &j in self.lists.of(i) {
                 let j = j as usize;
                 if active[j] {
@@ -481,12 +550,12 @@ impl Simulation {
             }
             let step = 1u64 << (levels - need[j]);
             let e = (t / step + 1) * step;
-            let b = &mut self.block;
-            if e < b.end[j] {
+            let end_old = self.block.end[j];
+            if e < end_old {
                 self.stats.woken += 1;
-                let shorter = (e - b.t0[j]) as f64 - (b.end[j] - b.t0[j]) as f64;
-                let p = &mut self.particles;
-                p.vel[j] += p.acc_hydro[j] * (0.5 * shorter * tick_dt);
+                // the pairs with inactive neighbours, then the new end
+                self.wake_pairs(j, end_old, e, active, tick_dt);
+                let b = &mut self.block;
                 b.end[j] = e;
                 b.bin[j] = need[j];
             }

@@ -21,12 +21,15 @@ use crate::integrator::{leapfrog, timestep};
 use crate::kernel::{CubicSpline, Kernel};
 use crate::neighbours::{lists, KdTree, NeighbourLists};
 use crate::particles::{Particles, Phase, Vec3};
-use crate::physics::{density, gravity, hydro, viscosity};
+use crate::physics::{density, gravity, viscosity};
 use rayon::prelude::*;
 use std::fmt;
 
 mod block;
+mod force;
+mod pair_kicks;
 use block::BlockState;
+use force::ForcePrep;
 pub use block::{cycle_length, BlockParams};
 
 /// The kernel used throughout.
@@ -250,7 +253,8 @@ pub struct Simulation {
     pub dt_next: f64,
     /// Counters of the last force evaluation.
     pub stats: PassStats,
-    vel_pred: Vec<Vec3>,
+    /// The velocities the last force evaluation used (predicted to its time).
+    pub(crate) vel_pred: Vec<Vec3>,
     pub(crate) drag_pairs: DragPairs,
     /// Neighbour lists of the last density pass.
     lists: NeighbourLists,
@@ -258,6 +262,8 @@ pub struct Simulation {
     tree: Option<KdTree>,
     /// Per-particle block-timestep state (empty with a global timestep).
     block: BlockState,
+    /// Per-particle quantities of the last force pass.
+    force_prep: ForcePrep,
 }
 
 /// The accelerations that do not come from the particles: the star's pull,
@@ -439,6 +445,7 @@ impl Simulation {
             lists: NeighbourLists::default(),
             tree: None,
             block: BlockState::default(),
+            force_prep: ForcePrep::default(),
         }
     }
 
@@ -488,19 +495,29 @@ impl Simulation {
         self.density_pass(&tree, active)?;
         let t1 = t0.elapsed().as_secs_f64();
         tree.update_h(&self.particles.h);
-        if self.lists.covers() {
-            // exact symmetric lists at the new h for the force and drag loops
-            self.lists = self.lists.compact(
+        // exact symmetric lists at the new h for the force and drag loops:
+        // compacted from the density pass's, or walked again where some h
+        // outgrew them
+        self.lists = if self.lists.covers() {
+            self.lists.compact(
                 &self.particles.pos,
                 &self.particles.h,
                 K::SUPPORT_Q,
                 &self.domain,
-            );
-        }
+            )
+        } else {
+            NeighbourLists::symmetric_of(
+                &tree,
+                &self.particles.pos,
+                &self.particles.h,
+                K::SUPPORT_Q,
+                active,
+            )
+        };
         let n_active = active.map_or(self.particles.len(), |a| a.iter().filter(|&&x| x).count());
         self.stats.mean_list = self.lists.entries() as f64 / n_active.max(1) as f64;
         let t2 = t0.elapsed().as_secs_f64();
-        self.force_pass(&tree, active);
+        self.force_pass(active);
         self.stats.density_s = t1;
         self.stats.force_s = t0.elapsed().as_secs_f64() - t2;
         if let Some(dp) = self.params.drag {
@@ -774,174 +791,6 @@ impl Simulation {
         Ok(())
     }
 
-    fn force_pass(&mut self, tree: &KdTree, active: Option<&[bool]>) {
-        let eos = self.eos;
-        let is_active = |i: usize| active.is_none_or(|a| a[i]);
-        let p = &mut self.particles;
-        // the sound speed at the new position of each active particle;
-        // inactive ones keep theirs, consistent with their density
-        p.sound_speed
-            .par_iter_mut()
-            .zip(p.pos.par_iter())
-            .enumerate()
-            .for_each(|(i, (c, x))| {
-                if is_active(i) {
-                    *c = eos.sound_speed(x)
-                }
-            });
-        // per particle, once: gas theta P / (Omega rho^2) (eq. 11; dust: no
-        // pressure), the pressure, and 1/h
-        let pr: Vec<f64> = (0..p.len())
-            .into_par_iter()
-            .with_min_len(1024)
-            .map(|i| Eos::pressure(p.sound_speed[i], p.rho[i]))
-            .collect();
-        let pf: Vec<f64> = (0..p.len())
-            .into_par_iter()
-            .with_min_len(1024)
-            .map(|i| {
-                if p.phase[i] != Phase::Gas {
-                    return 0.0;
-                }
-                p.volume_fraction[i] * hydro::pressure_factor(pr[i], p.rho[i], p.omega[i])
-            })
-            .collect();
-        let hinv: Vec<f64> = p.h.par_iter().with_min_len(1024).map(|h| 1.0 / h).collect();
-        let p = &self.particles;
-        let visc = self.params.viscosity;
-        let vel = &self.vel_pred;
-        let (courant, ff) = (self.params.courant, self.params.force_factor);
-        let domain = self.domain;
-        let periodic = domain.any_periodic();
-        let sq = K::SUPPORT_Q;
-        let force_on = |i: usize, cand: &[u32]| -> (Vec3, f64) {
-            let (xi, hi, ci, rhoi, vi) = (p.pos[i], p.h[i], p.sound_speed[i], p.rho[i], vel[i]);
-            let gas_i = p.phase[i] == Phase::Gas;
-            let theta_i = p.volume_fraction[i];
-            if !gas_i && theta_i == 0.0 {
-                // point grains: no pressure, no mixed pressure
-                return (Vec3::zeros(), f64::INFINITY);
-            }
-            let (pfi, hinv_i) = (pf[i], hinv[i]);
-            let mut acc = [0.0f64; 3];
-            let mut mu_max: f64 = 0.0;
-            // Without branches on the support or the approach: both kernels
-            // vanish beyond 2 max(h_i, h_j), so those list entries add
-            // exact zeros; r = 0 (the particle itself) is masked by 1/r = 0.
-            // The lists hold gas before dust, so the phase match predicts.
-            for &j in cand {
-                let j = j as usize;
-                let mut d = xi - p.pos[j];
-                if periodic {
-                    d = domain.min_image(d);
-                }
-                let dx = [d[0], d[1], d[2]];
-                let r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-                let r = r2.sqrt();
-                let rinv = if r2 > 0.0 { 1.0 / r } else { 0.0 };
-                let gas_j = p.phase[j] == Phase::Gas;
-                let dwi = K::dw_dr_hinv(r, hinv_i);
-                let dwj = K::dw_dr_hinv(r, hinv[j]);
-                let mj = p.mass[j];
-                let s = match (gas_i, gas_j) {
-                    (true, true) => {
-                        let hj = p.h[j];
-                        let s = hydro::pressure_pair(mj, pfi, pf[j], dwi, dwj);
-                        let dv = vi - vel[j];
-                        let vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
-                        let (pi, mu) = viscosity::monaghan_1992_pi(
-                            &visc,
-                            vdotr,
-                            r2,
-                            0.5 * (hi + hj),
-                            0.5 * (ci + p.sound_speed[j]),
-                            0.5 * (rhoi + p.rho[j]),
-                        );
-                        let rs = sq * hi.max(hj);
-                        let mu_in = if r2 < rs * rs { mu.abs() } else { 0.0 };
-                        mu_max = mu_max.max(mu_in);
-                        s - mj * pi * 0.5 * (dwi + dwj)
-                    }
-                    // gas i, dust j: -m_j theta_j P_i / (rho_i rho_j) grad W (eq. 12)
-                    (true, false) => hydro::mixed_pressure_pair(
-                        mj,
-                        p.volume_fraction[j],
-                        pr[i],
-                        rhoi,
-                        p.rho[j],
-                        dwi,
-                        dwj,
-                    ),
-                    // dust i, gas j: -theta_i m_b P_b / (rho_i rho_b) grad W (eq. 15)
-                    (false, true) => {
-                        hydro::mixed_pressure_pair(mj, theta_i, pr[j], rhoi, p.rho[j], dwi, dwj)
-                    }
-                    (false, false) => continue,
-                };
-                let f = s * rinv;
-                acc[0] += f * dx[0];
-                acc[1] += f * dx[1];
-                acc[2] += f * dx[2];
-            }
-            let a = Vec3::new(acc[0], acc[1], acc[2]);
-            let dt = if gas_i {
-                let vsig = viscosity::signal_speed(&visc, ci, mu_max);
-                timestep::courant_dt(courant, hi, vsig).min(timestep::force_dt(ff, hi, a.norm()))
-            } else {
-                timestep::force_dt(ff, hi, a.norm())
-            };
-            (a, dt)
-        };
-        let res: Vec<(usize, Vec3, f64)> = if self.lists.covers() {
-            // the density pass's lists hold every symmetric neighbour
-            let lists = &self.lists;
-            (0..p.len())
-                .into_par_iter()
-                .with_min_len(256)
-                .filter(|&i| is_active(i))
-                .map(|i| {
-                    let (a, dt) = force_on(i, lists.of(i));
-                    (i, a, dt)
-                })
-                .collect()
-        } else {
-            // some h grew past the lists' margin: walk the tree
-            let per_leaf: Vec<Vec<(usize, Vec3, f64)>> = tree
-                .leaves()
-                .par_iter()
-                .map_init(Vec::<u32>::new, |leaf_cand, &(node, start, end)| {
-                    if !(start..end).any(is_active) {
-                        return Vec::new();
-                    }
-                    tree.leaf_candidates_symmetric(node, sq, leaf_cand);
-                    (start..end)
-                        .filter(|&i| is_active(i))
-                        .map(|i| {
-                            let (a, dt) = force_on(i, leaf_cand);
-                            (i, a, dt)
-                        })
-                        .collect()
-                })
-                .collect();
-            per_leaf.into_iter().flatten().collect()
-        };
-        let p = &mut self.particles;
-        for (i, a, dt) in res {
-            p.acc_hydro[i] = a;
-            p.dt_wanted[i] = dt;
-        }
-        if active.is_none() {
-            self.dt_next = match self.params.block {
-                None => p
-                    .dt_wanted
-                    .iter()
-                    .copied()
-                    .fold(self.params.dt_max, f64::min),
-                Some(bp) => block::cycle_length(&p.dt_wanted, self.params.dt_max, bp),
-            };
-        }
-    }
-
     /// Star gravity (and the uniform field) on every particle at the
     /// current positions.
     fn compute_ext(&mut self) {
@@ -1073,9 +922,15 @@ impl Simulation {
     }
 
     /// Replace the particles and the drag pairs by a restored state (a
-    /// checkpoint); the predicted velocities are recomputed by the next step.
-    pub(crate) fn restore(&mut self, particles: Particles, drag_pairs: DragPairs) {
-        self.vel_pred = particles.vel.clone();
+    /// checkpoint), with the predicted velocities of the last force
+    /// evaluation where the checkpoint holds them.
+    pub(crate) fn restore(
+        &mut self,
+        particles: Particles,
+        drag_pairs: DragPairs,
+        vel_pred: Option<Vec<Vec3>>,
+    ) {
+        self.vel_pred = vel_pred.unwrap_or_else(|| particles.vel.clone());
         self.tree = None;
         self.block = BlockState::default();
         self.particles = particles;

@@ -92,19 +92,38 @@ fn disk_state(sim: &Simulation, r_lo: f64, r_hi: f64, bins: usize) -> (Vec<f64>,
     (prof.sigma, angular_momentum_z(sim))
 }
 
+/// sum m |v| of the particles (the scale of momentum round-off).
+fn momentum_scale(sim: &Simulation) -> f64 {
+    let p = &sim.particles;
+    (0..p.len()).map(|i| p.mass[i] * p.vel[i].norm()).sum()
+}
+
 /// The paper's gas disk at 2500 particles for 318 yr (2 code units), with
-/// the limiter of Saitoh & Makino (limiter_bins 2): the block run's total
-/// angular momentum equals the global run's, and its Sigma(r) between 20
-/// and 250 AU (8 log annuli of ~190 particles) agrees with the global
-/// run's, for at least 3x fewer particle updates. Printed beside it: a
-/// global run with one particle displaced by 1e-10 of its radius, which
-/// shows how far the chaos of the inner disk has spread by then.
+/// the limiter of Saitoh & Makino (limiter_bins 2), a live star and
+/// accretion:
+/// - total linear momentum (gas + star + accreted) is conserved to
+///   round-off by the block run, as by the global one: the star receives
+///   exactly the opposite of the impulse it gives during each particle's own
+///   sub-cycles of its pull;
+/// - the block run's total angular momentum equals the global run's;
+/// - its Sigma(r) between 20 and 250 AU (8 log annuli of ~190 particles)
+///   agrees with the global run's, for at least 3x fewer particle updates.
+///
+/// Printed beside it: a global run with one particle displaced by 1e-10 of
+/// its radius, which shows how far the chaos of the inner disk has spread
+/// by then, and each run's own Lz change.
 #[test]
-fn block_disk_matches_the_global_disk() {
+fn block_disk_conserves_momentum_and_matches_the_global_disk() {
     let mut g = experiment("experiments/paper/disk_relax_n2500.yaml");
     g.integrator.t_end = 2.0;
     let mut b = g.clone();
     block(&mut b, 2);
+    let s0 = runner::build(&g).unwrap();
+    let (p0, l0, mv) = (
+        s0.total_momentum(),
+        angular_momentum_z(&s0),
+        momentum_scale(&s0),
+    );
     let sg2 = {
         let mut sim = runner::build(&g).unwrap();
         sim.particles.pos[0] *= 1.0 + 1e-10;
@@ -125,9 +144,28 @@ fn block_disk_matches_the_global_disk() {
     let dev = maxdev(&sig_b, &sig_g);
     let dev_ref = maxdev(&sig_g2, &sig_g);
     let dl = ((lb - lg) / lg).abs();
+    let dp = |s: &Simulation| (s.total_momentum() - p0).norm() / mv;
+    let (dp_g, dp_b) = (dp(&sg), dp(&sb));
+    let accreted = |s: &Simulation| s.star.map_or(0, |st| st.accreted.count);
     println!(
         "paper disk 2500, t = 2 (318 yr): Sigma 20-250 AU block/global max |ratio - 1| = {dev:.3e} (global, one particle moved by 1e-10: {dev_ref:.3e}); |dLz/Lz| block vs global = {dl:.3e}; updates global {} block {} ({} ticks, {} rebuilds, {} woken)",
         sg.stats.updates, sb.stats.updates, sb.stats.ticks, sb.stats.rebuilds, sb.stats.woken
+    );
+    println!(
+        "  |P - P0| / sum m|v|: global {dp_g:.3e}, block {dp_b:.3e}; Lz/Lz0 - 1: global {:.3e}, block {:.3e}; accreted: global {}, block {}",
+        lg / l0 - 1.0,
+        lb / l0 - 1.0,
+        accreted(&sg),
+        accreted(&sb)
+    );
+    assert!(accreted(&sb) > 0, "the test must exercise accretion");
+    assert!(
+        dp_b < tol("block_disk_linear_momentum"),
+        "block: |dP| / sum m|v| = {dp_b:e}"
+    );
+    assert!(
+        dp_g < tol("block_disk_linear_momentum"),
+        "global: |dP| / sum m|v| = {dp_g:e}"
     );
     assert!(dev < tol("block_disk_sigma"), "Sigma deviation {dev:e}");
     assert!(dl < tol("block_disk_angular_momentum"), "dL/L {dl:e}");
