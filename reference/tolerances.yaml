@@ -186,3 +186,7 @@ block_disk_linear_momentum:
   value: 1.0e-12
   source: "exact: pair kicks (simulation/pair_kicks.rs: both particles of a pair kicked with one weight at one tick) and the star's reaction summed from the impulse each particle received in its own sub-cycles of the star's pull (simulation/block.rs::drift_block) conserve momentum to round-off; tests/suite/block_timesteps.rs, paper disk 2500 gas, 318 yr, live star, 76 particles accreted; measured 1.5e-15 (global step 1.6e-15)"
   reason: "issue 10: round-off relative to sum m|v| (~2000 ticks of sums over 2500 terms at 1e-16 each gives < 1e-13). Measured with the fixes reverted: 4.2e-1 (per-particle kicks and two end samples of the star's reaction per tick), 3.2e-3 (exact star reaction, per-particle hydro kicks)"
+disk_diagnostic_exact:
+  value: 1.0e-12
+  source: "exact: a Kepler orbit's Runge-Lenz vector is constant along it, so gas on ellipses of one eccentricity and periapsis has |<e>| = e, and circular midplane orbits have v_phi = v_circ; the barycentre reset is exact arithmetic (tests/suite/disk_diagnostics.rs)"
+  reason: "round-off of the cross products and means over ~100 particles per bin (~1e-15); measuring about the origin instead of the displaced, moving star gives errors ~0.1"

@@ -154,7 +154,8 @@ pub fn stepping(exp: &Experiment, sim_time: f64) -> Result<Stepping, String> {
         let p = &sim.particles;
         (0..p.len())
             .filter(|&i| {
-                let r = (p.pos[i][0].powi(2) + p.pos[i][1].powi(2)).sqrt();
+                let c = sim.star.map(|s| s.pos).unwrap_or_default();
+                let r = ((p.pos[i][0] - c[0]).powi(2) + (p.pos[i][1] - c[1]).powi(2)).sqrt();
                 (0.9..1.1).contains(&r) && p.dt_wanted[i].is_finite()
             })
             .map(|i| {

@@ -97,3 +97,157 @@ impl SigmaComparison {
         s
     }
 }
+
+/// The radial bins of the disk diagnostics, AU (issue 10).
+pub const ORBIT_BINS_AU: [(f64, f64); 6] = [
+    (20.0, 30.0),
+    (30.0, 50.0),
+    (50.0, 80.0),
+    (80.0, 120.0),
+    (120.0, 200.0),
+    (200.0, 300.0),
+];
+
+/// The gas's orbits in one radial bin about the star.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OrbitBin {
+    /// Cylindrical radius range about the star, AU.
+    pub r_au: (f64, f64),
+    /// Gas particles in the bin.
+    pub count: usize,
+    /// Coherent eccentricity: the length of the bin's mean Runge-Lenz
+    /// (eccentricity) vector about the star.
+    pub eccentricity: f64,
+    /// Median of `1 - v_phi / v_circ(R, z)` (the rotation lag against the
+    /// point-mass circular velocity at the particle's R and z).
+    pub lag_median: f64,
+}
+
+/// The frame of a disk snapshot: the star against the system's barycentre,
+/// and the total linear momentum.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DiskReport {
+    /// Time, years.
+    pub time_yr: f64,
+    /// The star's position, code units.
+    pub star_pos: Vec3,
+    /// The star's velocity, code units.
+    pub star_vel: Vec3,
+    /// Barycentre of particles + star (accreted mass included), code units.
+    pub barycentre: Vec3,
+    /// Total linear momentum (particles + star, which holds what it accreted).
+    pub momentum: Vec3,
+    /// sum m |v| of the particles (the scale of the momentum).
+    pub momentum_scale: f64,
+    /// Per bin of [`ORBIT_BINS_AU`].
+    pub bins: Vec<OrbitBin>,
+}
+
+/// The orbit diagnostics of the gas about the star (position, velocity and
+/// mass of the star from the snapshot or the simulation, never the origin).
+pub fn disk_report(p: &Particles, star: &crate::simulation::Star, time: f64) -> DiskReport {
+    let (xs, vs, gm) = (star.pos, star.vel, star.mass);
+    let mut per_bin: Vec<(usize, Vec3, Vec<f64>)> =
+        vec![(0, Vec3::zeros(), Vec::new()); ORBIT_BINS_AU.len()];
+    let (mut mx, mut mv, mut m, mut scale) = (xs * gm, vs * gm, gm, 0.0);
+    for i in 0..p.len() {
+        mx += p.pos[i] * p.mass[i];
+        mv += p.vel[i] * p.mass[i];
+        m += p.mass[i];
+        scale += p.mass[i] * p.vel[i].norm();
+        if p.phase[i] != Phase::Gas {
+            continue;
+        }
+        let (r, v) = (p.pos[i] - xs, p.vel[i] - vs);
+        let big_r = (r[0] * r[0] + r[1] * r[1]).sqrt();
+        let r_au = big_r * 100.0;
+        let Some(k) = ORBIT_BINS_AU
+            .iter()
+            .position(|&(lo, hi)| (lo..hi).contains(&r_au))
+        else {
+            continue;
+        };
+        // Runge-Lenz: e = v x L / GM - r / |r|, L = r x v
+        let e = v.cross(&r.cross(&v)) / gm - r / r.norm();
+        let rs2 = r.norm_squared();
+        let v_circ = (gm * big_r * big_r / (rs2 * rs2.sqrt())).sqrt();
+        let v_phi = (r[0] * v[1] - r[1] * v[0]) / big_r;
+        let b = &mut per_bin[k];
+        b.0 += 1;
+        b.1 += e;
+        b.2.push(1.0 - v_phi / v_circ);
+    }
+    let bins = per_bin
+        .into_iter()
+        .zip(ORBIT_BINS_AU)
+        .map(|((count, esum, mut lags), r_au)| {
+            lags.sort_by(f64::total_cmp);
+            OrbitBin {
+                r_au,
+                count,
+                eccentricity: if count > 0 {
+                    (esum / count as f64).norm()
+                } else {
+                    f64::NAN
+                },
+                lag_median: median_sorted(&lags),
+            }
+        })
+        .collect();
+    DiskReport {
+        time_yr: crate::units::code_to_years(time),
+        star_pos: xs,
+        star_vel: vs,
+        barycentre: mx / m,
+        momentum: mv,
+        momentum_scale: scale,
+        bins,
+    }
+}
+
+fn median_sorted(sorted: &[f64]) -> f64 {
+    match sorted.len() {
+        0 => f64::NAN,
+        n if n % 2 == 1 => sorted[n / 2],
+        n => 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]),
+    }
+}
+
+/// [`disk_report`] of a snapshot file.
+pub fn disk_report_of(path: &Path) -> Result<DiskReport, String> {
+    let l = snapshot::read(path)?;
+    let star = l
+        .star
+        .ok_or_else(|| format!("{}: the snapshot has no star", path.display()))?;
+    Ok(disk_report(&l.particles, &star, l.time))
+}
+
+impl DiskReport {
+    /// A plain-text table.
+    pub fn table(&self) -> String {
+        let au = |v: Vec3| v * 100.0;
+        let off = au(self.star_pos - self.barycentre);
+        let mut s = format!(
+            "disk at t = {:.0} yr, about the star\n  star at ({:.4}, {:.4}, {:.4}) AU, {:.4} AU from the barycentre; star velocity ({:.3e}, {:.3e}, {:.3e}) code\n  total momentum ({:.3e}, {:.3e}, {:.3e}) = {:.3e} of sum m|v|\n  R [AU]     gas   |<e>|   median lag 1 - v_phi/v_circ\n",
+            self.time_yr,
+            au(self.star_pos)[0],
+            au(self.star_pos)[1],
+            au(self.star_pos)[2],
+            off.norm(),
+            self.star_vel[0],
+            self.star_vel[1],
+            self.star_vel[2],
+            self.momentum[0],
+            self.momentum[1],
+            self.momentum[2],
+            self.momentum.norm() / self.momentum_scale,
+        );
+        for b in &self.bins {
+            s += &format!(
+                "  {:3.0}-{:<4.0} {:7}  {:.4}  {:+.4}\n",
+                b.r_au.0, b.r_au.1, b.count, b.eccentricity, b.lag_median
+            );
+        }
+        s
+    }
+}

@@ -50,6 +50,13 @@ enum Command {
         #[arg(long, default_value_t = 8)]
         bins: usize,
     },
+    /// The orbits of a disk snapshot's gas about its star: per radial bin the
+    /// coherent eccentricity |<e>| and the rotation lag against v_circ(R, z);
+    /// the star against the barycentre, and the total momentum.
+    Disk {
+        /// HDF5 snapshot with a star.
+        snapshot: PathBuf,
+    },
     /// Check an experiment file and print it with every default filled in.
     Check {
         /// Experiment YAML file.
@@ -95,6 +102,9 @@ fn main() -> ExitCode {
             bins,
         } => dustsph::diagnostics::compare_sigma(&earlier, &later, r_min_au, r_max_au, bins)
             .map(|c| print!("{}", c.table())),
+        Command::Disk { snapshot } => {
+            dustsph::diagnostics::disk_report_of(&snapshot).map(|r| print!("{}", r.table()))
+        }
         Command::Run {
             experiment,
             out,
@@ -122,7 +132,10 @@ fn main() -> ExitCode {
                     s.stats.rebuilds,
                     s.stats.woken,
                     s.stats.updates as f64 / s.wall_s.max(1e-9)
-                )
+                );
+                if let Some(d) = &s.disk {
+                    print!("{}", d.table());
+                }
             }),
         Command::Check { experiment } => Experiment::load(&experiment)
             .map(|e| print!("{}", e.to_yaml()))

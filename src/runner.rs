@@ -9,7 +9,7 @@ use crate::drag_step::{DragLaw, DragParams};
 use crate::eos::Eos;
 use crate::io::checkpoint;
 use crate::io::snapshot::{self, Provenance};
-use crate::particles::Vec3;
+use crate::particles::{Particles, Vec3};
 use crate::setup::dusty_box::{DustyBox, Grains};
 use crate::setup::dusty_shock::DustyShock;
 use crate::setup::dusty_wave::DustyWave;
@@ -305,6 +305,24 @@ pub fn add_dust(p: &mut crate::particles::Particles, a: &AddDustConfig) {
     }
 }
 
+/// Shift particles and star so that their barycentre is at the origin and
+/// at rest.
+pub fn centre_on_barycentre(p: &mut Particles, star: &mut Star) {
+    let (mut mx, mut mv, mut m) = (star.pos * star.mass, star.vel * star.mass, star.mass);
+    for i in 0..p.len() {
+        mx += p.pos[i] * p.mass[i];
+        mv += p.vel[i] * p.mass[i];
+        m += p.mass[i];
+    }
+    let (x, v) = (mx / m, mv / m);
+    for i in 0..p.len() {
+        p.pos[i] -= x;
+        p.vel[i] -= v;
+    }
+    star.pos -= x;
+    star.vel -= v;
+}
+
 /// Build and initialise the simulation of an experiment.
 pub fn build(exp: &Experiment) -> Result<Simulation, RunError> {
     let config_star = exp.physics.star.map(|s| Star {
@@ -325,6 +343,17 @@ pub fn build(exp: &Experiment) -> Result<Simulation, RunError> {
             // the snapshot's star carries its motion and accretion account;
             // a star in the config may only restate it
             (ic, l.star.or(config_star), l.time)
+        }
+        SetupConfig::Disk { .. } => {
+            // the barycentre of star + disk at rest at the origin (as
+            // Phantom's disc setups do): the sampled disk's own net
+            // momentum would otherwise move the whole system
+            let mut ic = initial_conditions(exp);
+            let mut star = config_star;
+            if let Some(s) = star.as_mut().filter(|s| !s.fixed) {
+                centre_on_barycentre(&mut ic.particles, s);
+            }
+            (ic, star, 0.0)
         }
         _ => (initial_conditions(exp), config_star, 0.0),
     };
@@ -374,6 +403,8 @@ pub struct RunSummary {
     pub stats: crate::simulation::PassStats,
     /// Wall seconds of this process's part of the run.
     pub wall_s: f64,
+    /// The final disk's orbits about the star (runs with a star).
+    pub disk: Option<crate::diagnostics::DiskReport>,
 }
 
 /// How to run.
@@ -484,6 +515,9 @@ pub fn run(
     snapshot::write(&path, &sim, exp, provenance)
         .map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(RunSummary {
+        disk: sim
+            .star
+            .map(|s| crate::diagnostics::disk_report(&sim.particles, &s, sim.time)),
         snapshot: path,
         steps: sim.step,
         time: sim.time,

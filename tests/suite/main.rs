@@ -7,6 +7,7 @@ mod common;
 mod block_timesteps;
 mod config_errors;
 mod determinism;
+mod disk_diagnostics;
 mod disk_ics;
 mod disk_smoke;
 mod dust_box;

@@ -1,0 +1,80 @@
+//! The disk diagnostics measure about the star, from its own position and
+//! velocity: gas on Kepler ellipses of eccentricity 0.1 that share one
+//! periapsis direction, around a star displaced from the origin and moving,
+//! gives |<e>| = 0.1 in every bin (each particle's Runge-Lenz vector is the
+//! orbit's own), and circular orbits give |<e>| = 0 and no rotation lag;
+//! the barycentre reset of the disk setup leaves the system at rest at the
+//! origin.
+use crate::common::{experiment, tol};
+use dustsph::diagnostics::{disk_report, ORBIT_BINS_AU};
+use dustsph::particles::{Particles, Phase, Vec3};
+use dustsph::runner;
+use dustsph::simulation::{AccretionAccount, Star};
+
+/// A star at `xs` moving with `vs`; gas on orbits of eccentricity `e`
+/// (periapsis along +x) at radii spread over every bin, at mean anomalies
+/// spread over the orbit.
+fn ellipses(e: f64, xs: Vec3, vs: Vec3) -> (Particles, Star) {
+    let gm = 1.0;
+    let mut p = Particles::default();
+    for k in 0..600 {
+        // semi-major axes 0.25-2.9 code units (25-290 AU)
+        let a = 0.25 + 2.65 * (k as f64 + 0.5) / 600.0;
+        let nu = 2.0 * std::f64::consts::PI * ((k * 37) % 600) as f64 / 600.0;
+        let ell = a * (1.0 - e * e);
+        let r = ell / (1.0 + e * nu.cos());
+        let x = Vec3::new(r * nu.cos(), r * nu.sin(), 0.0);
+        let f = (gm / ell).sqrt();
+        let v = Vec3::new(-f * nu.sin(), f * (e + nu.cos()), 0.0);
+        p.push(Phase::Gas, xs + x, vs + v, 1e-6, 0.01);
+    }
+    let star = Star {
+        pos: xs,
+        vel: vs,
+        mass: gm,
+        accretion_radius: 0.004,
+        fixed: false,
+        accreted: AccretionAccount::default(),
+    };
+    (p, star)
+}
+
+#[test]
+fn eccentricity_and_lag_are_measured_about_the_star() {
+    let (xs, vs) = (Vec3::new(0.3, -0.2, 0.05), Vec3::new(0.02, 0.01, 0.0));
+    let (p, star) = ellipses(0.1, xs, vs);
+    let r = disk_report(&p, &star, 0.0);
+    let (pc, sc) = ellipses(0.0, xs, vs);
+    let rc = disk_report(&pc, &sc, 0.0);
+    print!("{}{}", r.table(), rc.table());
+    for (b, c) in r.bins.iter().zip(&rc.bins) {
+        assert!(b.count > 10, "bin {:?}: {} particles", b.r_au, b.count);
+        assert!(
+            (b.eccentricity - 0.1).abs() < tol("disk_diagnostic_exact"),
+            "bin {:?}: |<e>| = {}",
+            b.r_au,
+            b.eccentricity
+        );
+        assert!(c.eccentricity < tol("disk_diagnostic_exact"));
+        assert!(c.lag_median.abs() < tol("disk_diagnostic_exact"));
+    }
+    assert_eq!(r.bins.len(), ORBIT_BINS_AU.len());
+}
+
+#[test]
+fn the_disk_setup_puts_the_barycentre_at_rest_at_the_origin() {
+    let mut e = experiment("experiments/paper/disk_relax_n2500.yaml");
+    e.integrator.t_end = 0.0;
+    let sim = runner::build(&e).unwrap();
+    let star = sim.star.unwrap();
+    let r = disk_report(&sim.particles, &star, 0.0);
+    let m_tot = star.mass + sim.particles.mass.iter().sum::<f64>();
+    println!(
+        "barycentre {:?}, momentum {:?}, star at {:?}",
+        r.barycentre, r.momentum, star.pos
+    );
+    assert!(r.barycentre.norm() < tol("disk_diagnostic_exact"));
+    assert!(r.momentum.norm() / m_tot < tol("disk_diagnostic_exact"));
+    // the sampled disk alone is off-centre, so the star is moved
+    assert!(star.pos.norm() > 0.0 && star.vel.norm() > 0.0);
+}
