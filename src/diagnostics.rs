@@ -139,6 +139,9 @@ pub struct DiskReport {
     pub momentum: Vec3,
     /// sum m |v| of the particles (the scale of the momentum).
     pub momentum_scale: f64,
+    /// Total angular momentum about the origin: particles, the star's orbit
+    /// and the spin it gained by accretion.
+    pub angular_momentum: Vec3,
     /// Per bin of [`ORBIT_BINS_AU`].
     pub bins: Vec<OrbitBin>,
 }
@@ -150,7 +153,9 @@ pub fn disk_report(p: &Particles, star: &crate::simulation::Star, time: f64) -> 
     let mut per_bin: Vec<(usize, Vec3, Vec<f64>)> =
         vec![(0, Vec3::zeros(), Vec::new()); ORBIT_BINS_AU.len()];
     let (mut mx, mut mv, mut m, mut scale) = (xs * gm, vs * gm, gm, 0.0);
+    let mut l = xs.cross(&vs) * gm + star.accreted.spin;
     for i in 0..p.len() {
+        l += p.pos[i].cross(&p.vel[i]) * p.mass[i];
         mx += p.pos[i] * p.mass[i];
         mv += p.vel[i] * p.mass[i];
         m += p.mass[i];
@@ -201,6 +206,7 @@ pub fn disk_report(p: &Particles, star: &crate::simulation::Star, time: f64) -> 
         barycentre: mx / m,
         momentum: mv,
         momentum_scale: scale,
+        angular_momentum: l,
         bins,
     }
 }
@@ -228,7 +234,7 @@ impl DiskReport {
         let au = |v: Vec3| v * 100.0;
         let off = au(self.star_pos - self.barycentre);
         let mut s = format!(
-            "disk at t = {:.0} yr, about the star\n  star at ({:.4}, {:.4}, {:.4}) AU, {:.4} AU from the barycentre; star velocity ({:.3e}, {:.3e}, {:.3e}) code\n  total momentum ({:.3e}, {:.3e}, {:.3e}) = {:.3e} of sum m|v|\n  R [AU]     gas   |<e>|   median lag 1 - v_phi/v_circ\n",
+            "disk at t = {:.0} yr, about the star\n  star at ({:.4}, {:.4}, {:.4}) AU, {:.4} AU from the barycentre; star velocity ({:.3e}, {:.3e}, {:.3e}) code\n  total momentum ({:.3e}, {:.3e}, {:.3e}) = {:.3e} of sum m|v|; total Lz {:.10e}\n  R [AU]     gas   |<e>|   median lag 1 - v_phi/v_circ\n",
             self.time_yr,
             au(self.star_pos)[0],
             au(self.star_pos)[1],
@@ -241,6 +247,7 @@ impl DiskReport {
             self.momentum[1],
             self.momentum[2],
             self.momentum.norm() / self.momentum_scale,
+            self.angular_momentum[2],
         );
         for b in &self.bins {
             s += &format!(
