@@ -67,7 +67,8 @@ hydrodynamics:
   smoothing_length: "h = eta (1/n)^(1/3) with the number density n of gas plus dust neighbours (sect. 3.2, eq. 9)"
   eta: 1.2
   reading_eta: "not given; 1.2 gives ~58 neighbours with the cubic spline. With dust laid on gas, counting both phases halves each phase's neighbours (the dusty-wave test measures what that does to the gas: 31% excess lattice stiffness on a lattice; `physics.h_from` chooses)"
-  h_floor: "h_code = max(H, h) where H < h (sect. 3.5, 'Limitations'); configurable"
+  h_floor: "OCR of sect. 3.5 ('Limitations'): 'h_code = Max(?, h)' with the first argument lost; the paper introduces it for the small radii where H < h"
+  reading_h_floor: "NO floor in the paper experiments (physics.h_floor_scale_height: false): h from the number density alone. A literal global h_code = max(H, h) changes nothing where H < h (the zone the paper introduces it for) and binds only where h < H, the outer disk the paper calls resolved; there it would hold h = H, so the paper's resolution condition (H > h) would fail everywhere and its 'unresolved only inside 6 AU / 20-40 AU' would be empty. The paper's unresolved radii fit the natural h (h = H at ~26 AU for 25 000 particles on the initial profile). The floor also costs (H/h)^3 ~ 3x (low) and ~18x (high resolution) in neighbours and removes the vertical resolution at the radii of Figs. 3 and 5 (../shared/paper/reading.md section 5). The floor stays an option (h_floor_scale_height: true) for the sensitivity measurement (issue 11)."
   trusted_radii_au: { high_resolution: 6, low_resolution: "20-40" }
   source_trusted: "sect. 3.5: the disk is unresolved for r < 6 AU (high) and r < 20-40 AU (low)"
 

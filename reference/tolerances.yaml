@@ -190,3 +190,11 @@ disk_diagnostic_exact:
   value: 1.0e-12
   source: "exact: a Kepler orbit's Runge-Lenz vector is constant along it, so gas on ellipses of one eccentricity and periapsis has |<e>| = e, and circular midplane orbits have v_phi = v_circ; the barycentre reset is exact arithmetic (tests/suite/disk_diagnostics.rs)"
   reason: "round-off of the cross products and means over ~100 particles per bin (~1e-15); measuring about the origin instead of the displaced, moving star gives errors ~0.1"
+disk_quality_dispersion:
+  value: 0.06
+  source: "exact by construction: tests/suite/disk_diagnostics.rs draws Gaussian velocity noise of 0.3 c_s per component on top of a mean, an m = 1 pattern, v_z ∝ z and v_phi ∝ z^2, which the diagnostic must remove"
+  reason: "relative sampling error of an rms from N ~ 1500-4000 gas particles per bin is 1/sqrt(2N) <= 1.8%; 0.06 is ~3.3 sigma at the smallest bin. Leaving the m = 1 or the z terms in gives > 10%"
+disk_quality_height:
+  value: 0.05
+  source: "exact by construction: heights Gaussian in H = c_s/Omega_K(R) (dust at 0.5 H)"
+  reason: "sampling error of an rms from N >= 500 (dust) particles is 1/sqrt(2N) <= 3.2% relative, so 0.05 absolute on 1 (and 0.5) is ~1.6-3 sigma in the worst bin; a wrong H (e.g. c_s/Omega at the bin centre) moves it by ~10%"

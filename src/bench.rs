@@ -1,8 +1,9 @@
 //! `dustsph bench`: the cost of the paper's disk, measured.
 //!
 //! On `experiments/paper/bench_disk.yaml` (the paper's disk with one 1 mm
-//! dust particle per gas particle, physical drag, the h floor, block
-//! timesteps) at a given total particle count:
+//! dust particle per gas particle, physical drag, h from the number
+//! density as the paper reads, block timesteps) at a given total particle
+//! count:
 //! 1. **evaluations**: full density + force + drag-pair passes over every
 //!    particle, timed; gives particle-updates per second and ns of thread
 //!    time (wall x threads) per particle update, and the neighbour counts;

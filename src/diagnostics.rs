@@ -144,6 +144,8 @@ pub struct DiskReport {
     pub angular_momentum: Vec3,
     /// Per bin of [`ORBIT_BINS_AU`].
     pub bins: Vec<OrbitBin>,
+    /// Per bin of [`QUALITY_BINS_AU`].
+    pub quality: Vec<QualityBin>,
 }
 
 /// The orbit diagnostics of the gas about the star (position, velocity and
@@ -208,6 +210,7 @@ pub fn disk_report(p: &Particles, star: &crate::simulation::Star, time: f64) -> 
         momentum_scale: scale,
         angular_momentum: l,
         bins,
+        quality: disk_quality(p, star),
     }
 }
 
@@ -255,6 +258,151 @@ impl DiskReport {
                 b.r_au.0, b.r_au.1, b.count, b.eccentricity, b.lag_median
             );
         }
-        s
+        s + &quality_table(&self.quality)
     }
+}
+
+/// The radial bins of the disk-quality diagnostic, AU (issue 12).
+pub const QUALITY_BINS_AU: [(f64, f64); 5] = [
+    (40.0, 60.0),
+    (60.0, 90.0),
+    (90.0, 130.0),
+    (130.0, 190.0),
+    (190.0, 250.0),
+];
+
+/// How calm the gas is in one radial bin about the star.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QualityBin {
+    /// Cylindrical radius range about the star, AU.
+    pub r_au: (f64, f64),
+    /// Gas and dust particles in the bin.
+    pub count: (usize, usize),
+    /// Residual dispersions of the gas velocity over the local sound speed,
+    /// (v_R, v_phi, v_z): after the least-squares fit of a mean and an m = 1
+    /// term in azimuth is removed, and for v_z a term linear in z, for v_phi
+    /// one in z^2 (the vertical shear of the rotation); v_phi is measured
+    /// against v_K(R), so the Keplerian shear across the bin is not counted.
+    pub sigma_over_cs: (f64, f64, f64),
+    /// rms of z / H over the gas, H = c_s / Omega_K(R).
+    pub z_rms_over_h: f64,
+    /// The dust's rms z / H over the gas's (NaN without dust).
+    pub dust_to_gas_height: f64,
+}
+
+/// Residual rms of `y` after a least-squares fit on the columns `cols`
+/// (each row one sample), each residual divided by `scale`.
+fn residual_rms(cols: &[Vec<f64>], y: &[f64], scale: &[f64]) -> f64 {
+    let (n, k) = (y.len(), cols.len());
+    if n <= k {
+        return f64::NAN;
+    }
+    let a = nalgebra::DMatrix::from_fn(n, k, |i, j| cols[j][i]);
+    let b = nalgebra::DVector::from_column_slice(y);
+    let Ok(coef) = a.clone().svd(true, true).solve(&b, 1e-12) else {
+        return f64::NAN;
+    };
+    let r = b - a * coef;
+    let ss: f64 = r.iter().zip(scale).map(|(r, s)| (r / s).powi(2)).sum();
+    (ss / (n - k) as f64).sqrt()
+}
+
+/// [`QualityBin`]s of the disk about the star. The gas's sound speed is the
+/// particles' own (`sound_speed`, as a snapshot stores it).
+pub fn disk_quality(p: &Particles, star: &crate::simulation::Star) -> Vec<QualityBin> {
+    let (xs, vs, gm) = (star.pos, star.vel, star.mass);
+    // per bin, of the gas: phi, z, v_R, v_phi - v_circ, v_z, c_s, z/H; of
+    // the dust: z/H (H from the particle's own c_s, which the engine sets
+    // for dust too)
+    #[derive(Default, Clone)]
+    struct Acc {
+        phi: Vec<f64>,
+        z: Vec<f64>,
+        vr: Vec<f64>,
+        vp: Vec<f64>,
+        vz: Vec<f64>,
+        cs: Vec<f64>,
+        zh: Vec<f64>,
+        dust_zh: Vec<f64>,
+    }
+    let mut acc = vec![Acc::default(); QUALITY_BINS_AU.len()];
+    for i in 0..p.len() {
+        let (r, v) = (p.pos[i] - xs, p.vel[i] - vs);
+        let big_r = (r[0] * r[0] + r[1] * r[1]).sqrt();
+        let Some(k) = QUALITY_BINS_AU
+            .iter()
+            .position(|&(lo, hi)| (lo..hi).contains(&(big_r * 100.0)))
+        else {
+            continue;
+        };
+        let a = &mut acc[k];
+        let omega_k = (gm / big_r.powi(3)).sqrt();
+        if p.phase[i] == Phase::Dust {
+            a.dust_zh.push(r[2] * omega_k / p.sound_speed[i]);
+            continue;
+        }
+        let (c, s) = (r[0] / big_r, r[1] / big_r);
+        let v_k = (gm / big_r).sqrt();
+        a.phi.push(s.atan2(c));
+        a.z.push(r[2]);
+        a.vr.push(v[0] * c + v[1] * s);
+        a.vp.push(-v[0] * s + v[1] * c - v_k);
+        a.vz.push(v[2]);
+        a.cs.push(p.sound_speed[i]);
+        a.zh.push(r[2] * omega_k / p.sound_speed[i]);
+    }
+    acc.into_iter()
+        .zip(QUALITY_BINS_AU)
+        .map(|(a, r_au)| {
+            let n = a.phi.len();
+            let ones = vec![1.0; n];
+            let cos: Vec<f64> = a.phi.iter().map(|f| f.cos()).collect();
+            let sin: Vec<f64> = a.phi.iter().map(|f| f.sin()).collect();
+            let m1 = [ones, cos, sin];
+            let mut m1z = m1.to_vec();
+            m1z.push(a.z.clone());
+            let mut m1z2 = m1.to_vec();
+            m1z2.push(a.z.iter().map(|z| z * z).collect());
+            let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+            let dust_zh = a.dust_zh;
+            let z_rms = rms(&a.zh);
+            QualityBin {
+                r_au,
+                count: (n, dust_zh.len()),
+                sigma_over_cs: (
+                    residual_rms(&m1, &a.vr, &a.cs),
+                    residual_rms(&m1z2, &a.vp, &a.cs),
+                    residual_rms(&m1z, &a.vz, &a.cs),
+                ),
+                z_rms_over_h: z_rms,
+                dust_to_gas_height: if dust_zh.is_empty() {
+                    f64::NAN
+                } else {
+                    rms(&dust_zh) / z_rms
+                },
+            }
+        })
+        .collect()
+}
+
+/// A plain-text table of [`disk_quality`].
+pub fn quality_table(bins: &[QualityBin]) -> String {
+    let mut s = String::from(
+        "gas velocity dispersion about the star over c_s (mean and m = 1 removed; for v_z also z, for v_phi - v_K also z^2)\n  R [AU]     gas   dust  sigma_vR  sigma_vphi  sigma_vz  z_rms/H  H_d/H_g\n",
+    );
+    for b in bins {
+        s += &format!(
+            "  {:3.0}-{:<4.0} {:6} {:6}  {:8.3}  {:10.3}  {:8.3}  {:7.3}  {:7.3}\n",
+            b.r_au.0,
+            b.r_au.1,
+            b.count.0,
+            b.count.1,
+            b.sigma_over_cs.0,
+            b.sigma_over_cs.1,
+            b.sigma_over_cs.2,
+            b.z_rms_over_h,
+            b.dust_to_gas_height
+        );
+    }
+    s
 }

@@ -157,18 +157,18 @@ fn main() -> ExitCode {
                 let dusty = bench::experiment(&experiment, n, true)?;
                 let gas = bench::experiment(&experiment, n, false)?;
                 let ev = bench::evaluations(&dusty, evaluations)?;
-                let mut plain = dusty.clone();
-                plain.physics.h_floor_scale_height = false;
-                let ev_plain = bench::evaluations(&plain, evaluations)?;
+                let mut floored = dusty.clone();
+                floored.physics.h_floor_scale_height = true;
+                let ev_floor = bench::evaluations(&floored, evaluations)?;
                 let sg = bench::stepping(&gas, sim_time)?;
                 let sd = bench::stepping(&dusty, sim_time)?;
                 print!("{}", bench::report(n, &ev, &sg, &sd));
                 println!(
-                    "evaluations without the h floor (h from the number density alone): mean neighbours {:.1} (inside 2h), {:.1} (inside 2 max(h_i, h_j)); {:.0} particle-updates/s; {:.0} ns thread time per particle update",
-                    ev_plain.mean_neighbours,
-                    ev_plain.mean_list,
-                    ev_plain.updates_per_s(),
-                    ev_plain.ns_per_update()
+                    "evaluations with the h floor option h >= H (not the paper reading): mean neighbours {:.1} (inside 2h), {:.1} (inside 2 max(h_i, h_j)); {:.0} particle-updates/s; {:.0} ns thread time per particle update",
+                    ev_floor.mean_neighbours,
+                    ev_floor.mean_list,
+                    ev_floor.updates_per_s(),
+                    ev_floor.ns_per_update()
                 );
                 if n <= 50_000 {
                     low = Some((sg, sd));

@@ -16,7 +16,7 @@ physics:
   eos: { kind: locally_isothermal, c0: 0.1, q: 0.375 }
   viscosity: { alpha: 0.01, beta: 0.0 }
   star: { mass: 1.0, accretion_radius: 0.004 }
-  h_floor_scale_height: true
+  h_floor_scale_height: false  # no floor: reference/paper.yaml reading_h_floor
 integrator:
   t_end: 50.26548245743669
   courant: 0.3

@@ -318,6 +318,11 @@ pub fn read(path: &Path) -> Result<Loaded, String> {
             let id: Vec<u64> = g.dataset("ParticleIDs")?.read_raw()?;
             let gs: Vec<f64> = g.dataset("GrainSize")?.read_raw()?;
             let gd: Vec<f64> = g.dataset("GrainDensity")?.read_raw()?;
+            // for the diagnostics; a run recomputes it
+            let cs: Vec<f64> = match g.dataset("SoundSpeed") {
+                Ok(d) => d.read_raw()?,
+                Err(_) => vec![0.0; m.len()],
+            };
             for i in 0..m.len() {
                 p.push(
                     phase,
@@ -328,6 +333,9 @@ pub fn read(path: &Path) -> Result<Loaded, String> {
                 );
                 if phase == Phase::Dust {
                     p.set_last_grain(gs[i], gd[i]);
+                }
+                if let Some(c) = p.sound_speed.last_mut() {
+                    *c = cs[i];
                 }
                 ids.push(id[i]);
             }

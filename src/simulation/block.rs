@@ -359,8 +359,7 @@ impl Simulation {
             .map(|((((xs, vs), acs), phs), ms)| {
                 // sum of m j and of m k over the chunk, in index order
                 let (mut mj, mut mk) = (Vec3::zeros(), Vec3::zeros());
-                for ((((x, v), a), &ph), &m) in xs.iter_mut().zip(vs).zip(acs).zip(phs).zip(ms)
-                {
+                for ((((x, v), a), &ph), &m) in xs.iter_mut().zip(vs).zip(acs).zip(phs).zip(ms) {
                     let n_sub = if with_star {
                         let dt_k = timestep::kepler_dt(factor, (*x - xs0).norm(), gm);
                         (ds / dt_k).ceil().clamp(1.0, 1e6) as u32
@@ -407,7 +406,9 @@ impl Simulation {
         if !s.fixed {
             let (mj, mk) = parts
                 .iter()
-                .fold((Vec3::zeros(), Vec3::zeros()), |(a, b), (c, d)| (a + c, b + d));
+                .fold((Vec3::zeros(), Vec3::zeros()), |(a, b), (c, d)| {
+                    (a + c, b + d)
+                });
             s.pos += vs0 * ds - mk / s.mass;
             s.vel -= mj / s.mass;
         }

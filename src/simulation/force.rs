@@ -238,7 +238,11 @@ impl Simulation {
             let acc = Vec3::new(acc[0], acc[1], acc[2]);
             let dt = if a.gas {
                 let vsig = viscosity::signal_speed(&visc, a.c, mu_max);
-                timestep::courant_dt(courant, a.h, vsig).min(timestep::force_dt(ff, a.h, acc.norm()))
+                timestep::courant_dt(courant, a.h, vsig).min(timestep::force_dt(
+                    ff,
+                    a.h,
+                    acc.norm(),
+                ))
             } else {
                 timestep::force_dt(ff, a.h, acc.norm())
             };

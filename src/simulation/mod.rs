@@ -29,8 +29,8 @@ mod block;
 mod force;
 mod pair_kicks;
 use block::BlockState;
-use force::ForcePrep;
 pub use block::{cycle_length, BlockParams};
+use force::ForcePrep;
 
 /// The kernel used throughout.
 pub type K = CubicSpline;

@@ -78,3 +78,73 @@ fn the_disk_setup_puts_the_barycentre_at_rest_at_the_origin() {
     // the sampled disk alone is off-centre, so the star is moved
     assert!(star.pos.norm() > 0.0 && star.vel.norm() > 0.0);
 }
+
+/// Gas on circular orbits about a displaced, moving star, at heights
+/// Gaussian in H, with a coherent m = 1 velocity pattern, a vertical
+/// breathing term v_z ∝ z and the vertical shear of v_phi ∝ z^2 (all to be
+/// removed by the fit), plus Gaussian velocity noise of 0.3 c_s per
+/// component: the diagnostic gives 0.3 c_s in every bin and z_rms/H = 1,
+/// within the sampling error; dust at half the gas's height gives
+/// H_d/H_g = 0.5.
+#[test]
+fn dispersion_diagnostic_recovers_a_known_dispersion() {
+    use rand::{Rng, SeedableRng};
+    use rand_distr::StandardNormal;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
+    let (xs, vs) = (Vec3::new(0.05, 0.02, 0.01), Vec3::new(0.003, -0.002, 0.0));
+    let (gm, sigma) = (1.0, 0.3);
+    let cs_of = |r: f64| 0.1 * r.powf(-0.375);
+    let mut p = Particles::default();
+    for k in 0..40_000 {
+        let r = 0.4 + 2.1 * rng.random::<f64>();
+        let phi = 2.0 * std::f64::consts::PI * rng.random::<f64>();
+        let cs = cs_of(r);
+        let h = cs / (gm / r.powi(3)).sqrt();
+        let dust = k % 4 == 3;
+        let z = h * rng.sample::<f64, _>(StandardNormal) * if dust { 0.5 } else { 1.0 };
+        let vk = (gm / r).sqrt();
+        let mut g = || sigma * cs * rng.sample::<f64, _>(StandardNormal);
+        let vr = 0.2 * cs * phi.cos() + g();
+        let vp = vk - 0.1 * cs + 0.15 * cs * phi.sin() - 0.5 * vk * (z / r).powi(2) + g();
+        let vz = -0.2 * z * (gm / r.powi(3)).sqrt() + g();
+        let (c, s) = (phi.cos(), phi.sin());
+        let x = xs + Vec3::new(r * c, r * s, z);
+        let v = vs + Vec3::new(vr * c - vp * s, vr * s + vp * c, vz);
+        let phase = if dust { Phase::Dust } else { Phase::Gas };
+        p.push(phase, x, v, 1e-7, 0.01);
+        *p.sound_speed.last_mut().unwrap() = cs;
+    }
+    let star = Star {
+        pos: xs,
+        vel: vs,
+        mass: gm,
+        accretion_radius: 0.004,
+        fixed: false,
+        accreted: AccretionAccount::default(),
+    };
+    let q = dustsph::diagnostics::disk_quality(&p, &star);
+    print!("{}", dustsph::diagnostics::quality_table(&q));
+    let tol_sigma = tol("disk_quality_dispersion");
+    for b in &q {
+        let (a, c, d) = b.sigma_over_cs;
+        for (name, got) in [("v_R", a), ("v_phi", c), ("v_z", d)] {
+            assert!(
+                (got / sigma - 1.0).abs() < tol_sigma,
+                "bin {:?}: sigma_{name}/c_s = {got}",
+                b.r_au
+            );
+        }
+        assert!(
+            (b.z_rms_over_h - 1.0).abs() < tol("disk_quality_height"),
+            "bin {:?}: z_rms/H = {}",
+            b.r_au,
+            b.z_rms_over_h
+        );
+        assert!(
+            (b.dust_to_gas_height - 0.5).abs() < tol("disk_quality_height"),
+            "bin {:?}: H_d/H_g = {}",
+            b.r_au,
+            b.dust_to_gas_height
+        );
+    }
+}
