@@ -198,3 +198,7 @@ disk_quality_height:
   value: 0.05
   source: "exact by construction: heights Gaussian in H = c_s/Omega_K(R) (dust at 0.5 H)"
   reason: "sampling error of an rms from N >= 500 (dust) particles is 1/sqrt(2N) <= 3.2% relative, so 0.05 absolute on 1 (and 0.5) is ~1.6-3 sigma in the worst bin; a wrong H (e.g. c_s/Omega at the bin centre) moves it by ~10%"
+disk_quasi_random_noise_ratio:
+  value: 0.33
+  source: "tests/suite/disk_ics.rs: rms relative deviation of the counts in 20 log annuli (5-250 AU, 25 000 particles) from the exact Sigma; measured random 0.039 (Poisson ~1/sqrt(N_bin) ~ 0.03), quasi-random 0.0013"
+  reason: "a low-discrepancy sequence in the cumulative mass has error ~ (log N)^3 / N instead of N^-1/2; the bound asks for 3x less noise, far from the measured 30x, so that a different seed or base keeps passing while a sequence that degenerates to random (ratio ~1) fails"

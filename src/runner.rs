@@ -49,6 +49,7 @@ pub fn params_of(exp: &Experiment) -> Params {
         h_floor_scale_height: p.h_floor_scale_height,
         vertical_gravity_omega: settling_column_of(exp).map(|c| c.omega),
         gas_damping_time: None,
+        disk_damping_orbits: exp.physics.disk_damping_orbits,
         block: match i.timesteps {
             TimestepsConfig::Global => None,
             TimestepsConfig::Block {
@@ -104,6 +105,7 @@ pub fn disk_of(exp: &Experiment) -> Option<Disk> {
         sigma_index,
         disk_mass,
         pressure_corrected,
+        sampling,
     } = exp.setup
     else {
         return None;
@@ -123,6 +125,7 @@ pub fn disk_of(exp: &Experiment) -> Option<Disk> {
         q,
         r0,
         pressure_corrected,
+        sampling,
         seed: exp.seed,
         eta: exp.physics.eta,
     })

@@ -278,6 +278,9 @@ pub enum SetupConfig {
         /// Pressure-corrected v_phi (the paper: false).
         #[serde(default)]
         pressure_corrected: bool,
+        /// How the particles sample the mass coordinates (default random).
+        #[serde(default)]
+        sampling: crate::setup::disk::Sampling,
     },
 }
 
@@ -482,6 +485,11 @@ pub struct PhysicsConfig {
     /// The paper's h_code = max(H, h), H = c_s/Omega_K (default false; needs a star).
     #[serde(default)]
     pub h_floor_scale_height: bool,
+    /// Relaxation damping of the gas's radial and vertical velocity about
+    /// the star, with the time scale of this many local orbits (default
+    /// none; needs a star; for a gas-only relaxation, not the dust phase).
+    #[serde(default)]
+    pub disk_damping_orbits: Option<f64>,
 }
 
 /// Time integration.
@@ -911,6 +919,16 @@ impl Experiment {
                 "true without physics.star".into(),
                 "true only with a star (H = c_s / Omega_K)",
             ));
+        }
+        if let Some(o) = p.disk_damping_orbits {
+            c.range("physics.disk_damping_orbits", o, 0.0, inf, true)?;
+            if p.star.is_none() {
+                return Err(c.fail(
+                    "physics.disk_damping_orbits",
+                    format!("{o} without physics.star"),
+                    "only with a star (the damping is about it)",
+                ));
+            }
         }
         if let (Some(_), Some(_)) = (p.uniform_field, p.star) {
             return Err(c.fail(

@@ -4,6 +4,7 @@
 //! returns a contribution; [`crate::simulation`] owns the loops.
 
 pub mod density;
+pub mod disk_damping;
 pub mod drag;
 pub mod gravity;
 pub mod hydro;

@@ -450,6 +450,7 @@ impl Simulation {
             if let (Some(tau), Phase::Gas) = (self.params.gas_damping_time, p.phase[i]) {
                 p.vel[i] *= (-len / tau).exp();
             }
+            self.damp_disk(i, len);
         }
         // the next bins: criteria, limiter against the neighbours' bins,
         // alignment to the tick

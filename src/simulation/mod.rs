@@ -67,6 +67,10 @@ pub struct Params {
     pub vertical_gravity_omega: Option<f64>,
     /// Relaxation only: gas velocities decay as exp(-dt / tau) each step.
     pub gas_damping_time: Option<f64>,
+    /// Relaxation only: the gas's radial and vertical velocities about the
+    /// star decay on this many local orbits
+    /// ([`crate::physics::disk_damping`]).
+    pub disk_damping_orbits: Option<f64>,
     /// Hierarchical block timesteps (`None`: one global timestep).
     pub block: Option<BlockParams>,
 }
@@ -101,6 +105,7 @@ impl Default for Params {
             h_floor_scale_height: false,
             vertical_gravity_omega: None,
             gas_damping_time: None,
+            disk_damping_orbits: None,
             block: None,
         }
     }
@@ -230,6 +235,9 @@ pub struct PassStats {
     /// Tree candidates per neighbour-list entry in the last density pass
     /// (grows as a refitted tree degrades).
     pub candidates_per_entry: f64,
+    /// Momentum the disk damping has moved from the star to the gas so far
+    /// (the gas's change; the star received the opposite).
+    pub damping_momentum: Vec3,
 }
 
 /// A running simulation.
@@ -981,6 +989,9 @@ impl Simulation {
                 }
             }
         }
+        for i in 0..self.particles.len() {
+            self.damp_disk(i, dt);
+        }
         self.time += dt;
         self.step += 1;
         self.check_finite()
@@ -1037,6 +1048,35 @@ impl Simulation {
             });
         }
         Ok(())
+    }
+
+    /// The disk damping of particle i over `dt` (gas only, with a star and
+    /// `disk_damping_orbits`); the momentum it moves from the gas to the
+    /// star is added to `stats.damping_momentum`.
+    pub(crate) fn damp_disk(&mut self, i: usize, dt: f64) {
+        let (Some(orbits), Some(star)) = (self.params.disk_damping_orbits, self.star) else {
+            return;
+        };
+        let p = &mut self.particles;
+        if p.phase[i] != Phase::Gas {
+            return;
+        }
+        let v_rel = p.vel[i] - star.vel;
+        let damped = crate::physics::disk_damping::damp_radial_vertical(
+            p.pos[i] - star.pos,
+            v_rel,
+            star.mass,
+            orbits,
+            dt,
+        );
+        let dp = (damped - v_rel) * p.mass[i];
+        self.stats.damping_momentum += dp;
+        p.vel[i] = damped + star.vel;
+        // the reaction on the star: a friction between the gas and the
+        // star's frame, so the barycentre stays at rest
+        if let Some(s) = self.star.as_mut().filter(|s| !s.fixed) {
+            s.vel -= dp / s.mass;
+        }
     }
 
     /// Total linear momentum of particles and star (the star's momentum

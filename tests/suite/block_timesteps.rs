@@ -195,3 +195,32 @@ fn block_run_is_bitwise_identical_on_one_and_two_threads() {
         "1- and 2-thread block runs differ"
     );
 }
+
+/// The disk damping (relaxation only) acts between the gas and the star's
+/// frame: the star receives the reaction of every damping kick, so total
+/// momentum is still conserved to round-off while `stats.damping_momentum`
+/// records what moved, and the gas's radial and vertical motions calm.
+#[test]
+fn disk_damping_conserves_momentum_and_accounts_its_transfer() {
+    let mut e = experiment("experiments/paper/disk_relax_n2500.yaml");
+    e.integrator.t_end = 0.5;
+    block(&mut e, 2);
+    let undamped = run(&e, 0.5);
+    e.physics.disk_damping_orbits = Some(0.1);
+    let mut sim = runner::build(&e).unwrap();
+    let (p0, mv) = (sim.total_momentum(), momentum_scale(&sim));
+    sim.run_until(0.5, &mut []).unwrap();
+    let dp = (sim.total_momentum() - p0).norm() / mv;
+    let moved = sim.stats.damping_momentum.norm() / mv;
+    let sigma_vz = |s: &Simulation| {
+        let q = diagnostics::disk_quality(&s.particles, &s.star.unwrap());
+        q.iter().map(|b| b.sigma_over_cs.2).fold(0.0, f64::max)
+    };
+    let (calm, noisy) = (sigma_vz(&sim), sigma_vz(&undamped));
+    println!(
+        "damped disk, 80 yr: |dP| / sum m|v| = {dp:.3e}; moved to the gas {moved:.3e}; max sigma_vz/c_s 40-250 AU: damped {calm:.3}, undamped {noisy:.3}"
+    );
+    assert!(moved > 0.0);
+    assert!(dp < tol("block_disk_linear_momentum"), "{dp:e}");
+    assert!(calm < noisy, "damping did not calm the disk");
+}
