@@ -28,15 +28,19 @@ fn ellipses(e: f64, xs: Vec3, vs: Vec3) -> (Particles, Star) {
         let v = Vec3::new(-f * nu.sin(), f * (e + nu.cos()), 0.0);
         p.push(Phase::Gas, xs + x, vs + v, 1e-6, 0.01);
     }
-    let star = Star {
+    (p, live_star(xs, vs, gm))
+}
+
+/// A live star of mass `gm` at `xs` moving with `vs`.
+fn live_star(xs: Vec3, vs: Vec3, gm: f64) -> Star {
+    Star {
         pos: xs,
         vel: vs,
         mass: gm,
         accretion_radius: 0.004,
         fixed: false,
         accreted: AccretionAccount::default(),
-    };
-    (p, star)
+    }
 }
 
 #[test]
@@ -114,15 +118,7 @@ fn dispersion_diagnostic_recovers_a_known_dispersion() {
         p.push(phase, x, v, 1e-7, 0.01);
         *p.sound_speed.last_mut().unwrap() = cs;
     }
-    let star = Star {
-        pos: xs,
-        vel: vs,
-        mass: gm,
-        accretion_radius: 0.004,
-        fixed: false,
-        accreted: AccretionAccount::default(),
-    };
-    let q = dustsph::diagnostics::disk_quality(&p, &star);
+    let q = dustsph::diagnostics::disk_quality(&p, &live_star(xs, vs, gm));
     print!("{}", dustsph::diagnostics::quality_table(&q));
     let tol_sigma = tol("disk_quality_dispersion");
     for b in &q {
