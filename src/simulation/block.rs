@@ -546,21 +546,23 @@ impl Simulation {
                 need[j] = need[j].max(new_bin[i].saturating_sub(slack));
             }
         }
+        let end_before = self.block.end.clone();
+        let mut woken = Vec::new();
         for j in 0..n {
             if active[j] || need[j] <= self.block.bin[j] {
                 continue;
             }
             let step = 1u64 << (levels - need[j]);
             let e = (t / step + 1) * step;
-            let end_old = self.block.end[j];
-            if e < end_old {
-                self.stats.woken += 1;
-                // the pairs with inactive neighbours, then the new end
-                self.wake_pairs(j, end_old, e, active, tick_dt);
+            if e < self.block.end[j] {
+                woken.push(j);
                 let b = &mut self.block;
                 b.end[j] = e;
                 b.bin[j] = need[j];
             }
         }
+        self.stats.woken += woken.len() as u64;
+        // the pairs the woken particles had opened with inactive neighbours
+        self.wake_pairs(&woken, &end_before, active, tick_dt);
     }
 }

@@ -136,50 +136,54 @@ impl Simulation {
         });
     }
 
-    /// Particle `j`, inactive, has its step end moved from `end_old` to
-    /// `end_new` at tick `t`: each pair it had opened with an inactive
-    /// neighbour l is due at `min(end_new, end_l)` instead of
-    /// `min(end_old, end_l)`; both receive the pair force at this tick over
-    /// half the difference. Pairs with active particles are left to
-    /// [`Self::pair_kick_corrections`], which sees the new end. A serial
-    /// scatter, called for the woken particles in index order.
+    /// The particles `woken` (inactive, in index order) have had their step
+    /// ends moved earlier at this tick (`end_before`: every end before).
+    /// Each pair (j, l) of inactive particles with j or l woken is due at
+    /// `min(end_j, end_l)` instead of the `min` of the old ends; both
+    /// receive the pair force at this tick over half the difference (once
+    /// per pair). Pairs with active particles are left to
+    /// [`Self::pair_kick_corrections`], which sees the new ends. The pairs
+    /// are found and their kicks computed in parallel, one woken particle
+    /// per work unit; the kicks are then applied in index order.
     pub(super) fn wake_pairs(
         &mut self,
-        j: usize,
-        end_old: u64,
-        end_new: u64,
+        woken: &[usize],
+        end_before: &[u64],
         active: &[bool],
         tick_dt: f64,
     ) {
+        if woken.is_empty() {
+            return;
+        }
         let Some(tree) = self.tree.as_ref() else {
             return;
         };
-        let mut near = Vec::new();
-        tree.for_each_symmetric(
-            self.particles.pos[j],
-            self.particles.h[j],
-            super::K::SUPPORT_Q,
-            |l, _, _| {
-                if l != j && !active[l] {
-                    near.push(l)
-                }
-            },
-        );
         let pf = self.pair_force();
         let end = &self.block.end;
-        let kicks: Vec<(usize, Vec3, Vec3)> = near
-            .iter()
-            .filter_map(|&l| {
-                let d = end_new.min(end[l]) as i64 - end_old.min(end[l]) as i64;
-                if d == 0 {
-                    return None;
-                }
-                let w = 0.5 * d as f64 * tick_dt;
-                Some((l, pf.acc(j, l) * w, pf.acc(l, j) * w))
+        let p = &self.particles;
+        let is_woken = |l: usize| end[l] != end_before[l];
+        let kicks: Vec<Vec<(usize, usize, Vec3, Vec3)>> = woken
+            .par_iter()
+            .with_min_len(8)
+            .map(|&j| {
+                let mut out = Vec::new();
+                tree.for_each_symmetric(p.pos[j], p.h[j], super::K::SUPPORT_Q, |l, _, _| {
+                    // a pair of two woken particles once, from its lower index
+                    if l == j || active[l] || (is_woken(l) && l < j) {
+                        return;
+                    }
+                    let d = end[j].min(end[l]) as i64 - end_before[j].min(end_before[l]) as i64;
+                    if d == 0 {
+                        return;
+                    }
+                    let w = 0.5 * d as f64 * tick_dt;
+                    out.push((j, l, pf.acc(j, l) * w, pf.acc(l, j) * w));
+                });
+                out
             })
             .collect();
         let v = &mut self.particles.vel;
-        for (l, dj, dl) in kicks {
+        for (j, l, dj, dl) in kicks.into_iter().flatten() {
             v[j] += dj;
             v[l] += dl;
         }
