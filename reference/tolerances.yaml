@@ -176,7 +176,7 @@ block_orbit_linear_momentum:
   reason: "TIGHTENED from 2e-5 (issue 10): round-off, as orbit_linear_momentum for the global step"
 block_disk_sigma:
   value: 0.2
-  source: "tests/suite/block_timesteps.rs: the paper disk at 2500 gas particles, 318 yr, block (limiter_bins 2) against global; measured max |Sigma_block/Sigma_global - 1| over 8 log annuli 20-250 AU = 0.179 without the h floor (the paper experiments since issue 11), 0.089 with it; before the pair kicks of issue 10, 0.147 (floor)"
+  source: "tests/suite/block_timesteps.rs: the paper disk at 2500 gas particles, 318 yr, block (limiter_bins 2) against global; measured max |Sigma_block/Sigma_global - 1| over 8 log annuli 20-250 AU = 0.075 without the h floor (the paper experiments since issue 11; 0.179 before the velocity prediction left out the finer pairs), 0.089 with the floor; before the pair kicks of issue 10, 0.147 (floor)"
   reason: "the annuli hold ~190 particles (one particle = 0.5%) and the innermost is fed by the unresolved inner disk, whose evolution is chaotic: a global run with one particle moved by 1e-10 already differs by 2.9% there at 318 yr while the outer annuli are still identical. The bound is the measured value plus about one Poisson sigma of the ~30-particle difference (5%). It is a coarse check; the angular momentum below is the sharp one."
 block_disk_angular_momentum:
   value: 1.0e-5

@@ -119,6 +119,10 @@ pub(crate) struct BlockState {
     pub bin: Vec<u8>,
     /// Drag time applied at the step's opening.
     pub drag_open: Vec<f64>,
+    /// The part of the step's hydro acceleration from pairs with finer
+    /// neighbours (kicked at their cadence by the pair kicks, so left out of
+    /// the velocity prediction).
+    pub acc_fine: Vec<Vec3>,
 }
 
 impl BlockState {
@@ -133,6 +137,7 @@ impl BlockState {
         perm(&mut self.end, order);
         perm(&mut self.bin, order);
         perm(&mut self.drag_open, order);
+        perm(&mut self.acc_fine, order);
     }
 
     pub fn retain(&mut self, keep: &[bool]) {
@@ -147,6 +152,7 @@ impl BlockState {
         ret(&mut self.end, keep);
         ret(&mut self.bin, keep);
         ret(&mut self.drag_open, keep);
+        ret(&mut self.acc_fine, keep);
     }
 }
 
@@ -208,6 +214,7 @@ impl Simulation {
         let half: Vec<f64> = (0..n)
             .map(|i| 0.5 * self.block.end[i] as f64 * tick_dt)
             .collect();
+        self.block.acc_fine = vec![Vec3::zeros(); n];
         self.block.drag_open = (0..n)
             .map(|i| {
                 if self.particles.phase[i] == Phase::Dust {
@@ -420,7 +427,8 @@ impl Simulation {
     }
 
     /// Every particle's velocity predicted to tick `t` with the hydro
-    /// acceleration of its current step.
+    /// acceleration of its current step, less the pairs with finer
+    /// neighbours (their kicks are already in v, at their own cadence).
     fn predict_block(&mut self, t: u64, tick_dt: f64) {
         let p = &self.particles;
         let b = &self.block;
@@ -430,7 +438,7 @@ impl Simulation {
             .with_min_len(1024)
             .for_each(|(i, vp)| {
                 let since = (t - b.t0[i]) as f64 - 0.5 * (b.end[i] - b.t0[i]) as f64;
-                *vp = p.vel[i] + p.acc_hydro[i] * (since * tick_dt);
+                *vp = p.vel[i] + (p.acc_hydro[i] - b.acc_fine[i]) * (since * tick_dt);
             });
     }
 

@@ -106,17 +106,25 @@ impl Simulation {
         let pf = self.pair_force();
         let lists = &self.lists;
         let half_dt = 0.5 * clock.tick_dt;
-        let dv: Vec<Vec3> = (0..n)
+        // per particle: the velocity correction and, for an active one that
+        // opens a step, the acceleration from the pairs due before its end
+        let dv: Vec<(Vec3, Vec3)> = (0..n)
             .into_par_iter()
             .with_min_len(256)
             .map(|k| {
-                let mut s = Vec3::zeros();
+                let (mut s, mut fine) = (Vec3::zeros(), Vec3::zeros());
                 if active[k] {
                     let own = clock.own2(k) as i64;
                     for &l in lists.of(k) {
-                        let c = clock.pair2(k, l as usize) as i64 - own;
-                        if c != 0 {
-                            s += pf.acc(k, l as usize) * (c as f64 * half_dt);
+                        let l = l as usize;
+                        let c = clock.pair2(k, l) as i64 - own;
+                        let finer = !clock.last && clock.end[l] < clock.end[k];
+                        if c != 0 || finer {
+                            let a = pf.acc(k, l);
+                            s += a * (c as f64 * half_dt);
+                            if finer {
+                                fine += a;
+                            }
                         }
                     }
                 } else {
@@ -125,15 +133,23 @@ impl Simulation {
                         s += pf.acc(k, l as usize) * (c as f64 * half_dt);
                     }
                 }
-                s
+                (s, fine)
             })
             .collect();
         let v = &mut self.particles.vel;
-        v.par_iter_mut().zip(dv.par_iter()).for_each(|(v, d)| {
+        v.par_iter_mut().zip(dv.par_iter()).for_each(|(v, (d, _))| {
             if *d != Vec3::zeros() {
                 *v += d
             }
         });
+        if !self.block.acc_fine.is_empty() {
+            let f = &mut self.block.acc_fine;
+            f.par_iter_mut().enumerate().for_each(|(k, f)| {
+                if active[k] {
+                    *f = dv[k].1;
+                }
+            });
+        }
     }
 
     /// The particles `woken` (inactive, in index order) have had their step
