@@ -101,3 +101,13 @@ analytic_comparisons:
   garaud_mu: "mu = rho_g c_s / (Omega rho_grain s) = 1/(Omega t_s) (eq. 21); mu = 1 contours in Fig. 3"
   settling: "v_z = -z Omega / mu for mu >~ 2 (Garaud et al. 2004)"
   radial_drift: "v_r = -2 eta v_K / (St + 1/St) (Weidenschilling 1977; Nakagawa et al. 1986); fastest migration found for 1 cm grains (sect. 4)"
+
+# Beside the paper's method (issue 12): options for a calmer relaxed disk.
+# None is the paper's; the paper experiments keep alpha 0.1, beta 0, random
+# sampling and no damping. Measured in reports/disk_noise_sources_n2500.txt.
+calm_disk:
+  sampling: "setup.sampling: quasi_random (Halton in the cumulative mass coordinates): 30x less annulus noise at t = 0, but the gas's velocity noise reaches the random start's level by 1900 yr, so the ICs are not the noise source"
+  damping: "physics.disk_damping_orbits: 0.1 (v_R and v_z about the star damped on 0.1 local orbit, the reaction on the star; gas-only relaxation only): sigma_vz/c_s 0.06-0.09 at 1900 yr (2500 gas), but z_rms/H falls to 0.81-0.94 there and the noise returns to the undamped level (sigma_vz 0.69-0.91) within 8000 undamped years"
+  viscosity_beta: "beta 2 (Phantom's default, not the paper's 0) halves the noise with the global step; with block steps the 2500 disk blows up between 318 and 1900 yr (also before issue 10), so it is not usable yet"
+  neighbours: "eta 1.5 (about 2x the neighbours) lowers the noise by about 30%; the cubic spline's pairing instability limits how far this can go (a Wendland kernel would not be limited that way; not implemented)"
+  variant: "experiments/paper/disk_lowres_relax_calm.yaml (quasi-random + damping); NOT yet a calm disk for the matrix: the dust phase is undamped and the noise regrows"
