@@ -5,17 +5,20 @@
 //! synchronised state to the next. Inside it time is counted in integer
 //! ticks, `2^levels` per cycle; particle i steps with `T / 2^bin_i`, from
 //! tick `t0_i` to tick `end_i`. The cycle opens with every particle's drag
-//! half and hydro half kick; then, at each tick where some step ends:
+//! half and hydro half kick (made pairwise, below); then, at each tick where
+//! some step ends:
 //! 1. every particle (and the star) moves to the tick under the external
 //!    field: kick-drift-kick sub-cycles of the star's pull per particle, each
 //!    at most `star_dt_factor / Omega_K` (the operator-split star gravity of
-//!    the global step, at the finest cadence for everyone);
+//!    the global step, at the finest cadence for everyone); the star receives
+//!    exactly the opposite of the impulses the particles received;
 //! 2. the tree is refitted to the new positions, or rebuilt with the arrays
 //!    re-sorted at the cycle's first tick, and when it has degraded, a
 //!    particle is to be accreted, or half the particles are active;
 //! 3. every particle's velocity is predicted to the tick with the hydro
-//!    acceleration of its step, `v + a ((t - t0) - len/2)` (the kick of its
-//!    opening half is already in v);
+//!    acceleration of its step less that of its pairs with finer neighbours,
+//!    `v + (a - a_fine) ((t - t0) - len/2)` (the kick of its opening half is
+//!    already in v, and the finer pairs' kicks up to their own last tick);
 //! 4. density, h and force for the particles whose step ends; the others
 //!    enter the sums at their predicted position and velocity with their
 //!    last density, h and pressure;
@@ -27,8 +30,12 @@
 //!    one implicit operator on the active dust particles' pairs; the opening
 //!    half kick;
 //! 6. neighbours whose steps are now too long are woken (Saitoh & Makino
-//!    2009): their step is cut to end at the next tick of the bin they need,
-//!    and their opening half kick corrected to the shortened length.
+//!    2009): their step is cut to end at the next tick of the bin they need;
+//! 7. the pair kicks ([`super::pair_kicks`]): every pair with an active
+//!    particle receives, at both ends, the pair force over the pair's own
+//!    weight (the finer step), and the pairs of woken steps the difference
+//!    their shortened step makes. Linear momentum is then conserved to
+//!    round-off and the pair torques cancel.
 //!
 //! A cycle ends with every particle active, so observers, snapshots and
 //! checkpoints only ever see synchronised states, and a resumed run repeats
