@@ -125,7 +125,9 @@ fn kill_and_resume_with(source: &str, t_end: f64, name: &str, extra: &str) {
     while !ckpt.exists() && t0.elapsed() < Duration::from_secs(120) {
         std::thread::sleep(Duration::from_millis(20));
     }
-    std::thread::sleep(Duration::from_millis(700));
+    // a few steps after the first checkpoint (every step writes one), well
+    // before the end: a fixed long sleep let fast runs finish first
+    std::thread::sleep(Duration::from_millis(100));
     child.kill().unwrap(); // SIGKILL
     child.wait().unwrap();
     let final_b = b.join(format!("{name}_final.h5"));
@@ -161,7 +163,7 @@ fn with_t_end(text: &str, t_end: f64) -> String {
 
 #[test]
 fn orbit_killed_with_sigkill_resumes_bitwise() {
-    kill_and_resume("experiments/verification/orbit.yaml", 6.0, "orbit");
+    kill_and_resume("experiments/verification/orbit.yaml", 12.0, "orbit");
 }
 
 #[test]
