@@ -153,9 +153,9 @@ pub fn stepping(exp: &Experiment, sim_time: f64) -> Result<Stepping, String> {
     };
     let mut per_orbit: Vec<f64> = {
         let p = &sim.particles;
+        let c = sim.star.map(|s| s.pos).unwrap_or_default();
         (0..p.len())
             .filter(|&i| {
-                let c = sim.star.map(|s| s.pos).unwrap_or_default();
                 let r = ((p.pos[i][0] - c[0]).powi(2) + (p.pos[i][1] - c[1]).powi(2)).sqrt();
                 (0.9..1.1).contains(&r) && p.dt_wanted[i].is_finite()
             })

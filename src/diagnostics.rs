@@ -148,19 +148,29 @@ pub struct DiskReport {
     pub quality: Vec<QualityBin>,
 }
 
+/// Total mass, `sum m x` and `sum m v` of the star and the particles (the
+/// star first, then the particles in index order).
+pub fn mass_moments(p: &Particles, star: &crate::simulation::Star) -> (f64, Vec3, Vec3) {
+    let (mut m, mut mx, mut mv) = (star.mass, star.pos * star.mass, star.vel * star.mass);
+    for i in 0..p.len() {
+        m += p.mass[i];
+        mx += p.pos[i] * p.mass[i];
+        mv += p.vel[i] * p.mass[i];
+    }
+    (m, mx, mv)
+}
+
 /// The orbit diagnostics of the gas about the star (position, velocity and
 /// mass of the star from the snapshot or the simulation, never the origin).
 pub fn disk_report(p: &Particles, star: &crate::simulation::Star, time: f64) -> DiskReport {
     let (xs, vs, gm) = (star.pos, star.vel, star.mass);
     let mut per_bin: Vec<(usize, Vec3, Vec<f64>)> =
         vec![(0, Vec3::zeros(), Vec::new()); ORBIT_BINS_AU.len()];
-    let (mut mx, mut mv, mut m, mut scale) = (xs * gm, vs * gm, gm, 0.0);
+    let (m, mx, mv) = mass_moments(p, star);
+    let mut scale = 0.0;
     let mut l = xs.cross(&vs) * gm + star.accreted.spin;
     for i in 0..p.len() {
         l += p.pos[i].cross(&p.vel[i]) * p.mass[i];
-        mx += p.pos[i] * p.mass[i];
-        mv += p.vel[i] * p.mass[i];
-        m += p.mass[i];
         scale += p.mass[i] * p.vel[i].norm();
         if p.phase[i] != Phase::Gas {
             continue;

@@ -1,7 +1,7 @@
 //! The drag operator: the list of dust-gas pairs with their drag factors,
 //! and the sweeps that integrate the pairs over a (sub-)step.
 //!
-//! Built once per force evaluation from the tree, the densities and the
+//! Built once per force evaluation from the exact neighbour lists, the densities and the
 //! smoothing lengths ([`DragPairs::build`], a gather over dust particles);
 //! applied twice per step (Strang: half a step before the hydro kick, half
 //! after) by [`DragPairs::apply`], which splits each half into sub-steps.
@@ -17,7 +17,7 @@
 
 use crate::domain::Domain;
 use crate::kernel::{CubicSpline, Kernel};
-use crate::neighbours::{KdTree, NeighbourLists};
+use crate::neighbours::NeighbourLists;
 use crate::particles::{Particles, Phase, Vec3, NO_REGIME};
 use crate::physics::drag::exponential_pair::ExponentialPair;
 use crate::physics::drag::implicit_monaghan_1997::ImplicitMonaghan1997;
@@ -168,14 +168,13 @@ pub struct DragPairs {
 
 /// What the build needs besides the particles.
 pub struct BuildContext<'a> {
-    /// The tree over the particles (in tree order, h updated).
-    pub tree: &'a KdTree,
     /// Domain for minimum images.
     pub domain: Domain,
     /// Star (position, mass) for Garaud's mu.
     pub star: Option<(Vec3, f64)>,
-    /// The density pass's neighbour lists, used when they cover the new h.
-    pub lists: Option<&'a NeighbourLists>,
+    /// The exact symmetric neighbour lists of the dust particles to build
+    /// (the force pass's).
+    pub lists: &'a NeighbourLists,
     /// Build only for these dust particles (block timesteps); others get no
     /// pairs and keep their drag properties.
     pub active: Option<&'a [bool]>,
@@ -184,44 +183,22 @@ pub struct BuildContext<'a> {
 impl DragPairs {
     /// Build the pairs and fill each dust particle's t_s, Re, regime and mu.
     pub fn build(p: &mut Particles, ctx: &BuildContext, dp: &DragParams) -> DragPairs {
-        let sq = K::SUPPORT_Q;
-        let tree = ctx.tree;
         let domain = ctx.domain;
         let pr = &*p;
         let wanted = |i: usize| pr.phase[i] == Phase::Dust && ctx.active.is_none_or(|a| a[i]);
-        let per_leaf: Vec<Vec<(Option<DustDrag>, Vec<DragPair>)>> = match ctx.lists {
-            // the density pass's lists hold every symmetric neighbour
-            Some(lists) if lists.covers() => vec![(0..pr.len())
-                .into_par_iter()
-                .with_min_len(256)
-                .map(|i| {
-                    if !wanted(i) {
-                        return (None, Vec::new());
-                    }
-                    let (d, pairs) = dust_pairs(pr, i, lists.of(i), domain, ctx.star, dp);
-                    (Some(d), pairs)
-                })
-                .collect()],
-            _ => tree
-                .leaves()
-                .par_iter()
-                .map_init(Vec::<u32>::new, |cand, &(node, start, end)| {
-                    if !(start..end).any(wanted) {
-                        return (start..end).map(|_| (None, Vec::new())).collect();
-                    }
-                    tree.leaf_candidates_symmetric(node, sq, cand);
-                    (start..end)
-                        .map(|i| {
-                            if !wanted(i) {
-                                return (None, Vec::new());
-                            }
-                            let (d, pairs) = dust_pairs(pr, i, cand, domain, ctx.star, dp);
-                            (Some(d), pairs)
-                        })
-                        .collect()
-                })
-                .collect(),
-        };
+        let lists = ctx.lists;
+        debug_assert!(lists.exact, "the drag pairs need exact lists");
+        let per: Vec<(Option<DustDrag>, Vec<DragPair>)> = (0..pr.len())
+            .into_par_iter()
+            .with_min_len(256)
+            .map(|i| {
+                if !wanted(i) {
+                    return (None, Vec::new());
+                }
+                let (d, pairs) = dust_pairs(pr, i, lists.of(i), domain, ctx.star, dp);
+                (Some(d), pairs)
+            })
+            .collect();
         let mut out = DragPairs {
             start: Vec::with_capacity(p.len() + 1),
             pairs: Vec::new(),
@@ -229,7 +206,7 @@ impl DragPairs {
             min_grain_size_cm: f64::INFINITY,
         };
         out.start.push(0);
-        for (i, (d, pairs)) in per_leaf.into_iter().flatten().enumerate() {
+        for (i, (d, pairs)) in per.into_iter().enumerate() {
             out.pairs.extend_from_slice(&pairs);
             out.start.push(out.pairs.len());
             if let Some(d) = d {

@@ -311,12 +311,7 @@ pub fn add_dust(p: &mut crate::particles::Particles, a: &AddDustConfig) {
 /// Shift particles and star so that their barycentre is at the origin and
 /// at rest.
 pub fn centre_on_barycentre(p: &mut Particles, star: &mut Star) {
-    let (mut mx, mut mv, mut m) = (star.pos * star.mass, star.vel * star.mass, star.mass);
-    for i in 0..p.len() {
-        mx += p.pos[i] * p.mass[i];
-        mv += p.vel[i] * p.mass[i];
-        m += p.mass[i];
-    }
+    let (m, mx, mv) = crate::diagnostics::mass_moments(p, star);
     let (x, v) = (mx / m, mv / m);
     for i in 0..p.len() {
         p.pos[i] -= x;

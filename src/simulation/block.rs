@@ -250,16 +250,13 @@ impl Simulation {
         }
         if levels > 0 {
             let (t0_prev, active) = (vec![0u64; n], vec![true; n]);
-            let end = std::mem::take(&mut self.block.end);
             self.pair_kick_corrections(&PairClock {
                 t: 0,
                 tick_dt,
                 t0_prev: &t0_prev,
-                end: &end,
                 active: &active,
                 last: false,
             });
-            self.block.end = end;
         }
         let mut t = 0u64;
         let ticks_at_opening = self.stats.ticks;
@@ -504,16 +501,13 @@ impl Simulation {
         if !last {
             self.open_and_wake(t, levels, tick_dt, bp, &idx, &active, &new_bin);
         }
-        let end = std::mem::take(&mut self.block.end);
         self.pair_kick_corrections(&PairClock {
             t,
             tick_dt,
             t0_prev: &t0_prev,
-            end: &end,
             active: &active,
             last,
         });
-        self.block.end = end;
     }
 
     /// Open the next steps of the particles active at `t` (bins `new_bin`)

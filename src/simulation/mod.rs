@@ -530,10 +530,9 @@ impl Simulation {
         self.stats.force_s = t0.elapsed().as_secs_f64() - t2;
         if let Some(dp) = self.params.drag {
             let ctx = BuildContext {
-                tree: &tree,
                 domain: self.domain,
                 star: self.star.map(|s| (s.pos, s.mass)),
-                lists: Some(&self.lists),
+                lists: &self.lists,
                 active,
             };
             self.drag_pairs = DragPairs::build(&mut self.particles, &ctx, &dp);
@@ -989,8 +988,10 @@ impl Simulation {
                 }
             }
         }
-        for i in 0..self.particles.len() {
-            self.damp_disk(i, dt);
+        if self.params.disk_damping_orbits.is_some() {
+            for i in 0..self.particles.len() {
+                self.damp_disk(i, dt);
+            }
         }
         self.time += dt;
         self.step += 1;

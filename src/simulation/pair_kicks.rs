@@ -40,8 +40,6 @@ pub(crate) struct PairClock<'a> {
     pub tick_dt: f64,
     /// Each particle's step start before this tick reopened it.
     pub t0_prev: &'a [u64],
-    /// Each particle's step end after this tick's reopening and waking.
-    pub end: &'a [u64],
     /// Active at this tick.
     pub active: &'a [bool],
     /// The cycle's last tick: nothing opens.
@@ -49,23 +47,24 @@ pub(crate) struct PairClock<'a> {
 }
 
 impl PairClock<'_> {
-    /// Twice the pair weight, in ticks.
+    /// Twice the pair weight, in ticks; `end`: each particle's step end
+    /// after this tick's reopening and waking.
     #[inline]
-    fn pair2(&self, i: usize, j: usize) -> u64 {
+    fn pair2(&self, end: &[u64], i: usize, j: usize) -> u64 {
         let p = self.t - self.t0_prev[i].max(self.t0_prev[j]);
         let q = if self.last {
             0
         } else {
-            self.end[i].min(self.end[j]) - self.t
+            end[i].min(end[j]) - self.t
         };
         p + q
     }
 
     /// Twice an active particle's own weight, in ticks.
     #[inline]
-    fn own2(&self, i: usize) -> u64 {
+    fn own2(&self, end: &[u64], i: usize) -> u64 {
         let p = self.t - self.t0_prev[i];
-        let q = if self.last { 0 } else { self.end[i] - self.t };
+        let q = if self.last { 0 } else { end[i] - self.t };
         p + q
     }
 }
@@ -105,6 +104,7 @@ impl Simulation {
         }
         let pf = self.pair_force();
         let lists = &self.lists;
+        let end = &self.block.end;
         let half_dt = 0.5 * clock.tick_dt;
         // per particle: the velocity correction and, for an active one that
         // opens a step, the acceleration from the pairs due before its end
@@ -114,11 +114,11 @@ impl Simulation {
             .map(|k| {
                 let (mut s, mut fine) = (Vec3::zeros(), Vec3::zeros());
                 if active[k] {
-                    let own = clock.own2(k) as i64;
+                    let own = clock.own2(end, k) as i64;
                     for &l in lists.of(k) {
                         let l = l as usize;
-                        let c = clock.pair2(k, l) as i64 - own;
-                        let finer = !clock.last && clock.end[l] < clock.end[k];
+                        let c = clock.pair2(end, k, l) as i64 - own;
+                        let finer = !clock.last && end[l] < end[k];
                         if c != 0 || finer {
                             let a = pf.acc(k, l);
                             s += a * (c as f64 * half_dt);
@@ -129,7 +129,7 @@ impl Simulation {
                     }
                 } else {
                     for &l in &partners[start[k]..start[k + 1]] {
-                        let c = clock.pair2(k, l as usize);
+                        let c = clock.pair2(end, k, l as usize);
                         s += pf.acc(k, l as usize) * (c as f64 * half_dt);
                     }
                 }

@@ -69,10 +69,7 @@ fn block_orbit_conserves_angular_momentum() {
     let mut sim = runner::build(&e).unwrap();
     let l0 = angular_momentum_z(&sim);
     let p0 = sim.total_momentum().norm();
-    let m_v: f64 = {
-        let p = &sim.particles;
-        (0..p.len()).map(|i| p.mass[i] * p.vel[i].norm()).sum()
-    };
+    let m_v = momentum_scale(&sim);
     sim.run_until(std::f64::consts::TAU, &mut []).unwrap();
     let dl = ((angular_momentum_z(&sim) - l0) / l0).abs();
     let dp = (sim.total_momentum().norm() - p0).abs() / m_v;
