@@ -26,6 +26,7 @@ pub mod kernel;
 pub mod neighbours;
 pub mod particles;
 pub mod physics;
+pub mod pipeline;
 pub mod runner;
 pub mod setup;
 pub mod simulation;

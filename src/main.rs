@@ -1,6 +1,7 @@
 //! The `dustsph` command line: thin wrappers over the library.
 
 use clap::{Parser, Subcommand};
+use dustsph::config::study::Study;
 use dustsph::config::Experiment;
 use dustsph::io::snapshot::{self, Provenance};
 use std::path::PathBuf;
@@ -19,19 +20,61 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Run an experiment file and write its final snapshot into --out.
+    /// Run what is missing of a study (or a single experiment) through the
+    /// run cache, in dependency order; finished runs are reused ("cached"),
+    /// interrupted ones resume from their checkpoints.
     Run {
-        /// Experiment YAML file.
+        /// Study or experiment YAML file.
         experiment: PathBuf,
-        /// Output directory.
-        #[arg(long, default_value = "runs")]
-        out: PathBuf,
-        /// No progress bar.
+        /// Profile of the study (e.g. smoke, quick, paper).
+        #[arg(long)]
+        profile: Option<String>,
+        /// Only the runs with key=value (grain_size=1mm, stage=dust) and
+        /// their upstreams; repeatable.
+        #[arg(long)]
+        only: Vec<String>,
+        /// Only the run with this id (its upstream must be done): a Slurm
+        /// array task.
+        #[arg(long)]
+        id: Option<String>,
+        /// Run cache (default $DUSTSPH_RUNS, else ./runs).
+        #[arg(long)]
+        runs: Option<PathBuf>,
+        /// Cores in all (default: all); independent runs share them.
+        #[arg(long)]
+        threads: Option<usize>,
+        /// No progress bars.
         #[arg(long)]
         quiet: bool,
-        /// Resume from `<out>/<name>_checkpoint.h5` when it exists.
-        #[arg(long)]
+        /// Outside the cache: write a single experiment's snapshots into
+        /// this directory (`<name>_final.h5`).
+        #[arg(long, conflicts_with_all = ["profile", "only", "id", "runs"])]
+        out: Option<PathBuf>,
+        /// With --out: resume from `<out>/<name>_checkpoint.h5` when it exists.
+        #[arg(long, requires = "out")]
         resume: bool,
+    },
+    /// Each run of a study in the cache: state, wall time, ETA.
+    Status {
+        /// Study or experiment YAML file.
+        experiment: PathBuf,
+        /// Profile.
+        #[arg(long)]
+        profile: Option<String>,
+        /// Run cache (default $DUSTSPH_RUNS, else ./runs).
+        #[arg(long)]
+        runs: Option<PathBuf>,
+    },
+    /// Print a commented example file with units.
+    Config {
+        /// The example: disk (the paper's study), or experiment.
+        #[arg(long, value_name = "KIND")]
+        example: String,
+    },
+    /// Export a study for a batch system.
+    Export {
+        #[command(subcommand)]
+        target: ExportTarget,
     },
     /// Compare the gas surface density of two disk snapshots (e.g. the
     /// initial and the relaxed disk) and print what the star accreted.
@@ -57,10 +100,14 @@ enum Command {
         /// HDF5 snapshot with a star.
         snapshot: PathBuf,
     },
-    /// Check an experiment file and print it with every default filled in.
+    /// Check a study or experiment file and print each run's resolved
+    /// config (every default filled in) in physical and in code units.
     Check {
-        /// Experiment YAML file.
+        /// Study or experiment YAML file.
         experiment: PathBuf,
+        /// Profile.
+        #[arg(long)]
+        profile: Option<String>,
     },
     /// Run a verification experiment and print its error against the exact answer.
     Verify {
@@ -91,8 +138,113 @@ enum Command {
     },
 }
 
+#[derive(Subcommand)]
+enum ExportTarget {
+    /// A submit script: one Slurm job array per stage, one task per run,
+    /// stages chained by --dependency=afterok.
+    Slurm {
+        /// Study YAML file.
+        experiment: PathBuf,
+        /// Profile (its `slurm:` block sets the resources).
+        #[arg(long)]
+        profile: Option<String>,
+        /// Run cache the tasks share (default $DUSTSPH_RUNS, else ./runs).
+        #[arg(long)]
+        runs: Option<PathBuf>,
+        /// Write the script here (default: standard output).
+        #[arg(long, short)]
+        output: Option<PathBuf>,
+    },
+}
+
+fn absolute(p: &std::path::Path) -> PathBuf {
+    std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf())
+}
+
+fn run_study(
+    file: &std::path::Path,
+    profile: Option<&str>,
+    opts: dustsph::pipeline::execute::ExecOptions,
+) -> Result<ExitCode, String> {
+    use dustsph::pipeline::execute::{self, Outcome};
+    let study = Study::load(file, profile).map_err(|e| e.to_string())?;
+    dustsph::runner::install_interrupt_handler();
+    let started = std::time::Instant::now();
+    let res = execute::execute(&study, &opts)?;
+    let (mut cached, mut computed, mut failed, mut interrupted) = (0, 0, 0, 0);
+    for (id, o) in &res {
+        let r = study.run(id).expect("run");
+        let what = match o {
+            Outcome::Cached => {
+                cached += 1;
+                "cached".to_string()
+            }
+            Outcome::Computed { wall_s, resumed } => {
+                computed += 1;
+                format!(
+                    "computed in {wall_s:.1} s{}",
+                    if *resumed { " (resumed from checkpoint)" } else { "" }
+                )
+            }
+            Outcome::Failed(e) => {
+                failed += 1;
+                format!("FAILED: {e}")
+            }
+            Outcome::Skipped => {
+                failed += 1;
+                "skipped (upstream not done)".into()
+            }
+            Outcome::Interrupted => {
+                interrupted += 1;
+                "interrupted (checkpoint written; rerun to resume)".into()
+            }
+        };
+        println!("{id}  {:<28}  {what}", r.label());
+    }
+    println!(
+        "{} runs: {cached} cached, {computed} computed, {failed} failed or skipped, {interrupted} interrupted; {:.1} s wall; cache {}",
+        res.len(),
+        started.elapsed().as_secs_f64(),
+        opts.runs.display()
+    );
+    Ok(if interrupted > 0 {
+        ExitCode::from(130)
+    } else if failed > 0 {
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
+    })
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Command::Run {
+        experiment,
+        profile,
+        only,
+        id,
+        runs,
+        threads,
+        quiet,
+        out: None,
+        ..
+    } = &cli.command
+    {
+        let opts = dustsph::pipeline::execute::ExecOptions {
+            runs: absolute(&dustsph::pipeline::cache::runs_dir(runs.as_deref())),
+            threads: threads.unwrap_or_else(rayon::current_num_threads),
+            quiet: *quiet,
+            only: only.clone(),
+            only_id: id.clone(),
+        };
+        return match run_study(experiment, profile.as_deref(), opts) {
+            Ok(c) => c,
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
     let result: Result<(), String> = match cli.command {
         Command::Sigma {
             earlier,
@@ -105,19 +257,72 @@ fn main() -> ExitCode {
         Command::Disk { snapshot } => {
             dustsph::diagnostics::disk_report_of(&snapshot).map(|r| print!("{}", r.table()))
         }
+        Command::Status {
+            experiment,
+            profile,
+            runs,
+        } => Study::load(&experiment, profile.as_deref())
+            .map_err(|e| e.to_string())
+            .map(|s| {
+                let dir = dustsph::pipeline::cache::runs_dir(runs.as_deref());
+                print!("{}", dustsph::pipeline::execute::status_table(&s, &dir))
+            }),
+        Command::Config { example } => match example.as_str() {
+            "disk" => {
+                print!("{}", dustsph::config::EXAMPLE_DISK);
+                Ok(())
+            }
+            "experiment" => {
+                print!("{}", dustsph::config::EXAMPLE_EXPERIMENT);
+                Ok(())
+            }
+            other => Err(format!(
+                "--example `{other}`: allowed: disk (the paper's study), experiment"
+            )),
+        },
+        Command::Export {
+            target:
+                ExportTarget::Slurm {
+                    experiment,
+                    profile,
+                    runs,
+                    output,
+                },
+        } => Study::load(&experiment, profile.as_deref())
+            .map_err(|e| e.to_string())
+            .and_then(|mut s| {
+                s.file = absolute(&s.file);
+                let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+                let dir = absolute(&dustsph::pipeline::cache::runs_dir(runs.as_deref()));
+                let cwd = std::env::current_dir().map_err(|e| e.to_string())?;
+                let text = dustsph::pipeline::slurm::script(&s, &exe, &dir, &cwd);
+                match output {
+                    Some(p) => dustsph::io::atomic::write_bytes(&p, text.as_bytes()),
+                    None => {
+                        print!("{text}");
+                        Ok(())
+                    }
+                }
+            }),
         Command::Run {
             experiment,
             out,
             quiet,
             resume,
+            ..
         } => Experiment::load(&experiment)
             .map_err(|e| e.to_string())
             .and_then(|exp| {
+                dustsph::runner::install_interrupt_handler();
                 dustsph::runner::run(
                     &exp,
-                    &out,
+                    &out.expect("--out: the cache path returned above"),
                     &Provenance::current(),
-                    dustsph::runner::RunOptions { quiet, resume },
+                    dustsph::runner::RunOptions {
+                        quiet,
+                        resume,
+                        ..Default::default()
+                    },
                 )
             })
             .map(|s| {
@@ -137,8 +342,11 @@ fn main() -> ExitCode {
                     print!("{}", d.table());
                 }
             }),
-        Command::Check { experiment } => Experiment::load(&experiment)
-            .map(|e| print!("{}", e.to_yaml()))
+        Command::Check {
+            experiment,
+            profile,
+        } => Study::load(&experiment, profile.as_deref())
+            .map(|s| print!("{}", dustsph::config::check_report(&s)))
             .map_err(|e| e.to_string()),
         Command::Verify { experiment } => Experiment::load(&experiment)
             .map_err(|e| e.to_string())

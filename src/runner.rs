@@ -77,11 +77,11 @@ pub fn drag_params_of(d: &DragConfig) -> DragParams {
         DragLawConfig::Physical {
             convention,
             mean_molecular_weight,
-            cross_section_cm2,
+            cross_section,
         } => DragLaw::Physical {
             convention,
             molecule_mass: mean_molecular_weight * units::M_H_G / units::MASS_G,
-            cross_section: cross_section_cm2 / (units::LENGTH_CM * units::LENGTH_CM),
+            cross_section,
         },
     };
     DragParams {
@@ -134,10 +134,10 @@ pub fn disk_of(exp: &Experiment) -> Option<Disk> {
 /// The settling-column setup of an experiment, in code units.
 pub fn settling_column_of(exp: &Experiment) -> Option<SettlingColumn> {
     let SetupConfig::SettlingColumn {
-        radius_au,
+        radius,
         star_mass,
         aspect_ratio,
-        surface_density_g_cm2,
+        surface_density,
         nxy,
         nz,
         z_max_h,
@@ -148,11 +148,11 @@ pub fn settling_column_of(exp: &Experiment) -> Option<SettlingColumn> {
     else {
         return None;
     };
-    let r = units::au_to_code(radius_au);
+    let r = radius;
     Some(SettlingColumn {
         omega: (star_mass / r.powi(3)).sqrt(),
         scale_height: aspect_ratio * r,
-        surface_density: surface_density_g_cm2 * units::LENGTH_CM.powi(2) / units::MASS_G,
+        surface_density,
         nxy,
         nz,
         z_max_h,
@@ -163,11 +163,11 @@ pub fn settling_column_of(exp: &Experiment) -> Option<SettlingColumn> {
     })
 }
 
-/// Grains in code units.
+/// Grains in code units (the config holds code units).
 pub fn grains_of(g: &GrainConfig) -> Grains {
     Grains {
-        size: g.size_cm / units::LENGTH_CM,
-        density: g.density_g_cm3 / units::density_g_cm3(),
+        size: g.size,
+        density: g.density,
     }
 }
 
@@ -323,6 +323,30 @@ pub fn centre_on_barycentre(p: &mut Particles, star: &mut Star) {
 
 /// Build and initialise the simulation of an experiment.
 pub fn build(exp: &Experiment) -> Result<Simulation, RunError> {
+    build_in(exp, None)
+}
+
+/// The snapshot a `setup.path` names: a file, or `run:<id>`, the final
+/// snapshot of that run in the run cache `runs`.
+pub fn snapshot_source(path: &str, runs: Option<&Path>) -> Result<PathBuf, RunError> {
+    match path.strip_prefix("run:") {
+        Some(id) => {
+            let dir = runs.ok_or_else(|| {
+                RunError::Setup(format!(
+                    "setup.path `{path}` names a run of the cache, and no cache was given"
+                ))
+            })?;
+            Ok(dir.join(id).join(FINAL_SNAPSHOT))
+        }
+        None => Ok(PathBuf::from(path)),
+    }
+}
+
+/// The final snapshot's name inside a cached run's directory.
+pub const FINAL_SNAPSHOT: &str = "final.h5";
+
+/// [`build`], with `run:<id>` snapshot paths looked up in the run cache.
+pub fn build_in(exp: &Experiment, runs: Option<&Path>) -> Result<Simulation, RunError> {
     let config_star = exp.physics.star.map(|s| Star {
         pos: Vec3::zeros(),
         vel: Vec3::zeros(),
@@ -333,7 +357,7 @@ pub fn build(exp: &Experiment) -> Result<Simulation, RunError> {
     });
     let (mut ic, star, time) = match &exp.setup {
         SetupConfig::Snapshot { path } => {
-            let l = snapshot::read(Path::new(path)).map_err(RunError::Setup)?;
+            let l = snapshot::read(&snapshot_source(path, runs)?).map_err(RunError::Setup)?;
             let ic = InitialConditions {
                 particles: l.particles,
                 domain: l.domain,
@@ -370,21 +394,92 @@ pub fn build(exp: &Experiment) -> Result<Simulation, RunError> {
     Ok(sim)
 }
 
+/// Set by Ctrl-C (see [`install_interrupt_handler`]): the running
+/// simulations write a checkpoint at their next step and stop.
+pub static INTERRUPT: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// The message of a run stopped by [`INTERRUPT`].
+pub const INTERRUPTED: &str = "interrupted";
+
+/// Make Ctrl-C (SIGINT, SIGTERM) set [`INTERRUPT`]; a second Ctrl-C exits
+/// at once.
+pub fn install_interrupt_handler() {
+    let _ = ctrlc::set_handler(|| {
+        if INTERRUPT.swap(true, std::sync::atomic::Ordering::SeqCst) {
+            eprintln!("\nsecond interrupt: exiting without a checkpoint");
+            std::process::exit(130);
+        }
+        eprintln!("\ninterrupt: writing checkpoints, then stopping (Ctrl-C again to exit at once)");
+    });
+}
+
 struct Progress {
     bar: indicatif::ProgressBar,
+    label: String,
+    t_start: f64,
     t_end: f64,
+    started: std::time::Instant,
+    updates0: u64,
+    /// Not a terminal: a plain line every `plain_every_s`.
+    plain: bool,
+    last_line: std::time::Instant,
+}
+
+const PLAIN_EVERY_S: f64 = 30.0;
+
+impl Progress {
+    fn line(&self, sim: &Simulation) -> String {
+        let frac = ((sim.time - self.t_start) / (self.t_end - self.t_start)).clamp(0.0, 1.0);
+        let wall = self.started.elapsed().as_secs_f64();
+        let rate = (sim.stats.updates - self.updates0) as f64 / wall.max(1e-9);
+        let eta = if frac > 0.0 {
+            wall * (1.0 - frac) / frac
+        } else {
+            f64::NAN
+        };
+        format!(
+            "{}: t = {:.1} / {:.1} yr ({:.1}%), {:.3e} updates/s, ETA {:.0} s",
+            self.label,
+            units::code_to_years(sim.time),
+            units::code_to_years(self.t_end),
+            100.0 * frac,
+            rate,
+            eta
+        )
+    }
 }
 
 impl Observer for Progress {
     fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
-        self.bar
-            .set_position((1000.0 * sim.time / self.t_end) as u64);
+        let frac = ((sim.time - self.t_start) / (self.t_end - self.t_start)).clamp(0.0, 1.0);
+        if self.plain {
+            if self.last_line.elapsed().as_secs_f64() >= PLAIN_EVERY_S {
+                eprintln!("{}", self.line(sim));
+                self.last_line = std::time::Instant::now();
+            }
+            return Ok(());
+        }
+        self.bar.set_position((1000.0 * frac) as u64);
+        let wall = self.started.elapsed().as_secs_f64();
+        let rate = (sim.stats.updates - self.updates0) as f64 / wall.max(1e-9);
         self.bar.set_message(format!(
-            "step {} t={:.4e} dt={:.2e}",
-            sim.step, sim.time, sim.dt_next
+            "{} t={:.0}/{:.0} yr {:.2e} upd/s",
+            self.label,
+            units::code_to_years(sim.time),
+            units::code_to_years(self.t_end),
+            rate
         ));
         Ok(())
     }
+}
+
+/// A snapshot written by a run, besides the initial one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Output {
+    /// Its path.
+    pub path: PathBuf,
+    /// Its time, code units.
+    pub time: f64,
 }
 
 /// What a finished run reports.
@@ -392,6 +487,9 @@ impl Observer for Progress {
 pub struct RunSummary {
     /// Final snapshot path.
     pub snapshot: PathBuf,
+    /// Every snapshot of the run (initial, scheduled outputs, final), in
+    /// time order, including those a resumed run found written.
+    pub outputs: Vec<Output>,
     /// Steps taken.
     pub steps: u64,
     /// Final time.
@@ -401,22 +499,55 @@ pub struct RunSummary {
     pub stats: crate::simulation::PassStats,
     /// Wall seconds of this process's part of the run.
     pub wall_s: f64,
+    /// Whether it resumed from a checkpoint.
+    pub resumed: bool,
     /// The final disk's orbits about the star (runs with a star).
     pub disk: Option<crate::diagnostics::DiskReport>,
 }
 
+/// How a run names its files in its output directory.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Naming {
+    /// `<name>_initial.h5`, `<name>_final.h5`, `<name>_checkpoint.h5`,
+    /// `<name>_out001.h5` (several experiments may share a directory).
+    #[default]
+    Prefixed,
+    /// `initial.h5`, `final.h5`, `checkpoint.h5`, `out001.h5` (a run
+    /// directory of the cache).
+    Plain,
+}
+
+impl Naming {
+    fn file(self, exp: &Experiment, what: &str) -> String {
+        match self {
+            Naming::Prefixed => format!("{}_{what}.h5", exp.name),
+            Naming::Plain => format!("{what}.h5"),
+        }
+    }
+}
+
 /// How to run.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Default)]
 pub struct RunOptions {
     /// No progress bar.
     pub quiet: bool,
     /// Resume from the checkpoint in `out` when one exists.
     pub resume: bool,
+    /// File names.
+    pub naming: Naming,
+    /// The run cache that `run:<id>` snapshot paths refer to.
+    pub runs: Option<PathBuf>,
+    /// A progress bar to draw on (e.g. one of a MultiProgress); default: a
+    /// new one.
+    pub bar: Option<indicatif::ProgressBar>,
+    /// Label of the progress lines (default: the experiment's name).
+    pub label: Option<String>,
 }
 
-/// Writes a checkpoint every N steps and/or every T wall seconds. Only
-/// states that passed the finite check reach an observer, so the
-/// checkpoint is always the last good state.
+/// Writes a checkpoint every N steps and/or every T wall seconds, and on
+/// an interrupt (then stops the run). Only states that passed the finite
+/// check reach an observer, so the checkpoint is always the last good
+/// state.
 struct Checkpointer<'a> {
     path: PathBuf,
     exp: &'a Experiment,
@@ -428,9 +559,13 @@ struct Checkpointer<'a> {
 impl Observer for Checkpointer<'_> {
     fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
         let by_steps = self.every_steps.is_some_and(|n| sim.step.is_multiple_of(n));
-        if by_steps || self.last.elapsed().as_secs_f64() >= self.every_wall_s {
+        let interrupted = INTERRUPT.load(std::sync::atomic::Ordering::SeqCst);
+        if by_steps || interrupted || self.last.elapsed().as_secs_f64() >= self.every_wall_s {
             checkpoint::write(&self.path, sim, self.exp)?;
             self.last = std::time::Instant::now();
+        }
+        if interrupted {
+            return Err(INTERRUPTED.into());
         }
         Ok(())
     }
@@ -449,40 +584,66 @@ pub fn run(
     provenance: &Provenance,
     opts: RunOptions,
 ) -> Result<RunSummary, String> {
+    run_with(exp, out, provenance, opts, &mut [])
+}
+
+/// [`run`], with more observers (called after every step, after the
+/// progress bar and the checkpointer).
+pub fn run_with(
+    exp: &Experiment,
+    out: &Path,
+    provenance: &Provenance,
+    opts: RunOptions,
+    extra: &mut [&mut dyn Observer],
+) -> Result<RunSummary, String> {
     let started = std::time::Instant::now();
     std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
-    let mut sim = build(exp).map_err(|e| e.to_string())?;
-    let ckpt = checkpoint_path(exp, out);
+    let mut sim = build_in(exp, opts.runs.as_deref()).map_err(|e| e.to_string())?;
+    let t_start = sim.time;
+    let names = opts.naming;
+    let ckpt = out.join(names.file(exp, "checkpoint"));
     let resuming = opts.resume && ckpt.exists();
+    let initial = out.join(names.file(exp, "initial"));
     if !resuming {
-        let path = out.join(format!("{}_initial.h5", exp.name));
-        snapshot::write(&path, &sim, exp, provenance)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        snapshot::write(&initial, &sim, exp, provenance)
+            .map_err(|e| format!("{}: {e}", initial.display()))?;
     }
+    let label = opts.label.clone().unwrap_or_else(|| exp.name.clone());
     if resuming {
         checkpoint::read(&ckpt, &mut sim, exp)?;
         if !opts.quiet {
             eprintln!(
-                "resuming from {} at step {}, t = {:.6e}",
+                "{label}: resuming from {} at step {}, t = {:.1} yr",
                 ckpt.display(),
                 sim.step,
-                sim.time
+                units::code_to_years(sim.time)
             );
         }
     }
-    let bar = if opts.quiet {
-        indicatif::ProgressBar::hidden()
-    } else {
-        indicatif::ProgressBar::new(1000)
+    let plain = !opts.quiet && !std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let bar = match (&opts.bar, opts.quiet || plain) {
+        (_, true) => indicatif::ProgressBar::hidden(),
+        (Some(b), false) => b.clone(),
+        (None, false) => indicatif::ProgressBar::new(1000),
     };
+    bar.set_length(1000);
     bar.set_style(
-        indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {percent}% {msg}")
-            .expect("template")
-            .progress_chars("=> "),
+        indicatif::ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:30}] {percent:>3}% ETA {eta:>4} {msg}",
+        )
+        .expect("template")
+        .progress_chars("=> "),
     );
+    let t_end = exp.integrator.t_end;
     let mut progress = Progress {
         bar,
-        t_end: exp.integrator.t_end,
+        label: label.clone(),
+        t_start,
+        t_end,
+        started: std::time::Instant::now(),
+        updates0: sim.stats.updates,
+        plain,
+        last_line: std::time::Instant::now(),
     };
     let mut checkpointer = Checkpointer {
         path: ckpt.clone(),
@@ -491,12 +652,51 @@ pub fn run(
         every_wall_s: exp.integrator.checkpoint_every_wall_s,
         last: std::time::Instant::now(),
     };
-    let result = sim.run_until(
-        exp.integrator.t_end,
-        &mut [&mut progress, &mut checkpointer],
-    );
+    let stops = exp
+        .outputs
+        .as_ref()
+        .map(|o| o.times(t_start, t_end))
+        .unwrap_or_default();
+    let mut outputs = vec![Output {
+        path: initial,
+        time: t_start,
+    }];
+    let mut result = Ok(());
+    for (k, &t_out) in stops.iter().enumerate() {
+        let path = out.join(names.file(exp, &format!("out{:03}", k + 1)));
+        if sim.time < t_out * (1.0 - 1e-14) {
+            let mut obs: Vec<&mut dyn Observer> = vec![&mut progress, &mut checkpointer];
+            obs.extend(extra.iter_mut().map(|o| &mut **o as &mut dyn Observer));
+            result = sim.run_until(t_out, &mut obs);
+            if result.is_err() {
+                break;
+            }
+            snapshot::write(&path, &sim, exp, provenance)
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+        } else if !path.exists() {
+            return Err(format!(
+                "{}: missing, and the checkpoint is past it (t = {:.1} yr); remove {} to rerun",
+                path.display(),
+                units::code_to_years(sim.time),
+                ckpt.display()
+            ));
+        }
+        outputs.push(Output { path, time: t_out });
+    }
+    if result.is_ok() {
+        let mut obs: Vec<&mut dyn Observer> = vec![&mut progress, &mut checkpointer];
+        obs.extend(extra.iter_mut().map(|o| &mut **o as &mut dyn Observer));
+        result = sim.run_until(t_end, &mut obs);
+    }
     progress.bar.finish_and_clear();
     if let Err(e) = result {
+        if matches!(&e, RunError::Observer(m) if m == INTERRUPTED) {
+            return Err(format!(
+                "{INTERRUPTED} at t = {:.1} yr; checkpoint {}",
+                units::code_to_years(sim.time),
+                ckpt.display()
+            ));
+        }
         // the failed state is not written (it did not pass the finite
         // check); the checkpoint holds the last good state
         let kept = if ckpt.exists() {
@@ -509,17 +709,23 @@ pub fn run(
         };
         return Err(format!("{e}; run stopped at t = {:.6e}{kept}", sim.time));
     }
-    let path = out.join(format!("{}_final.h5", exp.name));
+    let path = out.join(names.file(exp, "final"));
     snapshot::write(&path, &sim, exp, provenance)
         .map_err(|e| format!("{}: {e}", path.display()))?;
+    outputs.push(Output {
+        path: path.clone(),
+        time: sim.time,
+    });
     Ok(RunSummary {
         disk: sim
             .star
             .map(|s| crate::diagnostics::disk_report(&sim.particles, &s, sim.time)),
         snapshot: path,
+        outputs,
         steps: sim.step,
         time: sim.time,
         stats: sim.stats,
         wall_s: started.elapsed().as_secs_f64(),
+        resumed: resuming,
     })
 }

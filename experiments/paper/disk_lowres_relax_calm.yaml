@@ -11,22 +11,22 @@ seed: 2005
 setup:
   kind: disk
   n_gas: 25000
-  r_in: 0.005
-  r_out: 3.0
+  r_in: 0.5 AU
+  r_out: 300 AU
   sigma_index: 1.5
-  disk_mass: 0.01
+  disk_mass: 0.01 Msun
   sampling: quasi_random
 physics:
-  eos: { kind: locally_isothermal, c0: 0.1, q: 0.375 }
+  eos: { kind: locally_isothermal, c0: 0.1 code, q: 0.375 }
   viscosity: { alpha: 0.1, beta: 0.0 }
-  star: { mass: 1.0, accretion_radius: 0.004 }
+  star: { mass: 1.0 Msun, accretion_radius: 0.4 AU }
   # the calm variant (issue 12; not the paper method): v_R and v_z about the
   # star damped on 0.1 local orbit during this gas-only relaxation (its
   # reaction goes to the star); the dust phase runs undamped
   disk_damping_orbits: 0.1
   h_floor_scale_height: false  # no floor: reference/paper.yaml reading_h_floor
 integrator:
-  t_end: 50.26548245743669
+  t_end: 8000 yr
   courant: 0.3
   # block timesteps. limiter_bins 0 is the setting of the measured 25 000-
   # particle relaxation (reports/relax_n25000_block_sigma.txt, commit

@@ -8,15 +8,15 @@ seed: 2005
 setup:
   kind: disk
   n_gas: 2500
-  r_in: 0.005
-  r_out: 3.0
+  r_in: 0.5 AU
+  r_out: 300 AU
   sigma_index: 1.5
-  disk_mass: 0.01
+  disk_mass: 0.01 Msun
 physics:
-  eos: { kind: locally_isothermal, c0: 0.1, q: 0.375 }
+  eos: { kind: locally_isothermal, c0: 0.1 code, q: 0.375 }
   viscosity: { alpha: 0.1, beta: 0.0 }
-  star: { mass: 1.0, accretion_radius: 0.004 }
+  star: { mass: 1.0 Msun, accretion_radius: 0.4 AU }
   h_floor_scale_height: false  # no floor: reference/paper.yaml reading_h_floor
 integrator:
-  t_end: 50.26548245743669
+  t_end: 8000 yr
   courant: 0.3

@@ -15,7 +15,7 @@ setup:
   v_gas: [0.0, 0.0, 0.0]
   v_dust: [1.0e-3, 0.0, 0.0]
 physics:
-  eos: { kind: isothermal, sound_speed: 1.0e-3 }
+  eos: { kind: isothermal, sound_speed: 1.0e-3 code }
   drag:
     law: { kind: constant_k, k: 0.5 }
     back_reaction: true
@@ -23,5 +23,5 @@ physics:
     # sub-steps of at most t_s/200 (one implicit step per half step errs 4e-3 here)
     subcycles: { kind: auto, max_dt_over_ts: 0.005 }
 integrator:
-  t_end: 5.0
-  dt_max: 0.1
+  t_end: 5.0 code
+  dt_max: 0.1 code

@@ -14,7 +14,7 @@ setup:
   rho_left: 1.0
   dust_to_gas: 1.0
 physics:
-  eos: { kind: isothermal, sound_speed: 1.0 }
+  eos: { kind: isothermal, sound_speed: 1.0 code }
   viscosity: { alpha: 1.0, beta: 2.0 }
   h_from: own_phase
   drag:
@@ -23,5 +23,5 @@ physics:
     scheme: monaghan1997
     subcycles: { kind: fixed, count: 1 }
 integrator:
-  t_end: 0.2
+  t_end: 0.2 code
   courant: 0.3

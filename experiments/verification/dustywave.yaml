@@ -14,7 +14,7 @@ setup:
   rho_gas: 1.0
   dust_to_gas: 1.0
 physics:
-  eos: { kind: isothermal, sound_speed: 1.0 }
+  eos: { kind: isothermal, sound_speed: 1.0 code }
   viscosity: { alpha: 0.0, beta: 0.0 }
   h_tolerance: 1.0e-8
   # h from each phase's own neighbours: with h from gas + dust (the paper's
@@ -27,4 +27,4 @@ physics:
     scheme: monaghan1997
     subcycles: { kind: auto, max_dt_over_ts: 0.01 }
 integrator:
-  t_end: 1.0
+  t_end: 1.0 code

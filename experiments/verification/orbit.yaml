@@ -8,14 +8,14 @@ seed: 42
 setup:
   kind: disk
   n_gas: 2000
-  r_in: 0.8
-  r_out: 1.2
+  r_in: 80 AU
+  r_out: 120 AU
   sigma_index: 1.5
-  disk_mass: 0.001
+  disk_mass: 0.001 Msun
 physics:
-  eos: { kind: locally_isothermal, c0: 0.05, q: 0.375 }
+  eos: { kind: locally_isothermal, c0: 0.05 code, q: 0.375 }
   viscosity: { alpha: 0.1, beta: 0.0 }
-  star: { mass: 1.0, accretion_radius: 0.3 }
+  star: { mass: 1.0 Msun, accretion_radius: 30 AU }
 integrator:
-  t_end: 62.83185307179586
+  t_end: 62.83185307179586 code
   courant: 0.3

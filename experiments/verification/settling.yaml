@@ -9,21 +9,21 @@ name: settling
 description: 1 mm dust settling in a disk column at 50 AU vs terminal-velocity settling
 setup:
   kind: settling_column
-  radius_au: 50.0
-  star_mass: 1.0
+  radius: 50.0 AU
+  star_mass: 1.0 Msun
   aspect_ratio: 0.05
-  surface_density_g_cm2: 1.2
+  surface_density: 1.2 g/cm2
   nxy: 8
   nz: 32
   z_max_h: 3.0
-  grains: { size_cm: 0.1, density_g_cm3: 1.0 }
+  grains: { size: 0.1 cm, density: 1.0 g/cm3 }
   dust_to_gas: 0.01
 physics:
-  eos: { kind: isothermal, sound_speed: 0.07071067811865475 }
+  eos: { kind: isothermal, sound_speed: 0.07071067811865475 code }
   viscosity: { alpha: 0.1, beta: 0.0 }
   h_from: own_phase
   drag:
     law: { kind: physical }
     subcycles: { kind: auto, max_dt_over_ts: 0.05 }
 integrator:
-  t_end: 3.0
+  t_end: 3.0 code

@@ -9,9 +9,9 @@ setup:
   cross_section: 12
   rho_left: 1.0
 physics:
-  eos: { kind: isothermal, sound_speed: 1.0 }
+  eos: { kind: isothermal, sound_speed: 1.0 code }
   viscosity: { alpha: 1.0, beta: 2.0 }
   eta: 1.2
 integrator:
-  t_end: 0.2
+  t_end: 0.2 code
   courant: 0.3

@@ -11,10 +11,10 @@ setup:
   amplitude: 1.0e-3
   density: 1.0
 physics:
-  eos: { kind: isothermal, sound_speed: 1.0 }
+  eos: { kind: isothermal, sound_speed: 1.0 code }
   viscosity: { alpha: 0.1, beta: 0.0 }
   eta: 1.2
   h_tolerance: 1.0e-8
 integrator:
-  t_end: 1.0
+  t_end: 1.0 code
   courant: 0.3

@@ -9,9 +9,13 @@ pub use crate::drag_step::{DragScheme, Subcycles};
 use crate::physics::viscosity::ArtificialViscosity;
 use crate::setup::lattice::Lattice;
 pub use crate::simulation::HFrom;
+use quantity::Dimension;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::path::{Path, PathBuf};
+
+pub mod quantity;
+pub mod study;
 
 /// A configuration error: where, which key, which value, what is allowed.
 #[derive(Debug, Clone, PartialEq)]
@@ -67,6 +71,175 @@ impl fmt::Display for ConfigError {
 }
 
 impl std::error::Error for ConfigError {}
+
+impl ConfigError {
+    /// An `Invalid` error's file with the line and column of its key, when
+    /// the text holds it: the dotted key's segments are looked for in
+    /// order, each at or after the line of the one before.
+    pub fn located(self, text: &str) -> Self {
+        match self {
+            ConfigError::Invalid {
+                file,
+                key,
+                value,
+                allowed,
+            } => {
+                let at = locate_key(text, &key);
+                let file = match at {
+                    Some((l, c)) => PathBuf::from(format!("{}:{l}:{c}", file.display())),
+                    None => file,
+                };
+                ConfigError::Invalid {
+                    file,
+                    key,
+                    value,
+                    allowed,
+                }
+            }
+            e => e,
+        }
+    }
+
+    /// Say the unit of an `Invalid` error's value and bounds.
+    fn in_units(self, unit: &str) -> Self {
+        match self {
+            ConfigError::Invalid {
+                file,
+                key,
+                value,
+                allowed,
+            } => ConfigError::Invalid {
+                file,
+                key,
+                value: format!("{value} {unit}"),
+                allowed: format!("{allowed} {unit}"),
+            },
+            e => e,
+        }
+    }
+}
+
+/// Line and column (1-based) of a dotted key in YAML text, if found.
+pub fn locate_key(text: &str, key: &str) -> Option<(usize, usize)> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut from = 0usize;
+    let mut at = None;
+    for seg in key.split('.') {
+        let seg = seg.split('[').next().unwrap_or(seg);
+        if seg.is_empty() || seg.starts_with('-') {
+            continue;
+        }
+        let pat = format!("{seg}:");
+        let mut found = None;
+        for (i, l) in lines.iter().enumerate().skip(from) {
+            let code = l.split('#').next().unwrap_or("");
+            let mut start = 0;
+            while let Some(c) = code[start..].find(&pat) {
+                let c = start + c;
+                let before = code[..c].chars().last();
+                if before.is_none_or(|b| b == ' ' || b == '{' || b == ',') {
+                    found = Some((i, c));
+                    break;
+                }
+                start = c + 1;
+            }
+            if found.is_some() {
+                break;
+            }
+        }
+        match found {
+            Some((i, c)) => {
+                from = i;
+                at = Some((i + 1, c + 1));
+            }
+            None => return at.filter(|_| false),
+        }
+    }
+    at
+}
+
+/// Keys renamed when values took their units (`size_cm: 0.1` became
+/// `size: 1 mm`): an old key's error names the new one.
+pub const RENAMED_KEYS: [(&str, &str, &str); 5] = [
+    ("size_cm", "size", "1 mm"),
+    ("density_g_cm3", "density", "1 g/cm3"),
+    ("radius_au", "radius", "50 AU"),
+    ("surface_density_g_cm2", "surface_density", "1.2 g/cm2"),
+    ("cross_section_cm2", "cross_section", "2e-15 cm2"),
+];
+
+/// serde-saphyr's message, with a hint for a renamed key, and the line
+/// and key of a value whose error serde reports at its enclosing map (the
+/// fields of an internally tagged enum, e.g. `setup: { kind: disk, .. }`).
+pub fn parse_message(e: &impl fmt::Display, text: &str) -> String {
+    let mut m = e.to_string();
+    if let Some(rest) = m.strip_prefix("error: ") {
+        m = rest.to_string();
+    }
+    if let Some(v) = m
+        .split('`')
+        .nth(1)
+        .filter(|_| m.contains("unit") && m.contains("line "))
+    {
+        let reported = m
+            .split("line ")
+            .nth(1)
+            .and_then(|r| r.split_whitespace().next())
+            .and_then(|n| n.parse::<usize>().ok());
+        for (i, l) in text.lines().enumerate() {
+            let code = l.split('#').next().unwrap_or("");
+            if let Some(c) = code.find(v) {
+                if Some(i + 1) != reported {
+                    if let Some(r) = m.strip_prefix("line ") {
+                        if let Some((_, rest)) = r.split_once(": ") {
+                            m = rest.to_string();
+                        }
+                    }
+                    let key = code[..c]
+                        .rsplit([',', '{', '['])
+                        .next()
+                        .unwrap_or("")
+                        .trim()
+                        .trim_end_matches(':')
+                        .trim();
+                    m = format!(
+                        "line {} column {}: key `{key}`: {m}",
+                        i + 1,
+                        c + 1
+                    );
+                }
+                break;
+            }
+        }
+    }
+    for (old, new, example) in RENAMED_KEYS {
+        if m.contains(&format!("unknown field `{old}`")) {
+            return format!(
+                "{m}\n  `{old}` was renamed `{new}`: a value with its unit, e.g. `{new}: {example}`"
+            );
+        }
+    }
+    m
+}
+
+/// Smallest grain radius accepted, cm: 1 nm, a few molecular diameters
+/// (the H2 cross-section 2e-15 cm^2 is a 0.25 nm molecule); below it a
+/// "grain" is a molecule and the drag of a solid sphere (Epstein's
+/// specular/diffuse reflection) does not describe it.
+pub const GRAIN_SIZE_MIN_CM: f64 = 1e-7;
+/// Largest grain radius accepted, cm: 1 km. Above it a body's own gravity
+/// (escape speed ~1 m/s at 1 km for 1 g/cm^3, the order of the gas-dust
+/// slip) and gravitational focusing matter, which a drag-only test
+/// particle leaves out; the Stokes C_D = 0.44 branch itself has no upper
+/// bound.
+pub const GRAIN_SIZE_MAX_CM: f64 = 1e5;
+/// What a grain size may be, and why.
+pub const GRAIN_SIZE_RANGE: &str = "a grain radius in [1 nm, 1 km]: below 1 nm a grain is a molecule and \
+     Epstein's drag of a solid sphere does not apply; above 1 km the body's own gravity \
+     matters, which a drag-only particle leaves out";
+/// Largest intrinsic grain density, g/cm^3: above that of any solid
+/// (osmium, 22.6 g/cm^3).
+pub const GRAIN_DENSITY_MAX_G_CM3: f64 = 30.0;
 
 fn d_true() -> bool {
     true
@@ -126,6 +299,40 @@ pub struct Experiment {
     /// Dust added on top of the gas at the start (the paper's protocol).
     #[serde(default)]
     pub add_dust: Option<AddDustConfig>,
+    /// Snapshots besides the initial and final ones, counted from the
+    /// start (default none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outputs: Option<OutputsConfig>,
+}
+
+/// An output schedule, counted from the run's start: `{ every: 400 yr }`,
+/// `{ at: [400 yr, 2000 yr] }` or both.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputsConfig {
+    /// A snapshot every this long.
+    #[serde(default, with = "quantity::time_yr::option", skip_serializing_if = "Option::is_none")]
+    pub every: Option<f64>,
+    /// Snapshots at these times.
+    #[serde(default, with = "quantity::time_list", skip_serializing_if = "Vec::is_empty")]
+    pub at: Vec<f64>,
+}
+
+impl OutputsConfig {
+    /// The output times after `t_start` and before `t_end` (absolute,
+    /// sorted, without duplicates; the final snapshot is written anyway).
+    pub fn times(&self, t_start: f64, t_end: f64) -> Vec<f64> {
+        let span = t_end - t_start;
+        let mut v: Vec<f64> = self.at.clone();
+        if let Some(e) = self.every.filter(|e| *e > 0.0) {
+            let n = (span / e * (1.0 + 1e-12)).floor() as u64;
+            v.extend((1..=n).map(|k| k as f64 * e));
+        }
+        v.retain(|&t| t > 0.0 && t < span * (1.0 - 1e-12));
+        v.sort_by(f64::total_cmp);
+        v.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * span);
+        v.into_iter().map(|t| t_start + t).collect()
+    }
 }
 
 /// Dust particles laid on top of the gas particles, with their velocities.
@@ -233,14 +440,17 @@ pub enum SetupConfig {
     /// [`crate::setup::settling_column`]): local vertical gravity, periodic
     /// in x and y; needs `physics.eos` isothermal with c_s = H Omega.
     SettlingColumn {
-        /// Radius of the column, AU (sets Omega with `star_mass`).
-        radius_au: f64,
-        /// Star mass, Msun.
+        /// Radius of the column (sets Omega with `star_mass`), e.g. `50 AU`.
+        #[serde(with = "quantity::length_au")]
+        radius: f64,
+        /// Star mass, e.g. `1 Msun`.
+        #[serde(with = "quantity::mass_msun")]
         star_mass: f64,
         /// H / R.
         aspect_ratio: f64,
-        /// Gas surface density, g/cm^2.
-        surface_density_g_cm2: f64,
+        /// Gas surface density, e.g. `1.2 g/cm2`.
+        #[serde(with = "quantity::surface_density_g_cm2")]
+        surface_density: f64,
         /// Columns across x and y.
         nxy: usize,
         /// Gas particles per column.
@@ -267,13 +477,16 @@ pub enum SetupConfig {
     Disk {
         /// Number of gas particles.
         n_gas: usize,
-        /// Inner radius, code units (100 AU).
+        /// Inner radius, e.g. `0.5 AU`.
+        #[serde(with = "quantity::length_au")]
         r_in: f64,
-        /// Outer radius, code units.
+        /// Outer radius, e.g. `300 AU`.
+        #[serde(with = "quantity::length_au")]
         r_out: f64,
         /// Sigma ∝ R^-sigma_index.
         sigma_index: f64,
-        /// Gas mass, Msun.
+        /// Gas mass, e.g. `0.01 Msun`.
+        #[serde(with = "quantity::mass_msun")]
         disk_mass: f64,
         /// Pressure-corrected v_phi (the paper: false).
         #[serde(default)]
@@ -288,10 +501,12 @@ pub enum SetupConfig {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GrainConfig {
-    /// Grain radius, cm.
-    pub size_cm: f64,
-    /// Intrinsic density, g/cm^3 (the paper: 1).
-    pub density_g_cm3: f64,
+    /// Grain radius, e.g. `1 mm` (code units once read).
+    #[serde(with = "quantity::length_cm")]
+    pub size: f64,
+    /// Intrinsic density, e.g. `1 g/cm3`, the paper's (code units once read).
+    #[serde(with = "quantity::density_g_cm3")]
+    pub density: f64,
 }
 
 /// Equation of state.
@@ -300,17 +515,19 @@ pub struct GrainConfig {
 pub enum EosConfig {
     /// Constant sound speed.
     Isothermal {
-        /// Sound speed, code units.
+        /// Sound speed, e.g. `1 code` or `0.5 km/s`.
+        #[serde(with = "quantity::velocity_km_s")]
         sound_speed: f64,
     },
     /// c_s = c0 (r / r0)^-q.
     LocallyIsothermal {
-        /// Sound speed at r0.
+        /// Sound speed at r0, e.g. `0.1 code` (the paper's H/r = 0.1 at 100 AU).
+        #[serde(with = "quantity::velocity_km_s")]
         c0: f64,
         /// Index q.
         q: f64,
-        /// Reference radius (default 1).
-        #[serde(default = "d_r0")]
+        /// Reference radius (default `100 AU` = 1 code).
+        #[serde(default = "d_r0", with = "quantity::length_au")]
         r0: f64,
         /// spherical or cylindrical (default).
         #[serde(default = "d_cyl")]
@@ -322,9 +539,11 @@ pub enum EosConfig {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StarConfig {
-    /// Mass, Msun.
+    /// Mass, e.g. `1 Msun`.
+    #[serde(with = "quantity::mass_msun")]
     pub mass: f64,
-    /// Accretion radius, code units.
+    /// Accretion radius, e.g. `0.4 AU`.
+    #[serde(with = "quantity::length_au")]
     pub accretion_radius: f64,
     /// A fixed star does not move.
     #[serde(default)]
@@ -341,7 +560,7 @@ fn d_mu_mol() -> f64 {
     2.0
 }
 fn d_cross() -> f64 {
-    2.0e-15
+    2.0e-15 / (crate::units::LENGTH_CM * crate::units::LENGTH_CM)
 }
 fn d_one_way() -> crate::physics::drag::OneWayDenominator {
     crate::physics::drag::OneWayDenominator::Consistent
@@ -391,9 +610,9 @@ pub enum DragLawConfig {
         /// Mean molecular weight of the gas molecules (default 2: H2, as the paper).
         #[serde(default = "d_mu_mol")]
         mean_molecular_weight: f64,
-        /// Collision cross-section, cm^2 (default 2e-15: H2).
-        #[serde(default = "d_cross")]
-        cross_section_cm2: f64,
+        /// Collision cross-section (default `2e-15 cm2`: H2).
+        #[serde(default = "d_cross", with = "quantity::area_cm2")]
+        cross_section: f64,
     },
 }
 
@@ -496,8 +715,14 @@ pub struct PhysicsConfig {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IntegratorConfig {
-    /// End time, code units.
+    /// End time, absolute, e.g. `8000 yr` (code units once read). In a
+    /// stage of a study: leave it out and give `duration`.
+    #[serde(default = "d_nan", with = "quantity::time_yr")]
     pub t_end: f64,
+    /// Length of a stage of a study (counted from its start), e.g. `8000 yr`;
+    /// resolved into `t_end`.
+    #[serde(default, with = "quantity::time_yr::option", skip_serializing_if = "Option::is_none")]
+    pub duration: Option<f64>,
     /// Courant factor (default 0.3).
     #[serde(default = "d_courant")]
     pub courant: f64,
@@ -507,8 +732,8 @@ pub struct IntegratorConfig {
     /// Star sub-cycle step as a fraction of 1/Omega_K (default 0.05).
     #[serde(default = "d_star_dt")]
     pub star_dt_factor: f64,
-    /// Largest timestep (default none).
-    #[serde(default)]
+    /// Largest timestep (default none), e.g. `16 yr`.
+    #[serde(default, with = "quantity::time_yr::option")]
     pub dt_max: Option<f64>,
     /// Write a checkpoint every this many steps (default: by wall time only).
     #[serde(default)]
@@ -549,6 +774,10 @@ fn d_max_levels() -> u8 {
     30
 }
 
+fn d_nan() -> f64 {
+    f64::NAN
+}
+
 fn d_ckpt_s() -> f64 {
     120.0
 }
@@ -586,6 +815,72 @@ impl Check<'_> {
             })
         }
     }
+    /// A quantity in a range, named in `unit`.
+    #[allow(clippy::too_many_arguments)]
+    fn qrange(
+        &self,
+        key: &str,
+        v: f64,
+        lo: f64,
+        hi: f64,
+        lo_open: bool,
+        dim: Dimension,
+        unit: &str,
+    ) -> Result<(), ConfigError> {
+        let ok = v.is_finite() && (if lo_open { v > lo } else { v >= lo }) && v <= hi;
+        if ok {
+            return Ok(());
+        }
+        let b = |x: f64| {
+            if x.is_finite() {
+                quantity::format(x, dim, unit)
+            } else {
+                "inf".into()
+            }
+        };
+        Err(self.fail(
+            key,
+            quantity::format(v, dim, unit),
+            &format!(
+                "a {} in {}{}, {}]",
+                dim.name(),
+                if lo_open { "(" } else { "[" },
+                b(lo),
+                b(hi)
+            ),
+        ))
+    }
+    /// A strictly positive, finite quantity, named in `unit`.
+    fn positive(&self, key: &str, v: f64, dim: Dimension, unit: &str) -> Result<(), ConfigError> {
+        if v.is_finite() && v > 0.0 {
+            return Ok(());
+        }
+        Err(self.fail(
+            key,
+            quantity::format(v, dim, unit),
+            &format!("a {} > 0", dim.name()),
+        ))
+    }
+    /// Grain size and density within the drag law's range.
+    fn grains(&self, key: &str, g: &GrainConfig) -> Result<(), ConfigError> {
+        let s_cm = g.size * crate::units::LENGTH_CM;
+        if !(s_cm.is_finite() && (GRAIN_SIZE_MIN_CM..=GRAIN_SIZE_MAX_CM).contains(&s_cm)) {
+            return Err(self.fail(
+                &format!("{key}.size"),
+                quantity::format(g.size, Dimension::Length, "cm"),
+                GRAIN_SIZE_RANGE,
+            ));
+        }
+        let rho = g.density * crate::units::density_g_cm3();
+        if !(rho.is_finite() && rho > 0.0 && rho <= GRAIN_DENSITY_MAX_G_CM3) {
+            return Err(self.fail(
+                &format!("{key}.density"),
+                quantity::format(g.density, Dimension::Density, "g/cm3"),
+                "an intrinsic density in (0, 30] g/cm3 (no solid is denser than 22.6 g/cm3)",
+            ));
+        }
+        Ok(())
+    }
     fn fail(&self, key: &str, value: String, allowed: &str) -> ConfigError {
         ConfigError::Invalid {
             file: self.file.to_path_buf(),
@@ -610,9 +905,9 @@ impl Experiment {
     pub fn from_yaml(text: &str, path: &Path) -> Result<Self, ConfigError> {
         let e: Experiment = serde_saphyr::from_str(text).map_err(|e| ConfigError::Parse {
             file: path.to_path_buf(),
-            message: e.to_string(),
+            message: parse_message(&e, text),
         })?;
-        e.validate(path)?;
+        e.validate(path).map_err(|e| e.located(text))?;
         Ok(e)
     }
 
@@ -679,14 +974,7 @@ impl Experiment {
                     c.range(&format!("setup.v_dust[{k}]"), v_dust[k], -inf, inf, false)?;
                 }
                 if let Some(g) = grains {
-                    c.range("setup.grains.size_cm", g.size_cm, 0.0, 1e6, true)?;
-                    c.range(
-                        "setup.grains.density_g_cm3",
-                        g.density_g_cm3,
-                        0.0,
-                        1e3,
-                        true,
-                    )?;
+                    c.grains("setup.grains", &g)?;
                 }
             }
             SetupConfig::DustyWave {
@@ -743,10 +1031,10 @@ impl Experiment {
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
             }
             SetupConfig::SettlingColumn {
-                radius_au,
+                radius,
                 star_mass,
                 aspect_ratio,
-                surface_density_g_cm2,
+                surface_density,
                 nxy,
                 nz,
                 z_max_h,
@@ -754,29 +1042,21 @@ impl Experiment {
                 dust_to_gas,
                 ..
             } => {
-                c.range("setup.radius_au", radius_au, 0.0, inf, true)?;
-                c.range("setup.star_mass", star_mass, 0.0, inf, true)?;
+                c.positive("setup.radius", radius, Dimension::Length, "AU")?;
+                c.positive("setup.star_mass", star_mass, Dimension::Mass, "Msun")?;
                 c.range("setup.aspect_ratio", aspect_ratio, 0.0, 1.0, true)?;
-                c.range(
-                    "setup.surface_density_g_cm2",
-                    surface_density_g_cm2,
-                    0.0,
-                    inf,
-                    true,
+                c.positive(
+                    "setup.surface_density",
+                    surface_density,
+                    Dimension::SurfaceDensity,
+                    "g/cm2",
                 )?;
                 c.count("setup.nxy", nxy, 6, 4096)?;
                 c.count("setup.nz", nz, 8, 100_000)?;
                 c.range("setup.z_max_h", z_max_h, 1.0, 10.0, false)?;
-                c.range("setup.grains.size_cm", grains.size_cm, 0.0, 1e6, true)?;
-                c.range(
-                    "setup.grains.density_g_cm3",
-                    grains.density_g_cm3,
-                    0.0,
-                    1e3,
-                    true,
-                )?;
+                c.grains("setup.grains", &grains)?;
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, 1e3, true)?;
-                let r = radius_au / 100.0;
+                let r = radius;
                 let want = aspect_ratio * r * (star_mass / r.powi(3)).sqrt();
                 let ok = matches!(self.physics.eos, EosConfig::Isothermal { sound_speed }
                     if (sound_speed / want - 1.0).abs() < 1e-6);
@@ -809,10 +1089,10 @@ impl Experiment {
                 ..
             } => {
                 c.count("setup.n_gas", n_gas, 100, 100_000_000)?;
-                c.range("setup.r_in", r_in, 0.0, inf, true)?;
-                c.range("setup.r_out", r_out, r_in, inf, true)?;
+                c.qrange("setup.r_in", r_in, 0.0, inf, true, Dimension::Length, "AU")?;
+                c.qrange("setup.r_out", r_out, r_in, inf, true, Dimension::Length, "AU")?;
                 c.range("setup.sigma_index", sigma_index, -5.0, 1.999, false)?;
-                c.range("setup.disk_mass", disk_mass, 0.0, inf, true)?;
+                c.positive("setup.disk_mass", disk_mass, Dimension::Mass, "Msun")?;
                 let Some(star) = self.physics.star else {
                     return Err(c.fail(
                         "physics.star",
@@ -827,24 +1107,29 @@ impl Experiment {
                         "locally_isothermal for a disk setup",
                     ));
                 }
-                c.range(
+                c.qrange(
                     "physics.star.accretion_radius",
                     star.accretion_radius,
                     0.0,
                     r_in,
                     false,
+                    Dimension::Length,
+                    "AU",
                 )?;
             }
         }
         let p = &self.physics;
         match p.eos {
-            EosConfig::Isothermal { sound_speed } => {
-                c.range("physics.eos.sound_speed", sound_speed, 0.0, inf, true)?
-            }
+            EosConfig::Isothermal { sound_speed } => c.positive(
+                "physics.eos.sound_speed",
+                sound_speed,
+                Dimension::Velocity,
+                "km/s",
+            )?,
             EosConfig::LocallyIsothermal { c0, q, r0, .. } => {
-                c.range("physics.eos.c0", c0, 0.0, inf, true)?;
+                c.positive("physics.eos.c0", c0, Dimension::Velocity, "km/s")?;
                 c.range("physics.eos.q", q, -2.0, 2.0, false)?;
-                c.range("physics.eos.r0", r0, 0.0, inf, true)?;
+                c.positive("physics.eos.r0", r0, Dimension::Length, "AU")?;
             }
         }
         c.range(
@@ -864,7 +1149,7 @@ impl Experiment {
                 }
                 DragLawConfig::Physical {
                     mean_molecular_weight,
-                    cross_section_cm2,
+                    cross_section,
                     ..
                 } => {
                     c.range(
@@ -875,12 +1160,13 @@ impl Experiment {
                         true,
                     )?;
                     c.range(
-                        "physics.drag.law.cross_section_cm2",
-                        cross_section_cm2,
+                        "physics.drag.law.cross_section",
+                        cross_section * crate::units::LENGTH_CM.powi(2),
                         0.0,
                         1e-10,
                         true,
-                    )?;
+                    )
+                    .map_err(|e| e.in_units("cm2"))?;
                 }
             }
             c.range("physics.drag.regulariser", d.regulariser, 0.0, 1.0, false)?;
@@ -898,17 +1184,18 @@ impl Experiment {
                 Subcycles::Paper => {}
             }
         }
+        if let Some(o) = &self.outputs {
+            if let Some(e) = o.every {
+                c.positive("outputs.every", e, Dimension::Time, "yr")?;
+            }
+            for (k, t) in o.at.iter().enumerate() {
+                c.positive(&format!("outputs.at[{k}]"), *t, Dimension::Time, "yr")?;
+            }
+        }
         if let Some(a) = self.add_dust {
             c.range("add_dust.dust_to_gas", a.dust_to_gas, 0.0, 1e3, true)?;
             c.count("add_dust.per_gas", a.per_gas, 1, 1000)?;
-            c.range("add_dust.grains.size_cm", a.grains.size_cm, 0.0, 1e6, true)?;
-            c.range(
-                "add_dust.grains.density_g_cm3",
-                a.grains.density_g_cm3,
-                0.0,
-                1e3,
-                true,
-            )?;
+            c.grains("add_dust.grains", &a.grains)?;
         }
         if p.h_floor_scale_height
             && p.star.is_none()
@@ -949,17 +1236,33 @@ impl Experiment {
             }
         }
         if let Some(s) = p.star {
-            c.range("physics.star.mass", s.mass, 0.0, inf, true)?;
-            c.range(
+            c.positive("physics.star.mass", s.mass, Dimension::Mass, "Msun")?;
+            c.qrange(
                 "physics.star.accretion_radius",
                 s.accretion_radius,
                 0.0,
                 inf,
                 false,
+                Dimension::Length,
+                "AU",
             )?;
         }
         let i = &self.integrator;
-        c.range("integrator.t_end", i.t_end, 0.0, inf, false)?;
+        if i.duration.is_some() {
+            return Err(c.fail(
+                "integrator.duration",
+                quantity::format(i.duration.unwrap_or(0.0), Dimension::Time, "yr"),
+                "only in a stage of a study (`stages:`); a single experiment gives `t_end`",
+            ));
+        }
+        if i.t_end.is_nan() {
+            return Err(c.fail(
+                "integrator.t_end",
+                "missing".into(),
+                "an end time with its unit, e.g. `t_end: 8000 yr`",
+            ));
+        }
+        c.qrange("integrator.t_end", i.t_end, 0.0, inf, false, Dimension::Time, "yr")?;
         c.range("integrator.courant", i.courant, 0.0, 1.0, true)?;
         c.range("integrator.force_factor", i.force_factor, 0.0, 1.0, true)?;
         c.range(
@@ -970,7 +1273,7 @@ impl Experiment {
             true,
         )?;
         if let Some(d) = i.dt_max {
-            c.range("integrator.dt_max", d, 0.0, inf, true)?;
+            c.positive("integrator.dt_max", d, Dimension::Time, "yr")?;
         }
         if let Some(n) = i.checkpoint_every_steps {
             c.count(
@@ -1006,5 +1309,77 @@ impl Experiment {
             )?;
         }
         Ok(())
+    }
+}
+
+/// `dustsph config --example disk`: the paper's low-resolution study, commented.
+pub const EXAMPLE_DISK: &str = include_str!("../../experiments/paper/lowres.yaml");
+/// `dustsph config --example experiment`: a single experiment (the settling column).
+pub const EXAMPLE_EXPERIMENT: &str = include_str!("../../experiments/verification/settling.yaml");
+
+/// `dustsph check`: each run's resolved config in physical units, and every
+/// dimensioned value of it in code units.
+pub fn check_report(study: &study::Study) -> String {
+    use quantity::{with_style, Style};
+    let mut s = format!(
+        "# {}: {} run(s){}\n",
+        study.file.display(),
+        study.runs.len(),
+        study
+            .profile
+            .as_ref()
+            .map_or(String::new(), |p| format!(", profile {p}"))
+    );
+    for r in &study.runs {
+        s.push_str(&format!(
+            "---\n# run {} ({}){}\n",
+            r.id,
+            r.label(),
+            r.upstream
+                .as_ref()
+                .map_or(String::new(), |u| format!(", from run {u}"))
+        ));
+        s.push_str(&r.experiment.to_yaml());
+        let phys = serde_json::to_value(&r.experiment).unwrap_or_default();
+        let code = with_style(Style::Code, || serde_json::to_value(&r.experiment)).unwrap_or_default();
+        let mut lines = Vec::new();
+        diff_values("", &phys, &code, &mut lines);
+        s.push_str("# the same values in code units (Msun, 100 AU, G = 1; time unit 1000/(2 pi) yr):\n");
+        for (k, p, c) in lines {
+            s.push_str(&format!("#   {k}: {p} = {c}\n"));
+        }
+    }
+    s
+}
+
+fn diff_values(
+    path: &str,
+    a: &serde_json::Value,
+    b: &serde_json::Value,
+    out: &mut Vec<(String, String, String)>,
+) {
+    use serde_json::Value;
+    match (a, b) {
+        (Value::Object(x), Value::Object(y)) => {
+            for (k, v) in x {
+                if let Some(w) = y.get(k) {
+                    let p = if path.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{path}.{k}")
+                    };
+                    diff_values(&p, v, w, out);
+                }
+            }
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            for (i, (v, w)) in x.iter().zip(y).enumerate() {
+                diff_values(&format!("{path}[{i}]"), v, w, out);
+            }
+        }
+        (Value::String(x), Value::String(y)) if x != y => {
+            out.push((path.to_string(), x.clone(), y.clone()))
+        }
+        _ => {}
     }
 }

@@ -5,8 +5,8 @@ use std::path::Path;
 const GOOD: &str = "name: x
 setup: { kind: sound_wave, cells_per_wavelength: 16, cross_section: 8, amplitude: 1.0e-3, density: 1.0 }
 physics:
-  eos: { kind: isothermal, sound_speed: 1.0 }
-integrator: { t_end: 0.1 }
+  eos: { kind: isothermal, sound_speed: 1.0 code }
+integrator: { t_end: 0.1 code }
 ";
 
 fn err(text: &str) -> String {
@@ -26,7 +26,7 @@ fn good_config_parses_with_paper_defaults() {
 
 #[test]
 fn unknown_key_is_an_error_naming_file_and_key() {
-    let m = err(&GOOD.replace("t_end: 0.1", "t_end: 0.1, t_edn: 3"));
+    let m = err(&GOOD.replace("t_end: 0.1 code", "t_end: 0.1 code, t_edn: 3"));
     assert!(
         m.contains("experiments/bad.yaml") && m.contains("t_edn"),
         "{m}"

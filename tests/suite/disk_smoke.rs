@@ -13,13 +13,13 @@ use std::path::Path;
 const GAS: &str = r#"
 name: smoke_relax
 seed: 3
-setup: { kind: disk, n_gas: 2000, r_in: 0.05, r_out: 3.0, sigma_index: 1.5, disk_mass: 0.01 }
+setup: { kind: disk, n_gas: 2000, r_in: 5 AU, r_out: 300 AU, sigma_index: 1.5, disk_mass: 0.01 Msun }
 physics:
-  eos: { kind: locally_isothermal, c0: 0.1, q: 0.375 }
+  eos: { kind: locally_isothermal, c0: 0.1 code, q: 0.375 }
   viscosity: { alpha: 0.1, beta: 0.0 }
-  star: { mass: 1.0, accretion_radius: 0.04 }
+  star: { mass: 1.0 Msun, accretion_radius: 4 AU }
   h_floor_scale_height: true
-integrator: { t_end: 0.3 }
+integrator: { t_end: 0.3 code }
 "#;
 
 fn dust_yaml(snapshot: &Path) -> String {
@@ -27,14 +27,14 @@ fn dust_yaml(snapshot: &Path) -> String {
         r#"
 name: smoke_dust
 setup: {{ kind: snapshot, path: "{}" }}
-add_dust: {{ grains: {{ size_cm: 0.1, density_g_cm3: 1.0 }}, dust_to_gas: 0.01, per_gas: 1 }}
+add_dust: {{ grains: {{ size: 0.1 cm, density: 1.0 g/cm3 }}, dust_to_gas: 0.01, per_gas: 1 }}
 physics:
-  eos: {{ kind: locally_isothermal, c0: 0.1, q: 0.375 }}
+  eos: {{ kind: locally_isothermal, c0: 0.1 code, q: 0.375 }}
   viscosity: {{ alpha: 0.1, beta: 0.0 }}
   star: {{ mass: 1.0, accretion_radius: 0.04 }}
   h_floor_scale_height: true
   drag: {{ law: {{ kind: physical }}, subcycles: {{ kind: paper }} }}
-integrator: {{ t_end: 0.6 }}
+integrator: {{ t_end: 0.6 code }}
 "#,
         snapshot.display()
     )
@@ -46,10 +46,10 @@ fn relax_then_add_dust_protocol_runs_and_gives_epstein_stopping_times() {
     let _ = std::fs::remove_dir_all(&dir);
     let opts = RunOptions {
         quiet: true,
-        resume: false,
+        ..Default::default()
     };
     let gas = Experiment::from_yaml(GAS, Path::new("smoke_relax.yaml")).unwrap();
-    let relaxed = runner::run(&gas, &dir, &Provenance::default(), opts).unwrap();
+    let relaxed = runner::run(&gas, &dir, &Provenance::default(), opts.clone()).unwrap();
     let n_gas0 = 2000;
     let dust =
         Experiment::from_yaml(&dust_yaml(&relaxed.snapshot), Path::new("smoke_dust.yaml")).unwrap();

@@ -152,7 +152,7 @@ fn with_t_end(text: &str, t_end: f64) -> String {
     text.lines()
         .map(|l| {
             if l.trim_start().starts_with("t_end:") {
-                format!("  t_end: {t_end}")
+                format!("  t_end: {t_end:?} code")
             } else {
                 l.to_string()
             }
