@@ -8,12 +8,26 @@
 //! timestep), so a resume recomputes nothing. The resolved
 //! config is stored too; a resume with a different config is refused.
 //! Written atomically (temporary file, fsync, rename).
+//!
+//! A checkpoint taken inside a block cycle (between two ticks, see
+//! [`crate::simulation::Observer::mid_cycle`]) holds the cycle too, in the
+//! group `Checkpoint/Cycle`: every particle's step (start and end tick, bin,
+//! opening drag time, the finer pairs' acceleration), the cycle's clock
+//! (length, levels, tick, ticks done, the degradation baseline, the
+//! particle count at the opening) and the k-d tree's structure (the tree is
+//! refitted between rebuilds, and a rebuild from the same positions would
+//! order the particles differently). Its `scalars` then has 7 entries, so
+//! that a dustsph older than the format (which reads 5 and knows no cycle)
+//! refuses it instead of resuming from an unsynchronised state as if it
+//! were synchronised. The format number is the attribute `FormatVersion`
+//! (absent: 1, the synchronised checkpoints of before, still read).
 
 use super::atomic;
 use crate::config::Experiment;
 use crate::drag_step::{DragPair, DragPairs};
+use crate::neighbours::TreeStructure;
 use crate::particles::{Particles, Phase, Vec3};
-use crate::simulation::{AccretionAccount, Simulation, Star};
+use crate::simulation::{AccretionAccount, BlockState, CycleState, Simulation, Star};
 use hdf5::types::VarLenUnicode;
 use std::path::Path;
 
@@ -62,6 +76,14 @@ const F64_FIELDS: &[(&str, FGet, FSet)] = &[
     ("garaud_mu", |p| &p.garaud_mu, |p| &mut p.garaud_mu),
 ];
 
+/// The format this version writes (and the newest it reads).
+const FORMAT_VERSION: u32 = 2;
+
+/// Entries of `scalars` between cycles, and inside one (the cycle's length
+/// and degradation baseline appended).
+const SCALARS_SYNC: usize = 5;
+const SCALARS_IN_CYCLE: usize = 7;
+
 fn flat(v: &[Vec3]) -> Vec<f64> {
     v.iter().flat_map(|a| [a[0], a[1], a[2]]).collect()
 }
@@ -108,17 +130,28 @@ fn write_file(path: &Path, sim: &Simulation, exp: &Experiment) -> hdf5::Result<(
         .create("pair_r")?;
     let s: Vec<f64> = dp.pairs.iter().map(|q| q.s).collect();
     g.new_dataset_builder().with_data(&s).create("pair_s")?;
-    // the last: the block integrator's tree-degradation baseline
-    let scalars = [
+    // the last: the candidates per list entry of the last density pass
+    // (the block integrator's tree-degradation test reads it)
+    let mut scalars = vec![
         sim.time,
         sim.dt_next,
         dp.max_rate,
         dp.min_grain_size_cm,
         sim.stats.candidates_per_entry,
     ];
+    let cycle = sim.cycle_state();
+    if let Some((b, tree)) = &cycle {
+        let c = b.cycle.expect("an open cycle");
+        scalars.extend([c.t_cycle, c.baseline]);
+        write_cycle(&g.create_group("Cycle")?, b, &c, tree.as_ref())?;
+    }
+    debug_assert!([SCALARS_SYNC, SCALARS_IN_CYCLE].contains(&scalars.len()));
     g.new_dataset_builder()
         .with_data(&scalars)
         .create("scalars")?;
+    g.new_attr::<u32>()
+        .create("FormatVersion")?
+        .write_scalar(&FORMAT_VERSION)?;
     g.new_dataset_builder()
         .with_data(&[sim.step])
         .create("step")?;
@@ -156,6 +189,93 @@ fn write_file(path: &Path, sim: &Simulation, exp: &Experiment) -> hdf5::Result<(
     f.close()
 }
 
+/// The open cycle's state (the clock's reals are in `scalars`).
+fn write_cycle(
+    g: &hdf5::Group,
+    b: &BlockState,
+    c: &CycleState,
+    tree: Option<&TreeStructure>,
+) -> hdf5::Result<()> {
+    let clock = [c.levels as u64, c.tick, c.ticks_done, c.n_open];
+    g.new_dataset_builder().with_data(&clock).create("clock")?;
+    g.new_dataset_builder().with_data(&b.t0).create("t0")?;
+    g.new_dataset_builder().with_data(&b.end).create("end")?;
+    g.new_dataset_builder().with_data(&b.bin).create("bin")?;
+    g.new_dataset_builder()
+        .with_data(&b.drag_open)
+        .create("drag_open")?;
+    g.new_dataset_builder()
+        .with_data(&flat(&b.acc_fine))
+        .create("acc_fine")?;
+    if let Some(t) = tree {
+        let nodes: Vec<u32> = t.nodes.iter().flatten().copied().collect();
+        g.new_dataset_builder()
+            .with_data(&nodes)
+            .create("tree_nodes")?;
+        g.new_dataset_builder()
+            .with_data(&t.order)
+            .create("tree_order")?;
+    }
+    Ok(())
+}
+
+/// The open cycle of a checkpoint taken inside one; `reals`: the cycle's
+/// length and degradation baseline.
+fn read_cycle(
+    g: &hdf5::Group,
+    reals: [f64; 2],
+) -> Result<(BlockState, Option<TreeStructure>), String> {
+    let h = |e: hdf5::Error| format!("the block cycle: {e}");
+    let clock: Vec<u64> = g.dataset("clock").and_then(|d| d.read_raw()).map_err(h)?;
+    let [levels, tick, ticks_done, n_open] = clock[..] else {
+        return Err("the block cycle: a clock of the wrong length".into());
+    };
+    let levels = u8::try_from(levels).map_err(|_| "the block cycle: bad levels".to_string())?;
+    let acc_fine: Vec<f64> = g
+        .dataset("acc_fine")
+        .and_then(|d| d.read_raw())
+        .map_err(h)?;
+    let block = BlockState {
+        cycle: Some(CycleState {
+            t_cycle: reals[0],
+            levels,
+            tick,
+            ticks_done,
+            baseline: reals[1],
+            n_open,
+        }),
+        t0: g.dataset("t0").and_then(|d| d.read_raw()).map_err(h)?,
+        end: g.dataset("end").and_then(|d| d.read_raw()).map_err(h)?,
+        bin: g.dataset("bin").and_then(|d| d.read_raw()).map_err(h)?,
+        drag_open: g
+            .dataset("drag_open")
+            .and_then(|d| d.read_raw())
+            .map_err(h)?,
+        acc_fine: unflat(&acc_fine),
+    };
+    let tree = match g.dataset("tree_nodes") {
+        Ok(d) => {
+            let nodes: Vec<u32> = d.read_raw().map_err(h)?;
+            if !nodes.len().is_multiple_of(4) {
+                return Err("the block cycle: a tree of the wrong shape".into());
+            }
+            let order: Vec<u32> = g
+                .dataset("tree_order")
+                .and_then(|d| d.read_raw())
+                .map_err(h)?;
+            Some(TreeStructure {
+                nodes: nodes
+                    .chunks_exact(4)
+                    .map(|c| [c[0], c[1], c[2], c[3]])
+                    .collect(),
+                order,
+            })
+        }
+        Err(_) => None,
+    };
+    Ok((block, tree))
+}
+
 /// Write a checkpoint of `sim` atomically.
 pub fn write(path: &Path, sim: &Simulation, exp: &Experiment) -> Result<(), String> {
     atomic::write_with(path, |tmp| write_file(tmp, sim, exp))
@@ -165,6 +285,17 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
     let h = |e: hdf5::Error| e.to_string();
     let f = hdf5::File::open(path).map_err(h)?;
     let g = f.group("Checkpoint").map_err(h)?;
+    // absent: written before the attribute existed (format 1, always
+    // between cycles)
+    let version = g
+        .attr("FormatVersion")
+        .and_then(|a| a.read_scalar::<u32>())
+        .unwrap_or(1);
+    if version > FORMAT_VERSION {
+        return Err(format!(
+            "checkpoint format {version}, written by a newer dustsph (this one reads up to {FORMAT_VERSION}); refusing to resume"
+        ));
+    }
     let cfg: VarLenUnicode = g.attr("Config").and_then(|a| a.read_scalar()).map_err(h)?;
     if cfg.as_str() != exp.to_yaml() {
         return Err(
@@ -204,12 +335,26 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
     let r: Vec<f64> = g.dataset("pair_r").and_then(|d| d.read_raw()).map_err(h)?;
     let s: Vec<f64> = g.dataset("pair_s").and_then(|d| d.read_raw()).map_err(h)?;
     let sc: Vec<f64> = g.dataset("scalars").and_then(|d| d.read_raw()).map_err(h)?;
-    if sc.len() != 5 {
-        return Err(format!(
-            "{} scalars where this version writes 5: a checkpoint of an older dustsph; rerun without --resume",
-            sc.len()
-        ));
-    }
+    let cycle_group = g.group("Cycle").ok();
+    let in_cycle = match (sc.len(), &cycle_group) {
+        (SCALARS_SYNC, None) => false,
+        (SCALARS_IN_CYCLE, Some(_)) if version >= 2 => true,
+        (SCALARS_SYNC | SCALARS_IN_CYCLE, _) => {
+            return Err(
+                "a block cycle's scalars and state do not match: a damaged checkpoint; rerun without --resume"
+                    .into(),
+            )
+        }
+        (k, _) => {
+            return Err(format!(
+                "{k} scalars where this version writes {SCALARS_SYNC} or {SCALARS_IN_CYCLE}: a checkpoint of an older dustsph; rerun without --resume"
+            ))
+        }
+    };
+    let cycle = match (in_cycle, cycle_group) {
+        (true, Some(cg)) => Some(read_cycle(&cg, [sc[5], sc[6]])?),
+        _ => None,
+    };
     let step: Vec<u64> = g.dataset("step").and_then(|d| d.read_raw()).map_err(h)?;
     let pairs = DragPairs {
         start: start.iter().map(|&x| x as usize).collect(),
@@ -268,6 +413,10 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
         return Err("inconsistent array lengths".into());
     }
     sim.restore(p, pairs, Some(vel_pred));
+    if let Some((block, tree)) = cycle {
+        sim.restore_cycle(block, tree)
+            .map_err(|e| format!("{e}; refusing to resume"))?;
+    }
     Ok(())
 }
 

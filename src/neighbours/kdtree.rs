@@ -35,6 +35,19 @@ pub struct KdTree {
     domain: Domain,
 }
 
+/// A tree's structure without its positions and smoothing lengths: per
+/// node `[start, end, left, right]`, and the particle order. With the
+/// positions and h it rebuilds the tree bit for bit
+/// ([`KdTree::from_structure`]): a refit keeps exactly this and recomputes
+/// the rest.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TreeStructure {
+    /// `[start, end, left, right]` of each node (left = right = 0: a leaf).
+    pub nodes: Vec<[u32; 4]>,
+    /// Particle indices in tree order.
+    pub order: Vec<u32>,
+}
+
 #[inline]
 fn axis_gap(x: f64, lo: f64, hi: f64) -> f64 {
     if x < lo {
@@ -140,6 +153,92 @@ impl KdTree {
             nd.hi = hi;
             nd.hmax = hmax;
         }
+    }
+
+    /// The structure (see [`TreeStructure`]).
+    pub fn structure(&self) -> TreeStructure {
+        TreeStructure {
+            nodes: self
+                .nodes
+                .iter()
+                .map(|nd| [nd.start, nd.end, nd.left, nd.right])
+                .collect(),
+            order: self.order.clone(),
+        }
+    }
+
+    /// The tree of `structure` over `pos` and `h`: the same as the tree it
+    /// was taken from after a [`KdTree::refit`] to them. Refuses a
+    /// structure that is not a tree over these particles.
+    pub fn from_structure(
+        structure: TreeStructure,
+        pos: &[Vec3],
+        h: &[f64],
+        domain: Domain,
+    ) -> Result<Self, String> {
+        let n = pos.len();
+        let TreeStructure { nodes, order } = structure;
+        let bad = |what: &str| Err(format!("tree structure: {what}"));
+        if order.len() != n || h.len() != n {
+            return bad("not over these particles");
+        }
+        let mut seen = vec![false; n];
+        for &i in &order {
+            if i as usize >= n || std::mem::replace(&mut seen[i as usize], true) {
+                return bad("the order is not a permutation");
+            }
+        }
+        if n > 0 && (nodes.is_empty() || nodes[0][0] != 0 || nodes[0][1] as usize != n) {
+            return bad("the root does not hold every particle");
+        }
+        // every node but the root is the child of exactly one earlier node
+        // (refresh_bounds visits children before parents), and the
+        // children split their parent's range
+        let mut parents = vec![0u32; nodes.len()];
+        for (k, &[start, end, left, right]) in nodes.iter().enumerate() {
+            if start >= end || end as usize > n {
+                return bad("an empty or out-of-range node");
+            }
+            if left == 0 && right == 0 {
+                continue;
+            }
+            let (l, r) = (left as usize, right as usize);
+            if l <= k || r <= k || l >= nodes.len() || r >= nodes.len() || l == r {
+                return bad("a child index out of order");
+            }
+            parents[l] += 1;
+            parents[r] += 1;
+            let (a, b) = (nodes[l], nodes[r]);
+            if a[0] != start || a[1] != b[0] || b[1] != end {
+                return bad("children that do not split their parent");
+            }
+        }
+        if parents.iter().skip(1).any(|&c| c != 1) {
+            return bad("a node that is not a child of exactly one node");
+        }
+        let nodes = nodes
+            .iter()
+            .map(|&[start, end, left, right]| Node {
+                lo: [0.0; 3],
+                hi: [0.0; 3],
+                hmax: 0.0,
+                start,
+                end,
+                left,
+                right,
+            })
+            .collect();
+        let pts = order.iter().map(|&i| pos[i as usize].into()).collect();
+        let hs = order.iter().map(|&i| h[i as usize]).collect();
+        let mut t = KdTree {
+            nodes,
+            order,
+            pts,
+            hs,
+            domain,
+        };
+        t.refresh_bounds();
+        Ok(t)
     }
 
     /// Number of particles in the tree.

@@ -20,5 +20,5 @@ pub mod brute;
 mod kdtree;
 pub mod lists;
 
-pub use kdtree::KdTree;
+pub use kdtree::{KdTree, TreeStructure};
 pub use lists::NeighbourLists;

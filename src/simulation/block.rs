@@ -37,10 +37,17 @@
 //!    their shortened step makes. Linear momentum is then conserved to
 //!    round-off and the pair torques cancel.
 //!
-//! A cycle ends with every particle active, so observers, snapshots and
-//! checkpoints only ever see synchronised states, and a resumed run repeats
-//! the cycle exactly. Every loop is a gather over particles or a sequential
-//! pass in index order, so the result is independent of the thread count.
+//! A cycle ends with every particle active, so observers and snapshots only
+//! ever see synchronised states. Between two ticks the cycle's carried state
+//! is in the simulation ([`BlockState`] with its [`CycleState`] clock, and
+//! the tree, whose structure refits keep), not in locals: the cycle runs as
+//! [`Simulation::open_cycle`] then [`Simulation::block_tick`] until it
+//! closes, and a checkpoint written between two ticks
+//! ([`super::Observer::mid_cycle`]) resumes the cycle bit for bit (the
+//! neighbour lists, [`super::force::ForcePrep`] and the predicted
+//! velocities are rebuilt by each tick before they are read). Every loop
+//! is a gather over particles or a sequential pass in index order, so the
+//! result is independent of the thread count.
 //!
 //! Known approximation: the drag applied at a woken dust particle's opening
 //! cannot be taken back, so its closing drag is cut instead; the step
@@ -114,10 +121,48 @@ fn bin_for(dt: f64, t_cycle: f64, levels: u8) -> u8 {
     k.min(levels as u32) as u8
 }
 
+/// Where an open block cycle stands between two ticks: with
+/// [`BlockState`]'s arrays and the tree's structure, everything the
+/// cycle's remaining ticks read that is not in the particles, the star or
+/// the drag pairs (a checkpoint stores it; see
+/// [`Simulation::in_cycle`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CycleState {
+    /// The cycle's length (code time).
+    pub t_cycle: f64,
+    /// `2^levels` ticks per cycle.
+    pub levels: u8,
+    /// The tick reached (0 at the opening, `2^levels` never: the cycle
+    /// closes there).
+    pub tick: u64,
+    /// Ticks evaluated in this cycle (the first always rebuilds the tree).
+    pub ticks_done: u64,
+    /// Tree candidates per list entry after the cycle's last rebuild (the
+    /// degradation test's reference).
+    pub baseline: f64,
+    /// Particles at the cycle's opening (the "half active" rebuild test
+    /// counts against it, accretion notwithstanding).
+    pub n_open: u64,
+}
+
+impl CycleState {
+    /// Ticks per cycle.
+    pub fn total(&self) -> u64 {
+        1u64 << self.levels
+    }
+
+    /// Code time per tick.
+    pub fn tick_dt(&self) -> f64 {
+        self.t_cycle / self.total() as f64
+    }
+}
+
 /// Per-particle state inside a cycle (empty between cycles and with a
 /// global timestep).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct BlockState {
+    /// The open cycle's clock (`None` between cycles).
+    pub cycle: Option<CycleState>,
     /// Tick at which the particle's step began.
     pub t0: Vec<u64>,
     /// Tick at which it ends.
@@ -165,10 +210,34 @@ impl BlockState {
 
 impl Simulation {
     /// Integrate one block-timestep cycle of length `t_cycle` (see the
-    /// module documentation). Needs `params.block`; the state must be
-    /// synchronised (forces, timesteps and drag pairs of every particle
+    /// module documentation), or, inside an open cycle (a checkpoint taken
+    /// between two ticks), the rest of that cycle, whose length was fixed
+    /// at its opening. Needs `params.block`; between cycles the state must
+    /// be synchronised (forces, timesteps and drag pairs of every particle
     /// current), as [`Simulation::initialise`] and every cycle leave it.
     pub fn advance_block(&mut self, t_cycle: f64) -> Result<(), RunError> {
+        if !self.in_cycle() {
+            self.open_cycle(t_cycle)?;
+        }
+        while !self.block_tick()? {}
+        Ok(())
+    }
+
+    /// True between two ticks of a block cycle: the state is not
+    /// synchronised (no snapshot of it), but a checkpoint holds it and a
+    /// run resumed from there finishes the cycle bit for bit.
+    pub fn in_cycle(&self) -> bool {
+        self.block.cycle.is_some()
+    }
+
+    /// The open cycle's clock (`None` between cycles).
+    pub fn cycle(&self) -> Option<CycleState> {
+        self.block.cycle
+    }
+
+    /// Open a cycle of length `t_cycle`: the levels, the opening bins, the
+    /// opening drag halves and half kicks, and their pair kicks.
+    pub(crate) fn open_cycle(&mut self, t_cycle: f64) -> Result<(), RunError> {
         if t_cycle.is_nan() || t_cycle <= 0.0 || t_cycle.is_infinite() {
             return Err(RunError::TimestepCollapse {
                 dt: t_cycle,
@@ -258,43 +327,71 @@ impl Simulation {
                 last: false,
             });
         }
-        let mut t = 0u64;
-        let ticks_at_opening = self.stats.ticks;
-        // from the last pass of the previous cycle (a checkpoint keeps it)
-        let mut baseline = self.stats.candidates_per_entry;
-        while t < total {
-            let t_next = self.block.end.iter().copied().min().unwrap_or(total);
-            let inside = self.drift_block((t_next - t) as f64 * tick_dt);
-            t = t_next;
-            self.stats.ticks += 1;
-            let n_active = self.block.end.iter().filter(|&&e| e == t).count();
-            let degraded = baseline > 0.0
-                && self.stats.candidates_per_entry > bp.rebuild_degradation * baseline;
-            // the first tick of a cycle always rebuilds: the tree then
-            // never carries over a cycle boundary, so a run resumed from a
-            // checkpoint (which holds no tree) repeats the cycle exactly
-            let first = self.stats.ticks == ticks_at_opening + 1;
-            let rebuild = first || t == total || inside || 2 * n_active >= n || degraded;
-            if rebuild {
-                self.accrete();
-                self.check_finite()?;
-            }
-            self.predict_block(t, tick_dt);
-            let mode = if rebuild {
-                TreeMode::Rebuild
-            } else {
-                TreeMode::Refit
-            };
-            self.hydro_pass(Some(t), mode)?;
-            if rebuild {
-                baseline = self.stats.candidates_per_entry;
-            }
-            self.close_and_open(t, total, levels, tick_dt, bp);
+        // the degradation baseline: from the last pass of the previous
+        // cycle (a checkpoint keeps it); the first tick rebuilds anyway
+        self.block.cycle = Some(CycleState {
+            t_cycle,
+            levels,
+            tick: 0,
+            ticks_done: 0,
+            baseline: self.stats.candidates_per_entry,
+            n_open: n as u64,
+        });
+        Ok(())
+    }
+
+    /// One tick of the open cycle: drift to the next step end, the passes
+    /// of the particles whose steps end there, their closing and opening.
+    /// Returns true when that was the cycle's last tick: the cycle is then
+    /// closed (time and step advanced, the state synchronised).
+    pub(crate) fn block_tick(&mut self) -> Result<bool, RunError> {
+        let bp = self.params.block.unwrap_or_default();
+        let c = self.block.cycle.expect("block_tick needs an open cycle");
+        let (levels, total, tick_dt) = (c.levels, c.total(), c.tick_dt());
+        let n = c.n_open as usize;
+        let mut baseline = c.baseline;
+        let t_next = self.block.end.iter().copied().min().unwrap_or(total);
+        let inside = self.drift_block((t_next - c.tick) as f64 * tick_dt);
+        let t = t_next;
+        self.stats.ticks += 1;
+        let ticks_done = c.ticks_done + 1;
+        let n_active = self.block.end.iter().filter(|&&e| e == t).count();
+        let degraded =
+            baseline > 0.0 && self.stats.candidates_per_entry > bp.rebuild_degradation * baseline;
+        // the first tick of a cycle always rebuilds: the tree then never
+        // carries over a cycle boundary (a checkpoint between cycles holds
+        // none; one inside a cycle holds its structure)
+        let first = ticks_done == 1;
+        let rebuild = first || t == total || inside || 2 * n_active >= n || degraded;
+        if rebuild {
+            self.accrete();
+            self.check_finite()?;
+        }
+        self.predict_block(t, tick_dt);
+        let mode = if rebuild {
+            TreeMode::Rebuild
+        } else {
+            TreeMode::Refit
+        };
+        self.hydro_pass(Some(t), mode)?;
+        if rebuild {
+            baseline = self.stats.candidates_per_entry;
+        }
+        self.close_and_open(t, total, levels, tick_dt, bp);
+        if t < total {
+            self.block.cycle = Some(CycleState {
+                tick: t,
+                ticks_done,
+                baseline,
+                ..c
+            });
+            return Ok(false);
         }
         self.block = BlockState::default();
-        self.time += t_cycle;
+        self.time += c.t_cycle;
         self.step += 1;
-        self.check_finite()
+        self.check_finite()?;
+        Ok(true)
     }
 
     /// Bins after one limiter pass: each particle (or, with `only`, each

@@ -19,7 +19,7 @@ use crate::drag_step::{BuildContext, DragPairs, DragParams};
 use crate::eos::Eos;
 use crate::integrator::{leapfrog, timestep};
 use crate::kernel::{CubicSpline, Kernel};
-use crate::neighbours::{lists, KdTree, NeighbourLists};
+use crate::neighbours::{lists, KdTree, NeighbourLists, TreeStructure};
 use crate::particles::{Particles, Phase, Vec3};
 use crate::physics::{density, gravity, viscosity};
 use rayon::prelude::*;
@@ -28,8 +28,8 @@ use std::fmt;
 mod block;
 mod force;
 mod pair_kicks;
-use block::BlockState;
-pub use block::{cycle_length, BlockParams};
+pub(crate) use block::BlockState;
+pub use block::{cycle_length, BlockParams, CycleState};
 use force::ForcePrep;
 
 /// The kernel used throughout.
@@ -202,6 +202,16 @@ impl std::error::Error for RunError {}
 pub trait Observer {
     /// Inspect the state; an error stops the run.
     fn observe(&mut self, sim: &Simulation) -> Result<(), String>;
+
+    /// Called inside a block cycle, after each of its ticks but the last
+    /// (then [`Observer::observe`] follows), with a state that passed the
+    /// finite check. It is not synchronised (particles sit at different
+    /// points of their steps; [`Simulation::in_cycle`] is true): a
+    /// checkpoint may be written (a run resumed from it finishes the cycle
+    /// bit for bit), a snapshot may not. An error stops the run.
+    fn mid_cycle(&mut self, _sim: &Simulation) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 /// Counters of the last force evaluation.
@@ -944,6 +954,72 @@ impl Simulation {
         self.drag_pairs = drag_pairs;
     }
 
+    /// The block state (its `cycle` is `None` between cycles) and the
+    /// tree's structure inside a cycle: what a checkpoint taken between two
+    /// ticks must hold besides the particles, the star and the drag pairs.
+    pub(crate) fn cycle_state(&self) -> Option<(&BlockState, Option<TreeStructure>)> {
+        self.block.cycle?;
+        Some((&self.block, self.tree.as_ref().map(KdTree::structure)))
+    }
+
+    /// After [`Self::restore`]: reopen the cycle a checkpoint was taken in,
+    /// with its block state and, if it had one, the tree (its structure
+    /// over the restored positions and h: the tree of that moment, bit for
+    /// bit, as a refit only keeps the structure).
+    pub(crate) fn restore_cycle(
+        &mut self,
+        block: BlockState,
+        tree: Option<TreeStructure>,
+    ) -> Result<(), String> {
+        let n = self.particles.len();
+        let Some(c) = block.cycle else {
+            return Err("no open cycle in the block state".into());
+        };
+        if self.params.block.is_none() {
+            return Err(
+                "a checkpoint inside a block cycle, but the run has no block timesteps".into(),
+            );
+        }
+        let lens = [
+            block.t0.len(),
+            block.end.len(),
+            block.bin.len(),
+            block.drag_open.len(),
+            block.acc_fine.len(),
+        ];
+        if lens.iter().any(|&l| l != n) {
+            return Err("inconsistent block-state lengths".into());
+        }
+        let total = (c.levels < 63).then(|| 1u64 << c.levels);
+        let ok = total.is_some_and(|total| {
+            c.tick < total
+                && c.ticks_done >= 1
+                && c.n_open >= n as u64
+                && c.t_cycle.is_finite()
+                && c.t_cycle > 0.0
+                && (0..n).all(|i| {
+                    block.t0[i] <= c.tick
+                        && block.end[i] > c.tick
+                        && block.end[i] <= total
+                        && block.bin[i] <= c.levels
+                })
+        });
+        if !ok {
+            return Err("inconsistent block cycle state".into());
+        }
+        self.tree = match tree {
+            Some(s) => Some(KdTree::from_structure(
+                s,
+                &self.particles.pos,
+                &self.particles.h,
+                self.domain,
+            )?),
+            None => None,
+        };
+        self.block = block;
+        Ok(())
+    }
+
     /// The dust-gas pairs of the last force evaluation.
     pub fn drag_pairs(&self) -> &DragPairs {
         &self.drag_pairs
@@ -998,18 +1074,31 @@ impl Simulation {
         self.check_finite()
     }
 
-    /// Run until `t_end`, calling each observer after every step.
+    /// Run until `t_end`, calling each observer after every step (and,
+    /// with block timesteps, [`Observer::mid_cycle`] between the ticks of a
+    /// cycle).
     pub fn run_until(
         &mut self,
         t_end: f64,
         observers: &mut [&mut dyn Observer],
     ) -> Result<(), RunError> {
         while self.time < t_end * (1.0 - 1e-14) {
-            let dt = self.dt_next.min(t_end - self.time);
             if self.params.block.is_some() {
-                self.advance_block(dt)?;
+                // a run resumed inside a cycle finishes that cycle first
+                if !self.in_cycle() {
+                    self.open_cycle(self.dt_next.min(t_end - self.time))?;
+                }
+                while !self.block_tick()? {
+                    if observers.is_empty() {
+                        continue;
+                    }
+                    self.check_finite()?;
+                    for o in observers.iter_mut() {
+                        o.mid_cycle(self).map_err(RunError::Observer)?;
+                    }
+                }
             } else {
-                self.advance(dt)?;
+                self.advance(self.dt_next.min(t_end - self.time))?;
             }
             for o in observers.iter_mut() {
                 o.observe(self).map_err(RunError::Observer)?;

@@ -3,7 +3,15 @@
 //! uninterrupted run: gas around a live star with accretion, and the dusty
 //! wave (drag pairs with back-reaction), and the orbit with block
 //! timesteps (checkpoints at the synchronised ends of block cycles).
-use crate::common::root;
+//!
+//! A checkpoint taken inside a block cycle (between two ticks, by
+//! `Observer::mid_cycle`) resumes bitwise too: the gas disk with accretion
+//! and woken steps, and the dusty shock (drag pairs, opening drag halves).
+use crate::common::{experiment, root};
+use dustsph::config::{Experiment, TimestepsConfig};
+use dustsph::io::checkpoint;
+use dustsph::runner;
+use dustsph::simulation::{CycleState, Observer, Simulation};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -179,4 +187,194 @@ fn block_timestep_orbit_killed_with_sigkill_resumes_bitwise() {
         "orbit",
         "  timesteps: { kind: block, limiter_bins: 2 }\n",
     );
+}
+
+/// Every per-particle field (all of them, in engine order), the star's
+/// whole state, time, step and the next timestep, as bits.
+fn full_state_bits(sim: &Simulation) -> Vec<u64> {
+    let p = &sim.particles;
+    let mut v = vec![sim.time.to_bits(), sim.step, sim.dt_next.to_bits()];
+    for a in [&p.pos, &p.vel, &p.acc_hydro, &p.acc_ext] {
+        v.extend(a.iter().flat_map(|x| x.iter().map(|c| c.to_bits())));
+    }
+    for a in [
+        &p.mass,
+        &p.h,
+        &p.rho,
+        &p.rho_other,
+        &p.number_density,
+        &p.omega,
+        &p.sound_speed,
+        &p.volume_fraction,
+        &p.dt_wanted,
+        &p.grain_size,
+        &p.grain_density,
+        &p.stopping_time,
+        &p.reynolds,
+        &p.garaud_mu,
+    ] {
+        v.extend(a.iter().map(|x| x.to_bits()));
+    }
+    v.extend(p.drag_regime.iter().map(|&r| r as u64));
+    v.extend(p.phase.iter().map(|&ph| ph.code() as u64));
+    v.extend(p.id.iter().copied());
+    if let Some(s) = sim.star {
+        let a = s.accreted;
+        v.extend(
+            s.pos
+                .iter()
+                .chain(s.vel.iter())
+                .chain(a.momentum.iter())
+                .chain(a.spin.iter())
+                .chain([s.mass, s.accretion_radius, a.mass].iter())
+                .map(|x| x.to_bits()),
+        );
+        v.push(a.count);
+    }
+    v
+}
+
+/// Writes one checkpoint inside a block cycle: at the first tick boundary
+/// from the `at`-th on whose tick refitted the tree (with `need_refit`),
+/// so that the resumed run's next ticks refit the restored tree.
+struct MidCycleCheckpointer<'a> {
+    path: PathBuf,
+    exp: &'a Experiment,
+    at: u64,
+    need_refit: bool,
+    calls: u64,
+    rebuilds: u64,
+    written: Option<CycleState>,
+    step: u64,
+}
+
+impl Observer for MidCycleCheckpointer<'_> {
+    fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
+        assert!(!sim.in_cycle());
+        self.rebuilds = sim.stats.rebuilds;
+        Ok(())
+    }
+
+    fn mid_cycle(&mut self, sim: &Simulation) -> Result<(), String> {
+        assert!(sim.in_cycle());
+        let refitted = sim.stats.rebuilds == self.rebuilds;
+        self.rebuilds = sim.stats.rebuilds;
+        self.calls += 1;
+        if self.written.is_none() && self.calls >= self.at && (refitted || !self.need_refit) {
+            checkpoint::write(&self.path, sim, self.exp)?;
+            self.written = sim.cycle();
+            self.step = sim.step;
+        }
+        Ok(())
+    }
+}
+
+/// Run `e` to `t_end` with a checkpoint written inside a cycle; resume a
+/// fresh simulation from it; the two final states must be the same bits.
+fn mid_cycle_resume(e: &Experiment, t_end: f64, at: u64, need_refit: bool, name: &str) {
+    let dir = std::env::temp_dir().join(format!("dustsph_midcycle_{name}_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("checkpoint.h5");
+    let mut a = runner::build(e).unwrap();
+    let mut obs = MidCycleCheckpointer {
+        path: path.clone(),
+        exp: e,
+        at,
+        need_refit,
+        calls: 0,
+        rebuilds: a.stats.rebuilds,
+        written: None,
+        step: 0,
+    };
+    a.run_until(t_end, &mut [&mut obs]).unwrap();
+    let c = obs.written.expect("no mid-cycle checkpoint was written");
+    // the checkpoint itself says it is inside a cycle, past its opening
+    let f = hdf5::File::open(&path).unwrap();
+    let clock: Vec<u64> = f
+        .dataset("Checkpoint/Cycle/clock")
+        .unwrap()
+        .read_raw()
+        .unwrap();
+    assert_eq!(clock[1], c.tick);
+    assert!(c.tick > 0 && c.tick < c.total() && c.ticks_done > 0);
+    // and some step (of a dust particle, where there is dust) spans it
+    let t0: Vec<u64> = f
+        .dataset("Checkpoint/Cycle/t0")
+        .unwrap()
+        .read_raw()
+        .unwrap();
+    let phase: Vec<u8> = f.dataset("Checkpoint/phase").unwrap().read_raw().unwrap();
+    let spans = |ph: u8| (0..t0.len()).any(|i| phase[i] == ph && t0[i] < c.tick);
+    let dusty = phase.iter().any(|&ph| ph != 0);
+    assert!(
+        spans(if dusty { 1 } else { 0 }),
+        "no step spans the checkpoint"
+    );
+    drop(f);
+    let mut b = runner::build(e).unwrap();
+    checkpoint::read(&path, &mut b, e).unwrap();
+    assert_eq!(
+        b.cycle(),
+        Some(c),
+        "the resumed run is not inside the cycle"
+    );
+    b.run_until(t_end, &mut []).unwrap();
+    println!(
+        "{name}: checkpoint at tick {} of {} ({} ticks into the cycle, step {}); {} steps, {} ticks in all",
+        c.tick,
+        c.total(),
+        c.ticks_done,
+        obs.step,
+        a.step,
+        a.stats.ticks
+    );
+    assert!(!b.in_cycle());
+    let (fa, fb) = (full_state_bits(&a), full_state_bits(&b));
+    assert_eq!(fa.len(), fb.len(), "{name}: particle counts differ");
+    assert!(
+        fa == fb,
+        "{name}: the run resumed inside a cycle differs from the uninterrupted one"
+    );
+    // refused rather than resumed wrongly: a mid-cycle checkpoint that has
+    // lost its cycle state
+    let damaged = dir.join("damaged.h5");
+    std::fs::copy(&path, &damaged).unwrap();
+    hdf5::File::open_rw(&damaged)
+        .unwrap()
+        .group("Checkpoint")
+        .unwrap()
+        .unlink("Cycle")
+        .unwrap();
+    let err = checkpoint::read(&damaged, &mut runner::build(e).unwrap(), e).unwrap_err();
+    assert!(err.contains("damaged"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+fn block_timesteps(e: &mut Experiment) {
+    e.integrator.timesteps = TimestepsConfig::Block {
+        limiter_bins: 2,
+        max_levels: 30,
+    };
+}
+
+/// The paper's gas disk (2500 particles, live star, accretion, the
+/// limiter's woken steps): its first cycle has hundreds of ticks; the
+/// checkpoint is taken after a tick that refitted the tree.
+#[test]
+fn block_disk_checkpointed_inside_a_cycle_resumes_bitwise() {
+    let mut e = experiment("experiments/paper/disk_relax_n2500.yaml");
+    block_timesteps(&mut e);
+    e.integrator.t_end = 0.4;
+    mid_cycle_resume(&e, 0.4, 100, true, "disk");
+}
+
+/// The dusty shock with block steps: drag pairs with back-reaction and the
+/// opening drag halves of dust steps that are still open at the checkpoint.
+#[test]
+fn block_dusty_shock_checkpointed_inside_a_cycle_resumes_bitwise() {
+    let mut e = experiment("experiments/verification/dustyshock.yaml");
+    block_timesteps(&mut e);
+    e.integrator.t_end = 0.05;
+    mid_cycle_resume(&e, 0.05, 3, false, "dustyshock");
 }
