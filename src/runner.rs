@@ -423,13 +423,24 @@ struct Progress {
     /// Not a terminal: a plain line every `plain_every_s`.
     plain: bool,
     last_line: std::time::Instant,
+    last_draw: std::time::Instant,
 }
 
 const PLAIN_EVERY_S: f64 = 30.0;
 
+/// The simulated time a state has reached: inside a block cycle, the
+/// cycle's start plus its ticks done.
+pub fn time_reached(sim: &Simulation) -> f64 {
+    match sim.cycle() {
+        Some(c) => sim.time + c.tick as f64 * c.tick_dt(),
+        None => sim.time,
+    }
+}
+
 impl Progress {
     fn line(&self, sim: &Simulation) -> String {
-        let frac = ((sim.time - self.t_start) / (self.t_end - self.t_start)).clamp(0.0, 1.0);
+        let t = time_reached(sim);
+        let frac = ((t - self.t_start) / (self.t_end - self.t_start)).clamp(0.0, 1.0);
         let wall = self.started.elapsed().as_secs_f64();
         let rate = (sim.stats.updates - self.updates0) as f64 / wall.max(1e-9);
         let eta = if frac > 0.0 {
@@ -440,7 +451,7 @@ impl Progress {
         format!(
             "{}: t = {:.1} / {:.1} yr ({:.1}%), {:.3e} updates/s, ETA {:.0} s",
             self.label,
-            units::code_to_years(sim.time),
+            units::code_to_years(t),
             units::code_to_years(self.t_end),
             100.0 * frac,
             rate,
@@ -450,8 +461,18 @@ impl Progress {
 }
 
 impl Observer for Progress {
+    fn mid_cycle(&mut self, sim: &Simulation) -> Result<(), String> {
+        // many ticks a second: redraw a few times a second
+        if self.last_draw.elapsed().as_secs_f64() < 0.25 {
+            return Ok(());
+        }
+        self.observe(sim)
+    }
+
     fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
-        let frac = ((sim.time - self.t_start) / (self.t_end - self.t_start)).clamp(0.0, 1.0);
+        self.last_draw = std::time::Instant::now();
+        let t = time_reached(sim);
+        let frac = ((t - self.t_start) / (self.t_end - self.t_start)).clamp(0.0, 1.0);
         if self.plain {
             if self.last_line.elapsed().as_secs_f64() >= PLAIN_EVERY_S {
                 eprintln!("{}", self.line(sim));
@@ -465,7 +486,7 @@ impl Observer for Progress {
         self.bar.set_message(format!(
             "{} t={:.0}/{:.0} yr {:.2e} upd/s",
             self.label,
-            units::code_to_years(sim.time),
+            units::code_to_years(t),
             units::code_to_years(self.t_end),
             rate
         ));
@@ -557,6 +578,20 @@ struct Checkpointer<'a> {
 }
 
 impl Observer for Checkpointer<'_> {
+    /// Inside a long block cycle: by wall time and on an interrupt (the
+    /// engine resumes such a checkpoint mid-cycle, bit for bit).
+    fn mid_cycle(&mut self, sim: &Simulation) -> Result<(), String> {
+        let interrupted = INTERRUPT.load(std::sync::atomic::Ordering::SeqCst);
+        if interrupted || self.last.elapsed().as_secs_f64() >= self.every_wall_s {
+            checkpoint::write(&self.path, sim, self.exp)?;
+            self.last = std::time::Instant::now();
+        }
+        if interrupted {
+            return Err(INTERRUPTED.into());
+        }
+        Ok(())
+    }
+
     fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
         let by_steps = self.every_steps.is_some_and(|n| sim.step.is_multiple_of(n));
         let interrupted = INTERRUPT.load(std::sync::atomic::Ordering::SeqCst);
@@ -644,6 +679,7 @@ pub fn run_with(
         updates0: sim.stats.updates,
         plain,
         last_line: std::time::Instant::now(),
+        last_draw: std::time::Instant::now(),
     };
     let mut checkpointer = Checkpointer {
         path: ckpt.clone(),
@@ -693,7 +729,7 @@ pub fn run_with(
         if matches!(&e, RunError::Observer(m) if m == INTERRUPTED) {
             return Err(format!(
                 "{INTERRUPTED} at t = {:.1} yr; checkpoint {}",
-                units::code_to_years(sim.time),
+                units::code_to_years(time_reached(&sim)),
                 ckpt.display()
             ));
         }

@@ -37,9 +37,7 @@ stages:
       # limiter_bins 0: the setting of the measured 25 000-particle
       # relaxation (reports/relax_n25000_block_disk.txt)
       timesteps: { kind: block, limiter_bins: 0 }
-      # a block cycle is the longest step: capped so that checkpoints
-      # (written between cycles) come every few minutes of wall time
-      dt_max: 16 yr
+      # checkpoints by wall time, also inside a block cycle
       checkpoint_every_wall_s: 120
 
   dust:
@@ -58,7 +56,6 @@ stages:
       duration: 8000 yr
       courant: 0.3
       timesteps: { kind: block, limiter_bins: 2 }
-      dt_max: 16 yr
       checkpoint_every_wall_s: 120
     # Fig. 6 and the Garaud check need 400 yr after the dust is added; the
     # figures need successive times
@@ -72,15 +69,15 @@ profiles:
     description: CI, the whole matrix in a few minutes on 2 cores
     n_gas: 1000
     stages:
-      relax: { duration: 100 yr }
-      dust: { duration: 400 yr, outputs: { every: 200 yr } }
+      relax: { duration: 100 yr, checkpoint_every_wall_s: 2 }
+      dust: { duration: 400 yr, outputs: { every: 200 yr }, checkpoint_every_wall_s: 2 }
     slurm: { cpus_per_task: 1, time: "00:20:00", mem: 2G }
   quick:
     description: the default of make reproduce, sized to fit 20 minutes on 2 cores
     n_gas: 2000
     stages:
-      relax: { duration: 1000 yr }
-      dust: { duration: 1000 yr, outputs: { at: [400 yr] } }
+      relax: { duration: 8000 yr }
+      dust: { duration: 1200 yr, outputs: { every: 400 yr } }
     slurm: { cpus_per_task: 2, time: "01:00:00", mem: 4G }
   paper:
     description: the paper's counts and times (the file as written)

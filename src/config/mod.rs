@@ -186,30 +186,41 @@ pub fn parse_message(e: &impl fmt::Display, text: &str) -> String {
             .nth(1)
             .and_then(|r| r.split_whitespace().next())
             .and_then(|n| n.parse::<usize>().ok());
-        for (i, l) in text.lines().enumerate() {
-            let code = l.split('#').next().unwrap_or("");
-            if let Some(c) = code.find(v) {
-                if Some(i + 1) != reported {
-                    if let Some(r) = m.strip_prefix("line ") {
-                        if let Some((_, rest)) = r.split_once(": ") {
-                            m = rest.to_string();
-                        }
-                    }
-                    let key = code[..c]
-                        .rsplit([',', '{', '['])
-                        .next()
-                        .unwrap_or("")
-                        .trim()
-                        .trim_end_matches(':')
-                        .trim();
-                    m = format!(
-                        "line {} column {}: key `{key}`: {m}",
-                        i + 1,
-                        c + 1
-                    );
-                }
-                break;
+        let lines: Vec<&str> = text.lines().collect();
+        let order: Vec<usize> = reported
+            .filter(|r| (1..=lines.len()).contains(r))
+            .map(|r| r - 1)
+            .into_iter()
+            .chain(0..lines.len())
+            .collect();
+        for i in order {
+            let code = lines[i].split('#').next().unwrap_or("");
+            let Some(c) = code.find(v) else { continue };
+            // a value: right after `key:`, or an element of `key: [..]`
+            let before = code[..c].trim_end();
+            let key_end = if before.ends_with(':') {
+                Some(before.len() - 1)
+            } else if before.ends_with('[') || before.ends_with(',') {
+                before.rfind(": [").or_else(|| before.rfind(":["))
+            } else {
+                None
+            };
+            let Some(k_end) = key_end else { continue };
+            let key = code[..k_end]
+                .rsplit([',', '{', '[', ' '])
+                .next()
+                .unwrap_or("")
+                .trim();
+            if key.is_empty() {
+                continue;
             }
+            if let Some(r) = m.strip_prefix("line ") {
+                if let Some((_, rest)) = r.split_once(": ") {
+                    m = rest.to_string();
+                }
+            }
+            m = format!("line {} column {}: key `{key}`: {m}", i + 1, c + 1);
+            break;
         }
     }
     for (old, new, example) in RENAMED_KEYS {

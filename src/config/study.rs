@@ -320,13 +320,17 @@ pub fn is_study(text: &str) -> bool {
 
 /// The run id: SHA-256 of the crate version, [`RESULTS_VERSION`], the
 /// upstream id and the resolved config written exactly in code units
-/// (without its name and description).
+/// (without its name, description and checkpoint intervals).
 pub fn run_id(e: &Experiment, upstream: Option<&str>) -> String {
     // the name and description label the run and change no result: two
     // studies with one identical relaxation share it
     let mut e = e.clone();
     e.name.clear();
     e.description.clear();
+    // how often checkpoints are written changes no result either (resume
+    // is bitwise)
+    e.integrator.checkpoint_every_wall_s = 0.0;
+    e.integrator.checkpoint_every_steps = None;
     let yaml = quantity::with_style(quantity::Style::Code, || e.to_yaml());
     let mut h = Sha256::new();
     h.update(env!("CARGO_PKG_VERSION").as_bytes());

@@ -103,13 +103,17 @@ struct ManifestProgress {
 }
 
 impl Observer for ManifestProgress {
+    fn mid_cycle(&mut self, sim: &Simulation) -> Result<(), String> {
+        self.observe(sim)
+    }
+
     fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
         if self.last.elapsed().as_secs_f64() < 5.0 {
             return Ok(());
         }
         self.last = std::time::Instant::now();
         self.manifest.progress = Some(ProgressRecord {
-            t_yr: units::code_to_years(sim.time),
+            t_yr: units::code_to_years(runner::time_reached(sim)),
             t_start_yr: units::code_to_years(self.t_start),
             t_end_yr: units::code_to_years(self.t_end),
             wall_s: self.started.elapsed().as_secs_f64(),
@@ -265,9 +269,11 @@ pub fn execute(study: &Study, opts: &ExecOptions) -> Result<Vec<(String, Outcome
                 let up = r.upstream.as_ref().map(|u| {
                     if in_flight.contains(u) {
                         None
+                    } else if runs.iter().any(|x| &x.id == u) {
+                        outcome.get(u).cloned()
                     } else {
-                        // an upstream outside the selection was checked done
-                        outcome.get(u).cloned().or(Some(Outcome::Cached))
+                        // outside the selection (a single --id run): checked done
+                        Some(Outcome::Cached)
                     }
                 });
                 match up {
@@ -290,6 +296,9 @@ pub fn execute(study: &Study, opts: &ExecOptions) -> Result<Vec<(String, Outcome
             for (k, r) in ready.into_iter().enumerate() {
                 if free == 0 {
                     break;
+                }
+                if r.upstream.as_ref().is_some_and(|u| in_flight.contains(u)) {
+                    continue;
                 }
                 let remaining = n_ready - k;
                 let threads = (free / remaining.min(free)).max(1);
