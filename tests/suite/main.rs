@@ -21,6 +21,7 @@ mod force_direct;
 mod kernel;
 mod neighbours;
 mod orbit;
+mod pipeline;
 mod restart;
 mod robustness;
 mod shock_tube;

@@ -32,7 +32,7 @@ fn read_f64(f: &hdf5::File, group: &str, name: &str) -> Vec<u64> {
 }
 
 /// Every particle array and the star's state, as bits.
-fn fingerprint(path: &Path) -> Vec<u64> {
+pub(crate) fn fingerprint(path: &Path) -> Vec<u64> {
     let f = hdf5::File::open(path).unwrap();
     let mut out = vec![];
     let t: f64 = f

@@ -1,0 +1,260 @@
+//! The study pipeline (issue 13): the paper's low-resolution matrix at the
+//! smoke profile runs through the cache once, a second call computes
+//! nothing, a matrix killed with SIGKILL finishes on the next call with
+//! every final snapshot bitwise equal to the uninterrupted matrix's, and
+//! the Slurm export runs the matrix on a real (local) Slurm.
+use crate::common::root;
+use dustsph::config::study::Study;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+fn bin() -> &'static str {
+    env!("CARGO_BIN_EXE_dustsph")
+}
+
+fn lowres() -> PathBuf {
+    root().join("experiments/paper/lowres.yaml")
+}
+
+fn dustsph(args: &[&str]) -> (bool, String) {
+    let o = Command::new(bin()).args(args).output().unwrap();
+    (
+        o.status.success(),
+        format!(
+            "{}{}",
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        ),
+    )
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("dustsph_pipeline_{name}_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The smoke matrix, run once per test binary: (cache, first call's output).
+fn smoke_matrix() -> &'static (PathBuf, String) {
+    static M: OnceLock<(PathBuf, String)> = OnceLock::new();
+    M.get_or_init(|| {
+        let runs = scratch("smoke");
+        let (ok, out) = dustsph(&[
+            "run",
+            lowres().to_str().unwrap(),
+            "--profile",
+            "smoke",
+            "--runs",
+            runs.to_str().unwrap(),
+            "--quiet",
+        ]);
+        assert!(ok, "smoke matrix failed:\n{out}");
+        (runs, out)
+    })
+}
+
+fn summary_lines(out: &str) -> Vec<&str> {
+    out.lines()
+        .filter(|l| l.len() > 18 && l.as_bytes()[16] == b' ' && l[..16].chars().all(|c| c.is_ascii_hexdigit()))
+        .collect()
+}
+
+#[test]
+fn smoke_matrix_computes_each_run_once_then_reports_every_run_cached() {
+    let (runs, first) = smoke_matrix();
+    let lines = summary_lines(first);
+    assert_eq!(lines.len(), 9, "relax + eight sizes:\n{first}");
+    assert!(lines.iter().all(|l| l.contains("computed")), "{first}");
+    assert_eq!(lines.iter().filter(|l| l.contains(" relax ")).count(), 1);
+    let (ok, again) = dustsph(&[
+        "run",
+        lowres().to_str().unwrap(),
+        "--profile",
+        "smoke",
+        "--runs",
+        runs.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(ok, "{again}");
+    let lines = summary_lines(&again);
+    assert_eq!(lines.len(), 9, "{again}");
+    assert!(lines.iter().all(|l| l.ends_with("cached")), "{again}");
+    let (ok, status) = dustsph(&[
+        "status",
+        lowres().to_str().unwrap(),
+        "--profile",
+        "smoke",
+        "--runs",
+        runs.to_str().unwrap(),
+    ]);
+    assert!(ok, "{status}");
+    assert_eq!(status.matches(" done ").count(), 9, "{status}");
+    // every manifest records the run and its outputs with checksums
+    let study = Study::load(&lowres(), Some("smoke")).unwrap();
+    for r in &study.runs {
+        let m = dustsph::pipeline::cache::RunDir::new(runs, &r.id)
+            .manifest()
+            .unwrap()
+            .unwrap();
+        assert_eq!(m.id, r.id);
+        assert_eq!(m.state, dustsph::pipeline::cache::State::Done);
+        assert!(m.outputs.len() >= 2 && m.outputs.iter().all(|o| o.sha256.len() == 64));
+        if r.stage == "dust" {
+            // initial, 200 yr, final (400 yr after the dust is added)
+            let t: Vec<f64> = m.outputs.iter().map(|o| o.time_yr - m.outputs[0].time_yr).collect();
+            assert_eq!(t.len(), 3, "{t:?}");
+            assert!((t[1] - 200.0).abs() < 1e-6 && (t[2] - 400.0).abs() < 1e-6, "{t:?}");
+        }
+    }
+}
+
+#[test]
+fn matrix_killed_with_sigkill_finishes_on_the_next_call_bitwise() {
+    let (full, _) = smoke_matrix();
+    let runs = scratch("killed");
+    let study = Study::load(&lowres(), Some("smoke")).unwrap();
+    let mm = study
+        .runs
+        .iter()
+        .find(|r| r.point.as_deref() == Some("grain_size = 1 mm"))
+        .unwrap();
+    let file = lowres();
+    let args = [
+        "run",
+        file.to_str().unwrap(),
+        "--profile",
+        "smoke",
+        "--runs",
+        runs.to_str().unwrap(),
+        "--only",
+        "grain_size=1mm",
+        "--quiet",
+    ];
+    let mut child = Command::new(bin()).args(args).spawn().unwrap();
+    // kill it a moment after the 1 mm run's first checkpoint (every 2 s of
+    // wall time, also inside block cycles)
+    let ckpt = runs.join(&mm.id).join("checkpoint.h5");
+    let t0 = Instant::now();
+    while !ckpt.exists() && t0.elapsed() < Duration::from_secs(300) {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert!(ckpt.exists(), "no checkpoint within 300 s");
+    std::thread::sleep(Duration::from_millis(300));
+    child.kill().unwrap();
+    let st = child.wait().unwrap();
+    let killed = !st.success();
+    let (ok, out) = dustsph(&args);
+    assert!(ok, "{out}");
+    if killed {
+        assert!(out.contains("resumed from checkpoint"), "{out}");
+    }
+    for r in [study.runs.iter().find(|r| r.stage == "relax").unwrap(), mm] {
+        let a = full.join(&r.id).join("final.h5");
+        let b = runs.join(&r.id).join("final.h5");
+        assert!(
+            crate::restart::fingerprint(&a) == crate::restart::fingerprint(&b),
+            "{}: the resumed matrix's final snapshot differs from the uninterrupted one",
+            r.label()
+        );
+    }
+    let _ = std::fs::remove_dir_all(&runs);
+}
+
+/// Start the local Slurm of scripts/slurm-local.sh; its SLURM_CONF.
+fn local_slurm() -> String {
+    let o = Command::new("bash")
+        .arg(root().join("scripts/slurm-local.sh"))
+        .arg("start")
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(
+        o.status.success(),
+        "scripts/slurm-local.sh start failed (set DUSTSPH_SKIP_SLURM=1 where Slurm cannot run):\n{out}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    out.lines()
+        .find_map(|l| l.strip_prefix("export SLURM_CONF="))
+        .expect("export SLURM_CONF= line")
+        .trim()
+        .trim_matches('"')
+        .to_string()
+}
+
+#[test]
+fn slurm_job_arrays_run_the_smoke_matrix_to_completion() {
+    if std::env::var_os("DUSTSPH_SKIP_SLURM").is_some() {
+        eprintln!("DUSTSPH_SKIP_SLURM set: the Slurm test is skipped");
+        return;
+    }
+    let conf = local_slurm();
+    let dir = scratch("slurm");
+    let runs = dir.join("runs");
+    let file = root().join("experiments/paper/highres.yaml");
+    let script = dir.join("submit.sh");
+    let (ok, out) = dustsph(&[
+        "export",
+        "slurm",
+        file.to_str().unwrap(),
+        "--profile",
+        "smoke",
+        "--runs",
+        runs.to_str().unwrap(),
+        "--output",
+        script.to_str().unwrap(),
+    ]);
+    assert!(ok, "{out}");
+    let text = std::fs::read_to_string(&script).unwrap();
+    assert!(text.contains("--array=0-0") && text.contains("--array=0-3"), "{text}");
+    assert!(text.contains("--dependency=afterok:$JOB_RELAX"), "{text}");
+    let sub = Command::new("bash")
+        .arg(&script)
+        .env("SLURM_CONF", &conf)
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let said = String::from_utf8_lossy(&sub.stdout).to_string();
+    assert!(sub.status.success(), "{said}{}", String::from_utf8_lossy(&sub.stderr));
+    let jobs: Vec<String> = said
+        .lines()
+        .filter_map(|l| l.split("job ").nth(1))
+        .filter_map(|r| r.split_whitespace().next())
+        .map(str::to_string)
+        .collect();
+    assert_eq!(jobs.len(), 2, "{said}");
+    let t0 = Instant::now();
+    loop {
+        let q = Command::new("squeue")
+            .args(["-h", "-j", &jobs.join(",")])
+            .env("SLURM_CONF", &conf)
+            .output()
+            .unwrap();
+        let left = String::from_utf8_lossy(&q.stdout).trim().to_string();
+        if left.is_empty() {
+            break;
+        }
+        assert!(t0.elapsed() < Duration::from_secs(900), "Slurm jobs still queued:\n{left}");
+        std::thread::sleep(Duration::from_millis(500));
+    }
+    let (ok, status) = dustsph(&[
+        "status",
+        file.to_str().unwrap(),
+        "--profile",
+        "smoke",
+        "--runs",
+        runs.to_str().unwrap(),
+    ]);
+    assert!(ok, "{status}");
+    let logs: String = std::fs::read_dir(&runs)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().starts_with("slurm-"))
+        .map(|e| std::fs::read_to_string(e.path()).unwrap_or_default())
+        .collect();
+    assert_eq!(status.matches(" done ").count(), 5, "{status}\nlogs:\n{logs}");
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = Path::new(&conf);
+}
