@@ -35,9 +35,17 @@ pydeps:
 	    || { echo "pydeps: could not install h5py (pip install h5py)"; exit 1; }; \
 	fi
 
-# The default reproduction profile: every verification experiment, finishing in minutes.
+# The paper's two matrices at PROFILE (quick by default: minutes on 2 cores;
+# PROFILE=paper for the paper's resolution) through the run cache RUNS, then
+# every verification experiment.
+PROFILE ?= quick
+RUNS ?= runs
 reproduce: deps
 	$(CARGO) build --release
+	./target/release/dustsph run experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS)
+	./target/release/dustsph run experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS)
+	./target/release/dustsph status experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/status_lowres_$(PROFILE).txt
+	./target/release/dustsph status experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/status_highres_$(PROFILE).txt
 	mkdir -p $(OUT)/runs
 	@rm -f $(OUT)/verification.txt.tmp; for f in experiments/verification/*.yaml; do \
 	  echo "== $$f"; ./target/release/dustsph verify $$f > $(OUT)/line.tmp || exit 1; \
