@@ -183,7 +183,11 @@ fn run_study(
                 computed += 1;
                 format!(
                     "computed in {wall_s:.1} s{}",
-                    if *resumed { " (resumed from checkpoint)" } else { "" }
+                    if *resumed {
+                        " (resumed from checkpoint)"
+                    } else {
+                        ""
+                    }
                 )
             }
             Outcome::Failed(e) => {

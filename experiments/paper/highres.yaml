@@ -64,8 +64,9 @@ matrix:
   grain_size: [10 cm, 1 cm, 1 mm, 100 um]
 
 profiles:
-  # smoke and quick use the low-resolution file's relaxation settings, so
-  # the two files share one relaxation run in the cache
+  # smoke uses the low-resolution file's settings, so the two files share
+  # their smoke runs in the cache; quick doubles the particles of the
+  # low-resolution quick profile for a shorter dust phase
   smoke:
     description: CI, the whole matrix in a few minutes on 2 cores
     n_gas: 1000
@@ -74,11 +75,11 @@ profiles:
       dust: { duration: 400 yr, outputs: { every: 200 yr }, checkpoint_every_wall_s: 2 }
     slurm: { cpus_per_task: 1, time: "00:20:00", mem: 2G }
   quick:
-    description: the default of make reproduce, sized to fit 20 minutes on 2 cores
-    n_gas: 2000
+    description: the default of make reproduce, sized by measurement to fit its 20 minutes on 2 cores
+    n_gas: 4000
     stages:
       relax: { duration: 8000 yr }
-      dust: { duration: 1200 yr, outputs: { every: 400 yr } }
+      dust: { duration: 1600 yr, outputs: { every: 400 yr } }
     slurm: { cpus_per_task: 2, time: "01:00:00", mem: 4G }
   paper:
     description: the paper's counts and times (the file as written)

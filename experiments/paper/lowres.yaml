@@ -73,11 +73,11 @@ profiles:
       dust: { duration: 400 yr, outputs: { every: 200 yr }, checkpoint_every_wall_s: 2 }
     slurm: { cpus_per_task: 1, time: "00:20:00", mem: 2G }
   quick:
-    description: the default of make reproduce, sized to fit 20 minutes on 2 cores
+    description: the default of make reproduce, sized by measurement to fit its 20 minutes on 2 cores
     n_gas: 2000
     stages:
       relax: { duration: 8000 yr }
-      dust: { duration: 1200 yr, outputs: { every: 400 yr } }
+      dust: { duration: 4000 yr, outputs: { every: 400 yr } }
     slurm: { cpus_per_task: 2, time: "01:00:00", mem: 4G }
   paper:
     description: the paper's counts and times (the file as written)

@@ -245,7 +245,8 @@ pub const GRAIN_SIZE_MIN_CM: f64 = 1e-7;
 /// bound.
 pub const GRAIN_SIZE_MAX_CM: f64 = 1e5;
 /// What a grain size may be, and why.
-pub const GRAIN_SIZE_RANGE: &str = "a grain radius in [1 nm, 1 km]: below 1 nm a grain is a molecule and \
+pub const GRAIN_SIZE_RANGE: &str =
+    "a grain radius in [1 nm, 1 km]: below 1 nm a grain is a molecule and \
      Epstein's drag of a solid sphere does not apply; above 1 km the body's own gravity \
      matters, which a drag-only particle leaves out";
 /// Largest intrinsic grain density, g/cm^3: above that of any solid
@@ -322,10 +323,18 @@ pub struct Experiment {
 #[serde(deny_unknown_fields)]
 pub struct OutputsConfig {
     /// A snapshot every this long.
-    #[serde(default, with = "quantity::time_yr::option", skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        with = "quantity::time_yr::option",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub every: Option<f64>,
     /// Snapshots at these times.
-    #[serde(default, with = "quantity::time_list", skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        default,
+        with = "quantity::time_list",
+        skip_serializing_if = "Vec::is_empty"
+    )]
     pub at: Vec<f64>,
 }
 
@@ -732,7 +741,11 @@ pub struct IntegratorConfig {
     pub t_end: f64,
     /// Length of a stage of a study (counted from its start), e.g. `8000 yr`;
     /// resolved into `t_end`.
-    #[serde(default, with = "quantity::time_yr::option", skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        with = "quantity::time_yr::option",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub duration: Option<f64>,
     /// Courant factor (default 0.3).
     #[serde(default = "d_courant")]
@@ -1101,7 +1114,15 @@ impl Experiment {
             } => {
                 c.count("setup.n_gas", n_gas, 100, 100_000_000)?;
                 c.qrange("setup.r_in", r_in, 0.0, inf, true, Dimension::Length, "AU")?;
-                c.qrange("setup.r_out", r_out, r_in, inf, true, Dimension::Length, "AU")?;
+                c.qrange(
+                    "setup.r_out",
+                    r_out,
+                    r_in,
+                    inf,
+                    true,
+                    Dimension::Length,
+                    "AU",
+                )?;
                 c.range("setup.sigma_index", sigma_index, -5.0, 1.999, false)?;
                 c.positive("setup.disk_mass", disk_mass, Dimension::Mass, "Msun")?;
                 let Some(star) = self.physics.star else {
@@ -1273,7 +1294,15 @@ impl Experiment {
                 "an end time with its unit, e.g. `t_end: 8000 yr`",
             ));
         }
-        c.qrange("integrator.t_end", i.t_end, 0.0, inf, false, Dimension::Time, "yr")?;
+        c.qrange(
+            "integrator.t_end",
+            i.t_end,
+            0.0,
+            inf,
+            false,
+            Dimension::Time,
+            "yr",
+        )?;
         c.range("integrator.courant", i.courant, 0.0, 1.0, true)?;
         c.range("integrator.force_factor", i.force_factor, 0.0, 1.0, true)?;
         c.range(
@@ -1352,10 +1381,13 @@ pub fn check_report(study: &study::Study) -> String {
         ));
         s.push_str(&r.experiment.to_yaml());
         let phys = serde_json::to_value(&r.experiment).unwrap_or_default();
-        let code = with_style(Style::Code, || serde_json::to_value(&r.experiment)).unwrap_or_default();
+        let code =
+            with_style(Style::Code, || serde_json::to_value(&r.experiment)).unwrap_or_default();
         let mut lines = Vec::new();
         diff_values("", &phys, &code, &mut lines);
-        s.push_str("# the same values in code units (Msun, 100 AU, G = 1; time unit 1000/(2 pi) yr):\n");
+        s.push_str(
+            "# the same values in code units (Msun, 100 AU, G = 1; time unit 1000/(2 pi) yr):\n",
+        );
         for (k, p, c) in lines {
             s.push_str(&format!("#   {k}: {p} = {c}\n"));
         }

@@ -362,7 +362,11 @@ impl StudyFile {
                     return Err(invalid(
                         file,
                         &format!("stages.{name}.setup"),
-                        format!("a setup beside `from: {}` (at {})", from.value, loc(file, from)),
+                        format!(
+                            "a setup beside `from: {}` (at {})",
+                            from.value,
+                            loc(file, from)
+                        ),
                         "one of `from` (start from another stage's final snapshot) or `setup`"
                             .into(),
                     ))
@@ -556,8 +560,8 @@ impl StudyFile {
                 let add_dust = st.add_dust.map(|d| AddDustConfig {
                     grains: GrainConfig {
                         size: d.grains.size.unwrap_or_else(|| {
-                            matrix.as_ref().expect("checked")
-                                .grain_size[point.expect("matrix point")]
+                            matrix.as_ref().expect("checked").grain_size
+                                [point.expect("matrix point")]
                         }),
                         density: d.grains.density,
                     },
@@ -660,8 +664,6 @@ pub fn only_matches(run: &RunSpec, filter: &str) -> Result<bool, String> {
                     .add_dust
                     .is_some_and(|a| (a.grains.size / want - 1.0).abs() < 1e-9))
         }
-        other => Err(format!(
-            "--only `{other}`: allowed keys: grain_size, stage"
-        )),
+        other => Err(format!("--only `{other}`: allowed keys: grain_size, stage")),
     }
 }

@@ -127,7 +127,9 @@ pub fn sha256_file(path: &Path) -> Result<String, String> {
     let mut h = Sha256::new();
     let mut buf = vec![0u8; 1 << 20];
     loop {
-        let n = f.read(&mut buf).map_err(|e| format!("{}: {e}", path.display()))?;
+        let n = f
+            .read(&mut buf)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
         if n == 0 {
             break;
         }
@@ -164,9 +166,7 @@ pub struct RunDir {
 impl RunDir {
     /// The directory of `id` under `runs`.
     pub fn new(runs: &Path, id: &str) -> Self {
-        RunDir {
-            dir: runs.join(id),
-        }
+        RunDir { dir: runs.join(id) }
     }
 
     /// `manifest.json`.
@@ -200,9 +200,9 @@ impl RunDir {
             return false;
         };
         m.state == State::Done
-            && m.outputs.last().is_some_and(|o| {
-                sha256_file(&self.dir.join(&o.file)).is_ok_and(|s| s == o.sha256)
-            })
+            && m.outputs
+                .last()
+                .is_some_and(|o| sha256_file(&self.dir.join(&o.file)).is_ok_and(|s| s == o.sha256))
     }
 
     /// The checkpoint's path.

@@ -78,7 +78,11 @@ pub fn selected<'a>(study: &'a Study, opts: &ExecOptions) -> Result<Vec<&'a RunS
     for i in (0..study.runs.len()).rev() {
         if keep[i] {
             if let Some(u) = &study.runs[i].upstream {
-                let j = study.runs.iter().position(|r| &r.id == u).expect("upstream");
+                let j = study
+                    .runs
+                    .iter()
+                    .position(|r| &r.id == u)
+                    .expect("upstream");
                 keep[j] = true;
             }
         }
@@ -171,9 +175,8 @@ fn run_one(
     };
     let prov = Provenance::current();
     let result = match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
-        Ok(pool) => pool.install(|| {
-            runner::run_with(&run.experiment, &dir.dir, &prov, ropts, &mut [&mut mp])
-        }),
+        Ok(pool) => pool
+            .install(|| runner::run_with(&run.experiment, &dir.dir, &prov, ropts, &mut [&mut mp])),
         Err(e) => Err(format!("cannot start {threads} threads: {e}")),
     };
     let wall = mp.started.elapsed().as_secs_f64();
@@ -330,7 +333,11 @@ pub fn execute(study: &Study, opts: &ExecOptions) -> Result<Vec<(String, Outcome
                     ),
                     Outcome::Failed(e) => format!("{} {}: FAILED: {e}", &id[..8], r.label()),
                     Outcome::Interrupted => {
-                        format!("{} {}: interrupted, checkpoint written", &id[..8], r.label())
+                        format!(
+                            "{} {}: interrupted, checkpoint written",
+                            &id[..8],
+                            r.label()
+                        )
                     }
                     _ => String::new(),
                 };

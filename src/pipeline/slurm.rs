@@ -30,7 +30,10 @@ pub fn script(study: &Study, exe: &Path, runs: &Path, workdir: &Path) -> String 
         "export DUSTSPH_BIN=\"${{DUSTSPH_BIN:-{}}}\"\n",
         exe.display()
     ));
-    s.push_str(&format!("export DUSTSPH_FILE={}\n", quote(&study.file.display().to_string())));
+    s.push_str(&format!(
+        "export DUSTSPH_FILE={}\n",
+        quote(&study.file.display().to_string())
+    ));
     s.push_str(&format!(
         "export DUSTSPH_PROFILE={}\n",
         quote(study.profile.as_deref().unwrap_or(""))
@@ -39,7 +42,10 @@ pub fn script(study: &Study, exe: &Path, runs: &Path, workdir: &Path) -> String 
         "export DUSTSPH_RUNS=\"${{DUSTSPH_RUNS:-{}}}\"\n",
         runs.display()
     ));
-    s.push_str(&format!("cd {}\nmkdir -p \"$DUSTSPH_RUNS\"\n", quote(&workdir.display().to_string())));
+    s.push_str(&format!(
+        "cd {}\nmkdir -p \"$DUSTSPH_RUNS\"\n",
+        quote(&workdir.display().to_string())
+    ));
     let mut prev: Option<String> = None;
     for stage in &study.stage_order {
         let ids: Vec<&str> = study
@@ -51,7 +57,12 @@ pub fn script(study: &Study, exe: &Path, runs: &Path, workdir: &Path) -> String 
         if ids.is_empty() {
             continue;
         }
-        let var = format!("JOB_{}", stage.to_uppercase().replace(|c: char| !c.is_ascii_alphanumeric(), "_"));
+        let var = format!(
+            "JOB_{}",
+            stage
+                .to_uppercase()
+                .replace(|c: char| !c.is_ascii_alphanumeric(), "_")
+        );
         let mut opts = vec![
             "--parsable".to_string(),
             format!("--job-name={}-{}", study.name, stage),

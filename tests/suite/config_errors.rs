@@ -193,7 +193,10 @@ fn bad_studies_and_units_each_give_a_clear_message() {
     let mut table = String::new();
     for (name, text, profile, want) in &cases {
         let m = study_err(text, *profile);
-        assert!(m.contains("experiments/bad.yaml"), "{name}: no file in: {m}");
+        assert!(
+            m.contains("experiments/bad.yaml"),
+            "{name}: no file in: {m}"
+        );
         for w in want {
             // `@text`: the message names the line holding `text`
             if let Some(needle) = w.strip_prefix('@') {
@@ -219,8 +222,13 @@ fn bad_studies_and_units_each_give_a_clear_message() {
 #[test]
 fn unreadable_file_is_an_error_naming_it() {
     let p = Path::new("experiments/paper/no_such_study.yaml");
-    let m = dustsph::config::study::Study::load(p, None).unwrap_err().to_string();
-    assert!(m.contains("no_such_study.yaml") && m.contains("cannot read"), "{m}");
+    let m = dustsph::config::study::Study::load(p, None)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        m.contains("no_such_study.yaml") && m.contains("cannot read"),
+        "{m}"
+    );
 }
 
 #[test]
@@ -275,12 +283,14 @@ fn changing_one_size_changes_one_run_id_and_changing_the_relaxation_changes_all(
     let changed = base.iter().zip(&one).filter(|(a, b)| a != b).count();
     assert_eq!(changed, 1, "only the changed size's run");
     let relax = ids(&lowres().replace("relax: { duration: 100 yr", "relax: { duration: 120 yr"));
-    assert!(base.iter().zip(&relax).all(|(a, b)| a != b), "every run follows its relaxation");
-    // a name, a description or a checkpoint interval changes no result
-    let cosmetic = ids(
-        &lowres()
-            .replace("name: lowres", "name: other")
-            .replace("checkpoint_every_wall_s: 120", "checkpoint_every_wall_s: 30"),
+    assert!(
+        base.iter().zip(&relax).all(|(a, b)| a != b),
+        "every run follows its relaxation"
     );
+    // a name, a description or a checkpoint interval changes no result
+    let cosmetic = ids(&lowres().replace("name: lowres", "name: other").replace(
+        "checkpoint_every_wall_s: 120",
+        "checkpoint_every_wall_s: 30",
+    ));
     assert_eq!(base, cosmetic);
 }

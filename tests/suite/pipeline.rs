@@ -58,7 +58,11 @@ fn smoke_matrix() -> &'static (PathBuf, String) {
 
 fn summary_lines(out: &str) -> Vec<&str> {
     out.lines()
-        .filter(|l| l.len() > 18 && l.as_bytes()[16] == b' ' && l[..16].chars().all(|c| c.is_ascii_hexdigit()))
+        .filter(|l| {
+            l.len() > 18
+                && l.as_bytes()[16] == b' '
+                && l[..16].chars().all(|c| c.is_ascii_hexdigit())
+        })
         .collect()
 }
 
@@ -104,9 +108,16 @@ fn smoke_matrix_computes_each_run_once_then_reports_every_run_cached() {
         assert!(m.outputs.len() >= 2 && m.outputs.iter().all(|o| o.sha256.len() == 64));
         if r.stage == "dust" {
             // initial, 200 yr, final (400 yr after the dust is added)
-            let t: Vec<f64> = m.outputs.iter().map(|o| o.time_yr - m.outputs[0].time_yr).collect();
+            let t: Vec<f64> = m
+                .outputs
+                .iter()
+                .map(|o| o.time_yr - m.outputs[0].time_yr)
+                .collect();
             assert_eq!(t.len(), 3, "{t:?}");
-            assert!((t[1] - 200.0).abs() < 1e-6 && (t[2] - 400.0).abs() < 1e-6, "{t:?}");
+            assert!(
+                (t[1] - 200.0).abs() < 1e-6 && (t[2] - 400.0).abs() < 1e-6,
+                "{t:?}"
+            );
         }
     }
 }
@@ -208,7 +219,10 @@ fn slurm_job_arrays_run_the_smoke_matrix_to_completion() {
     ]);
     assert!(ok, "{out}");
     let text = std::fs::read_to_string(&script).unwrap();
-    assert!(text.contains("--array=0-0") && text.contains("--array=0-3"), "{text}");
+    assert!(
+        text.contains("--array=0-0") && text.contains("--array=0-3"),
+        "{text}"
+    );
     assert!(text.contains("--dependency=afterok:$JOB_RELAX"), "{text}");
     let sub = Command::new("bash")
         .arg(&script)
@@ -217,7 +231,11 @@ fn slurm_job_arrays_run_the_smoke_matrix_to_completion() {
         .output()
         .unwrap();
     let said = String::from_utf8_lossy(&sub.stdout).to_string();
-    assert!(sub.status.success(), "{said}{}", String::from_utf8_lossy(&sub.stderr));
+    assert!(
+        sub.status.success(),
+        "{said}{}",
+        String::from_utf8_lossy(&sub.stderr)
+    );
     let jobs: Vec<String> = said
         .lines()
         .filter_map(|l| l.split("job ").nth(1))
@@ -236,7 +254,10 @@ fn slurm_job_arrays_run_the_smoke_matrix_to_completion() {
         if left.is_empty() {
             break;
         }
-        assert!(t0.elapsed() < Duration::from_secs(900), "Slurm jobs still queued:\n{left}");
+        assert!(
+            t0.elapsed() < Duration::from_secs(900),
+            "Slurm jobs still queued:\n{left}"
+        );
         std::thread::sleep(Duration::from_millis(500));
     }
     let (ok, status) = dustsph(&[
@@ -254,7 +275,11 @@ fn slurm_job_arrays_run_the_smoke_matrix_to_completion() {
         .filter(|e| e.file_name().to_string_lossy().starts_with("slurm-"))
         .map(|e| std::fs::read_to_string(e.path()).unwrap_or_default())
         .collect();
-    assert_eq!(status.matches(" done ").count(), 5, "{status}\nlogs:\n{logs}");
+    assert_eq!(
+        status.matches(" done ").count(),
+        5,
+        "{status}\nlogs:\n{logs}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
     let _ = Path::new(&conf);
 }
