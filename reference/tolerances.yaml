@@ -202,3 +202,18 @@ disk_quasi_random_noise_ratio:
   value: 0.33
   source: "tests/suite/disk_ics.rs: rms relative deviation of the counts in 20 log annuli (5-250 AU, 25 000 particles) from the exact Sigma; measured random 0.039 (Poisson ~1/sqrt(N_bin) ~ 0.03), quasi-random 0.0013"
   reason: "a low-discrepancy sequence in the cumulative mass has error ~ (log N)^3 / N instead of N^-1/2; the bound asks for 3x less noise, far from the measured 30x, so that a different seed or base keeps passing while a sequence that degenerates to random (ratio ~1) fails"
+
+analytic_hand_calculation:
+  value: 1.0e-6
+  source: "independent hand calculation in cgs (python, the numbers written in tests/suite/analytic_disk.rs) of Sigma_0, rho_0, c_s, t_s(1 mm), Omega t_s, the St = 1 size, lambda and eta for the paper's disk at 100 AU; the Epstein = Stokes identity at s = 9 lambda / 4"
+  reason: "the hand values are quoted to 9-10 digits; 1e-6 passes their rounding and fails any wrong factor, power or constant (G, AU, Msun to 1e-6 are the same constants in both)"
+
+analytic_quadrature:
+  value: 1.0e-8
+  source: "Simpson quadrature in ln r, 20000 intervals, of 2 pi r Sigma(r) from 0.5 to 300 AU against the disk mass that normalises Sigma_0"
+  reason: "Simpson's error on a smooth integrand over 6.4 e-folds with 20000 intervals is ~1e-14; 1e-8 leaves room for round-off and fails a wrong normalisation by orders of magnitude"
+
+analytic_ode:
+  value: 1.0e-9
+  source: "4th-order Runge-Kutta with 200000 steps of z'' = -Omega^2 z - z'/t_s from rest, against the closed-form settling solution, mu = 0.5, 1.9, 2.1, 5, 40"
+  reason: "RK4 error ~(dt)^4 ~ (4.5e-5)^4 times derivatives up to mu^4 ~ 2.6e6: below 1e-11; 1e-9 fails a wrong damping rate or frequency by far"

@@ -4,3 +4,6 @@
 pub mod dustybox;
 pub mod dustywave;
 pub mod isothermal_riemann;
+pub mod disk_model;
+pub mod drift;
+pub mod settling;

@@ -4,6 +4,7 @@
 
 mod common;
 
+mod analytic_disk;
 mod block_timesteps;
 mod config_errors;
 mod determinism;
