@@ -217,3 +217,90 @@ analytic_ode:
   value: 1.0e-9
   source: "4th-order Runge-Kutta with 200000 steps of z'' = -Omega^2 z - z'/t_s from rest, against the closed-form settling solution, mu = 0.5, 1.9, 2.1, 5, 40"
   reason: "RK4 error ~(dt)^4 ~ (4.5e-5)^4 times derivatives up to mu^4 ~ 2.6e6: below 1e-11; 1e-9 fails a wrong damping rate or frequency by far"
+
+# ---- dustsph audit (src/audit/mod.rs): fixed before the runs they judge ----
+
+audit_ode_residual:
+  value: 1.0e-6
+  source: "the closed-form damped oscillation (mu = 0.5) put back into z'' + z'/t_s + Omega^2 z with central differences of step 1e-4"
+  reason: "the difference error is ~dt^2 = 1e-8 times the 4th derivative (~1); 1e-6 fails any wrong frequency or damping rate"
+
+audit_ts_in_disk:
+  value: 0.15
+  source: "the drag law's t_s (snapshot StoppingTime, from the code's gas density at the grain) against eq. 19 (Stokes above 9 lambda/4) evaluated with an independent SPH scatter sum of the gas density at the grain and the EOS c_s(r), median over the grains in 50-200 AU right after the dust is added"
+  reason: "the two densities are different SPH estimates at one point (the code's gather at the drag kernel's h, the audit's scatter with each gas particle's own h): they differ by O(10%) where h varies across the kernel; a wrong factor in eq. 19 (the paper's sqrt(8/pi) or a squared c_s) moves the ratio by > 25%"
+
+audit_garaud_slope:
+  value: 0.35
+  source: "Garaud et al. 2004 / paper eq. 22: the terminal slip v_z = -z Omega^2 t_s; regression through the origin of the measured slip (dust minus SPH gas velocity at the grain) on the prediction, grains with Omega t_s < 0.5 in 50-200 AU, ~400 yr after the dust is added"
+  reason: "issue 14 measured that a dust particle on its gas twin (the paper's placement, where the eq. 16 pair term vanishes) couples at 0.714 of the continuum rate in a DUSTYBOX, i.e. a t_s up to 1.4x too long; plus the SPH velocity noise of the relaxed gas. |ratio - 1| < 0.35 admits that bias and fails a drag law off by 2x or a wrong sign"
+
+audit_claim20_significance:
+  value: 1.0
+  source: "claim 20 (Fig. 6): v_z ∝ -z; slope of v_z on z and its 95% confidence half-width (Student t)"
+  reason: "the claim is the sign and the detection: slope negative with |slope| > 1.0 x its 95% half-width (the CI excludes zero)"
+
+audit_claim3_reynolds:
+  value: 1.0
+  source: "paper sect. 4, claim 3: Re < 1 throughout"
+  reason: "the claim's own threshold"
+
+audit_claim4_epstein:
+  value: 0.01
+  source: "paper sect. 4, claim 4: Epstein for 1 um to 1 m"
+  reason: "at least 99% of those grains in the Epstein regime; the 1% allows the few grains in the densest inner gas the paper itself excludes as unresolved"
+
+audit_claim4_rho_factor:
+  value: 3.0
+  source: "paper sect. 4, claim 4: the highest gas density reached is ~5e-11 g/cm^3"
+  reason: "a peak density in the unresolved inner disk depends on the accretion radius and the inner resolution, neither given by the paper: a factor 3 either way"
+
+audit_claim5_factor:
+  value: 2.0
+  source: "paper sect. 3.5, claim 5: unresolved (h > H) inside 6 AU (high res) and 20-40 AU (low res)"
+  reason: "reading.md sect. 4 shows h = 1.2 n^-1/3 gives 26 AU at 25 000 total but 2 AU at 160 000 against the paper's 6: the radius is sensitive to how particles are counted; a factor 2 either way"
+
+audit_claim6_decades:
+  value: 1.0
+  source: "paper sect. 3.2, claim 6: h varies by up to 1000x"
+  reason: "max h / min h within one decade of 1000 (1e2 to 1e4)"
+
+audit_claim7_fraction:
+  value: 0.01
+  source: "paper Fig. 3, claim 7: mu = 1 contours exist for 100 um, 1 mm and 1 cm; 10 cm never reaches mu = 1"
+  reason: "a mu > 1 zone exists when more than 1% of the grains inside 200 AU have mu > 1 (a few grains are noise)"
+
+audit_drift_decades:
+  value: 1.0
+  source: "Weidenschilling 1977 / Nakagawa et al. 1986: drift fastest at St = 1; paper claim 18: peak at 1 cm"
+  reason: "the matrix samples sizes one decade apart, so the measured fastest size can only be located to a decade"
+
+audit_drift_rate_factor:
+  value: 3.0
+  source: "Nakagawa et al. 1986 v_r = -2 eta v_K / (St + 1/St) with the disk model's eta and St at the band's centre"
+  reason: "the band spans a factor 2-3 in radius (St and eta vary over it), the gas is not the model's power law after relaxation and the dust starts at zero slip: a factor 3"
+
+audit_claim10_increase:
+  value: 1.5
+  source: "paper Figs. 1-2, claim 10: 10 m grains show no density increase"
+  reason: "no bin beyond 40 AU above 1.5x its initial dust mass (the gas itself changes by up to 20% in the relaxation)"
+
+audit_claim14_depletion:
+  value: 0.5
+  source: "paper Figs. 1-2, claim 14: the outer disk is depleted of 1 mm dust"
+  reason: "depleted: less than half the initial dust mass left in 150-300 AU at 8000 yr"
+
+audit_claim15_l1:
+  value: 0.05
+  source: "paper Figs. 1-2, claim 15: 1 um indistinguishable from its initial distribution"
+  reason: "its radial mass-fraction distribution changes (L1) no more than the gas's own plus 0.05"
+
+audit_claim17_ratio:
+  value: 0.5
+  source: "paper Fig. 4, claim 17: the dust/gas volume density ratio rises from 1e-2 to ~10 (or 1; OCR) at some radius"
+  reason: "the OCR leaves 1 or 10; a rise to at least 0.5 (50x the initial 0.01) counts as the claimed rise"
+
+audit_drift_significance:
+  value: 3.0
+  source: "the mean radial displacement rate of the dust relative to the gas per size and band, with its standard error (particles tracked by id from the dust's addition)"
+  reason: "the fastest-drifting size is only located when its inward drift is at least 3 standard errors from zero; below that the comparison reads noise"

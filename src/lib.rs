@@ -14,6 +14,7 @@
 
 pub mod analysis;
 pub mod analytic;
+pub mod audit;
 pub mod bench;
 pub mod config;
 pub mod diagnostics;

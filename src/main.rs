@@ -71,6 +71,30 @@ enum Command {
         #[arg(long, value_name = "KIND")]
         example: String,
     },
+    /// Run what is missing of a study, then compare it with the analytic
+    /// references and the paper's claims: a table, and
+    /// `<reports>/<profile>/audit.json` (or `<file stem>.json` beside it for
+    /// a second study of one profile). Exits non-zero when a check fails,
+    /// unless --report-only.
+    Audit {
+        /// Study YAML file.
+        experiment: PathBuf,
+        /// Profile.
+        #[arg(long)]
+        profile: Option<String>,
+        /// Run cache (default $DUSTSPH_RUNS, else ./runs).
+        #[arg(long)]
+        runs: Option<PathBuf>,
+        /// Report directory.
+        #[arg(long, default_value = "reports")]
+        reports: PathBuf,
+        /// A failed check is reported, not an error.
+        #[arg(long)]
+        report_only: bool,
+        /// Cores in all (default: all).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
     /// Export a study for a batch system.
     Export {
         #[command(subcommand)]
@@ -220,8 +244,79 @@ fn run_study(
     })
 }
 
+fn audit_study(
+    file: &std::path::Path,
+    profile: Option<&str>,
+    runs: PathBuf,
+    reports: &std::path::Path,
+    report_only: bool,
+    threads: usize,
+) -> Result<ExitCode, String> {
+    use dustsph::pipeline::execute::{self, ExecOptions, Outcome};
+    let study = Study::load(file, profile).map_err(|e| e.to_string())?;
+    dustsph::runner::install_interrupt_handler();
+    let opts = ExecOptions {
+        runs: runs.clone(),
+        threads,
+        quiet: true,
+        only: vec![],
+        only_id: None,
+    };
+    let res = execute::execute(&study, &opts)?;
+    if let Some((id, o)) = res
+        .iter()
+        .find(|(_, o)| !matches!(o, Outcome::Cached | Outcome::Computed { .. }))
+    {
+        return Err(format!("run {id} did not finish: {o:?}"));
+    }
+    let a = dustsph::audit::audit(&study, &runs)?;
+    print!("{}", a.table());
+    let dir = reports.join(profile.unwrap_or("none"));
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let stem = file
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "audit".into());
+    let path = dir.join(format!("audit_{stem}.json"));
+    let json = serde_json::to_string_pretty(&a).map_err(|e| e.to_string())?;
+    dustsph::io::atomic::write_bytes(&path, json.as_bytes())?;
+    println!("audit written to {}", path.display());
+    Ok(if a.failed() > 0 && !report_only {
+        eprintln!("{} check(s) failed", a.failed());
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
+    })
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Command::Audit {
+        experiment,
+        profile,
+        runs,
+        reports,
+        report_only,
+        threads,
+    } = &cli.command
+    {
+        let dir = absolute(&dustsph::pipeline::cache::runs_dir(runs.as_deref()));
+        let t = threads.unwrap_or_else(rayon::current_num_threads);
+        return match audit_study(
+            experiment,
+            profile.as_deref(),
+            dir,
+            reports,
+            *report_only,
+            t,
+        ) {
+            Ok(c) => c,
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
     if let Command::Run {
         experiment,
         profile,
@@ -308,6 +403,7 @@ fn main() -> ExitCode {
                     }
                 }
             }),
+        Command::Audit { .. } => unreachable!("handled above"),
         Command::Run {
             experiment,
             out,

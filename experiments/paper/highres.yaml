@@ -71,7 +71,7 @@ profiles:
     description: CI, the whole matrix in a few minutes on 2 cores
     n_gas: 1000
     stages:
-      relax: { duration: 100 yr, checkpoint_every_wall_s: 2 }
+      relax: { duration: 2000 yr, checkpoint_every_wall_s: 2 }
       dust: { duration: 400 yr, outputs: { every: 200 yr }, checkpoint_every_wall_s: 2 }
     slurm: { cpus_per_task: 1, time: "00:20:00", mem: 2G }
   quick:

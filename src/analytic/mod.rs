@@ -1,9 +1,9 @@
 //! Exact and analytic solutions. Imports nothing of the engine, so that an
 //! engine bug cannot leak into its own reference.
 
+pub mod disk_model;
+pub mod drift;
 pub mod dustybox;
 pub mod dustywave;
 pub mod isothermal_riemann;
-pub mod disk_model;
-pub mod drift;
 pub mod settling;

@@ -29,7 +29,12 @@ use std::path::{Path, PathBuf};
 /// Bumped by every change that alters results: with the crate version it
 /// enters each run id, so a cache outlives the commits that change no
 /// result and no more.
-pub const RESULTS_VERSION: u32 = 1;
+///
+/// - 1: the first cache (issue 13);
+/// - 2: block steps stop a particle at the accretion sphere inside its
+///   star sub-cycles, whose length follows the current radius (small
+///   grains plunging from the inner disk were ejected).
+pub const RESULTS_VERSION: u32 = 2;
 
 fn d_seed() -> u64 {
     1

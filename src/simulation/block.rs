@@ -449,6 +449,15 @@ impl Simulation {
             Some(s) => (s.pos, Vec3::zeros(), Vec3::zeros(), s.mass),
             None => (Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), 0.0),
         };
+        // a particle that enters the accretion sphere during its sub-cycles
+        // stops there (and is accreted at the tick's end): integrated on
+        // through pericentre with the sub-step of its starting radius, a
+        // grain plunging from a few AU (small grains lose their angular
+        // momentum to the gas of a kernel that spans the star) came out
+        // with thousands of km/s
+        let r_acc2 = self
+            .star
+            .map_or(0.0, |s| s.accretion_radius * s.accretion_radius);
         let with_star = ext.star.is_some();
         // the fields that do not come from the star
         let rest = ExternalField { star: None, ..ext };
@@ -468,17 +477,27 @@ impl Simulation {
                 // sum of m j and of m k over the chunk, in index order
                 let (mut mj, mut mk) = (Vec3::zeros(), Vec3::zeros());
                 for ((((x, v), a), &ph), &m) in xs.iter_mut().zip(vs).zip(acs).zip(phs).zip(ms) {
-                    let n_sub = if with_star {
-                        let dt_k = timestep::kepler_dt(factor, (*x - xs0).norm(), gm);
-                        (ds / dt_k).ceil().clamp(1.0, 1e6) as u32
-                    } else {
-                        1
-                    };
-                    let sub = ds / n_sub as f64;
+                    // sub-steps of at most star_dt_factor / Omega_K at the
+                    // current radius: the remainder of the tick split evenly,
+                    // re-split as the radius changes (a circular orbit keeps
+                    // ceil(ds / dt_k) equal sub-steps; a plunging one shortens
+                    // them towards pericentre)
+                    let mut t = 0.0;
+                    let mut left = ds;
                     // the star's part of the stored acceleration
                     let mut a_s = if rest_any { *a - rest.at(*x, ph) } else { *a };
                     let (mut j, mut k) = (Vec3::zeros(), Vec3::zeros());
-                    for s in 0..n_sub {
+                    let mut steps = 0u32;
+                    while left > 0.0 {
+                        let n_left = if with_star {
+                            let xs = xs0 + vs0 * t + as0 * (0.5 * t * t);
+                            let dt_k = timestep::kepler_dt(factor, (*x - xs).norm(), gm);
+                            (left / dt_k).ceil().clamp(1.0, 1e6)
+                        } else {
+                            1.0
+                        };
+                        let sub = if n_left <= 1.0 { left } else { left / n_left };
+                        steps += 1;
                         *v += *a * (0.5 * sub);
                         j += a_s * (0.5 * sub);
                         k += j * sub;
@@ -486,14 +505,20 @@ impl Simulation {
                         if periodic {
                             *x = domain.wrap(*x);
                         }
+                        t = if n_left <= 1.0 { ds } else { t + sub };
+                        left = if n_left <= 1.0 { 0.0 } else { ds - t };
+                        let xs = xs0 + vs0 * t + as0 * (0.5 * t * t);
+                        if with_star && r_acc2 > 0.0 && (*x - xs).norm_squared() < r_acc2 {
+                            // v and j carry the same kicks: the star's
+                            // reaction and the accreted momentum agree
+                            break;
+                        }
                         let a_r = if rest_any {
                             rest.at(*x, ph)
                         } else {
                             Vec3::zeros()
                         };
                         a_s = if with_star {
-                            let t = (s + 1) as f64 * sub;
-                            let xs = xs0 + vs0 * t + as0 * (0.5 * t * t);
                             crate::physics::gravity::point_mass_acceleration(*x - xs, gm)
                         } else {
                             Vec3::zeros()
@@ -501,6 +526,9 @@ impl Simulation {
                         *a = a_s + a_r;
                         *v += *a * (0.5 * sub);
                         j += a_s * (0.5 * sub);
+                        if steps >= 10_000_000 {
+                            break;
+                        }
                     }
                     mj += j * m;
                     mk += k * m;

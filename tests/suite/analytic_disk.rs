@@ -62,7 +62,10 @@ fn surface_density_integrates_to_the_disk_mass() {
         s += f(a + k as f64 * hstep) * if k % 2 == 1 { 4.0 } else { 2.0 };
     }
     let m = s * hstep / 3.0;
-    assert!((m / d.disk_mass - 1.0).abs() < tol("analytic_quadrature"), "{m}");
+    assert!(
+        (m / d.disk_mass - 1.0).abs() < tol("analytic_quadrature"),
+        "{m}"
+    );
 }
 
 #[test]
@@ -72,7 +75,10 @@ fn epstein_and_stokes_agree_at_nine_quarter_lambda() {
     let s = 2.25 * lambda;
     let e = dm::t_epstein(s, rho_s, rho, cs);
     let k = dm::t_stokes(s, rho_s, rho, cs, lambda);
-    assert!((e / k - 1.0).abs() < tol("analytic_hand_calculation"), "{e} {k}");
+    assert!(
+        (e / k - 1.0).abs() < tol("analytic_hand_calculation"),
+        "{e} {k}"
+    );
     assert!(dm::t_stop(0.5 * s, rho_s, rho, cs, lambda).1);
     assert!(!dm::t_stop(2.0 * s, rho_s, rho, cs, lambda).1);
 }
@@ -85,8 +91,14 @@ fn rk4_height(t_end: f64, z0: f64, omega: f64, ts: f64) -> (f64, f64) {
     let (mut z, mut v) = (z0, 0.0);
     for _ in 0..n {
         let (k1z, k1v) = (v, acc(z, v));
-        let (k2z, k2v) = (v + 0.5 * dt * k1v, acc(z + 0.5 * dt * k1z, v + 0.5 * dt * k1v));
-        let (k3z, k3v) = (v + 0.5 * dt * k2v, acc(z + 0.5 * dt * k2z, v + 0.5 * dt * k2v));
+        let (k2z, k2v) = (
+            v + 0.5 * dt * k1v,
+            acc(z + 0.5 * dt * k1z, v + 0.5 * dt * k1v),
+        );
+        let (k3z, k3v) = (
+            v + 0.5 * dt * k2v,
+            acc(z + 0.5 * dt * k2z, v + 0.5 * dt * k2v),
+        );
         let (k4z, k4v) = (v + dt * k3v, acc(z + dt * k3z, v + dt * k3v));
         z += dt / 6.0 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z);
         v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
@@ -127,7 +139,10 @@ fn radial_drift_peaks_at_stokes_one_at_eta_v_kepler() {
     let r = 100.0 * AU;
     // eta = (1/2) (H/r)^2 * 3.375 = 0.016875 at 100 AU (H/r = 0.1)
     let eta = d.eta(r);
-    assert!((eta / 0.016_875 - 1.0).abs() < tol("analytic_hand_calculation"), "{eta}");
+    assert!(
+        (eta / 0.016_875 - 1.0).abs() < tol("analytic_hand_calculation"),
+        "{eta}"
+    );
     let vk = d.v_kepler(r);
     assert!((drift::v_drift(1.0, eta, vk) / (-eta * vk) - 1.0).abs() < 1e-15);
     // small St: -2 eta v_K St; the maximum over St is at 1

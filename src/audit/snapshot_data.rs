@@ -1,0 +1,191 @@
+//! A disk snapshot as the audit reads it: every field it needs, in cgs,
+//! positions and velocities about the star, and SPH interpolation of the
+//! gas at any point (scatter form, each gas particle with its own h).
+
+use crate::kernel::{CubicSpline, Kernel};
+use crate::neighbours::KdTree;
+use crate::particles::Vec3;
+use crate::units;
+use std::path::Path;
+
+/// One phase's particles, cgs, about the star.
+#[derive(Debug, Clone, Default)]
+pub struct PhaseData {
+    /// Ids.
+    pub id: Vec<u64>,
+    /// Positions, cm.
+    pub pos: Vec<[f64; 3]>,
+    /// Velocities, cm/s.
+    pub vel: Vec<[f64; 3]>,
+    /// Masses, g.
+    pub mass: Vec<f64>,
+    /// Smoothing lengths, cm.
+    pub h: Vec<f64>,
+    /// Own-phase SPH density, g/cm^3.
+    pub rho: Vec<f64>,
+    /// Sound speed at the particle, cm/s.
+    pub cs: Vec<f64>,
+    /// Grain radius, cm (dust).
+    pub grain_size: Vec<f64>,
+    /// Grain density, g/cm^3 (dust).
+    pub grain_density: Vec<f64>,
+    /// Stopping time, s, as the drag law evaluated it (dust).
+    pub stopping_time: Vec<f64>,
+    /// Drag regime code, 0 Epstein (dust).
+    pub regime: Vec<f64>,
+    /// Reynolds number (dust).
+    pub reynolds: Vec<f64>,
+    /// mu = 1 / (Omega t_s) (dust).
+    pub mu: Vec<f64>,
+}
+
+impl PhaseData {
+    /// Cylindrical radius, cm.
+    pub fn r(&self, i: usize) -> f64 {
+        (self.pos[i][0].powi(2) + self.pos[i][1].powi(2)).sqrt()
+    }
+    /// Radial velocity, cm/s.
+    pub fn v_r(&self, i: usize) -> f64 {
+        let r = self.r(i).max(1e-300);
+        (self.pos[i][0] * self.vel[i][0] + self.pos[i][1] * self.vel[i][1]) / r
+    }
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.mass.len()
+    }
+    /// Whether empty.
+    pub fn is_empty(&self) -> bool {
+        self.mass.is_empty()
+    }
+}
+
+/// A snapshot: gas, dust, star.
+#[derive(Debug, Clone, Default)]
+pub struct SnapshotData {
+    /// Time, yr.
+    pub time_yr: f64,
+    /// Gas.
+    pub gas: PhaseData,
+    /// Dust.
+    pub dust: PhaseData,
+    /// Mass accreted by the star so far, g.
+    pub accreted_g: f64,
+}
+
+fn read_phase(f: &hdf5::File, group: &str, star: ([f64; 3], [f64; 3])) -> hdf5::Result<PhaseData> {
+    let Ok(g) = f.group(group) else {
+        return Ok(PhaseData::default());
+    };
+    let l = units::LENGTH_CM;
+    let v = units::velocity_cm_s();
+    let m = units::MASS_G;
+    let rho = units::density_g_cm3();
+    let t = units::time_s();
+    let vec3 = |name: &str, scale: f64, origin: [f64; 3]| -> hdf5::Result<Vec<[f64; 3]>> {
+        let a: ndarray::Array2<f64> = g.dataset(name)?.read_2d()?;
+        Ok((0..a.nrows())
+            .map(|i| {
+                [
+                    (a[[i, 0]] - origin[0]) * scale,
+                    (a[[i, 1]] - origin[1]) * scale,
+                    (a[[i, 2]] - origin[2]) * scale,
+                ]
+            })
+            .collect())
+    };
+    let s = |name: &str, scale: f64| -> hdf5::Result<Vec<f64>> {
+        match g.dataset(name) {
+            Ok(d) => Ok(d
+                .read_raw::<f64>()?
+                .into_iter()
+                .map(|x| x * scale)
+                .collect()),
+            Err(_) => Ok(Vec::new()),
+        }
+    };
+    Ok(PhaseData {
+        id: g.dataset("ParticleIDs")?.read_raw()?,
+        pos: vec3("Coordinates", l, star.0)?,
+        vel: vec3("Velocities", v, star.1)?,
+        mass: s("Masses", m)?,
+        h: s("SmoothingLength", l)?,
+        rho: s("Density", rho)?,
+        cs: s("SoundSpeed", v)?,
+        grain_size: s("GrainSize", l)?,
+        grain_density: s("GrainDensity", rho)?,
+        stopping_time: s("StoppingTime", t)?,
+        regime: s("DragRegime", 1.0)?,
+        reynolds: s("ReynoldsNumber", 1.0)?,
+        mu: s("GaraudMu", 1.0)?,
+    })
+}
+
+/// Read a snapshot written by the engine.
+pub fn read(path: &Path) -> Result<SnapshotData, String> {
+    let go = || -> hdf5::Result<SnapshotData> {
+        let f = hdf5::File::open(path)?;
+        let time: f64 = f.group("Header")?.attr("Time")?.read_scalar()?;
+        let (star, accreted) = match f.group("Star") {
+            Ok(st) => {
+                let p: Vec<f64> = st.attr("Position")?.read_raw()?;
+                let v: Vec<f64> = st.attr("Velocity")?.read_raw()?;
+                let a: f64 = st.attr("AccretedMass")?.read_scalar()?;
+                (([p[0], p[1], p[2]], [v[0], v[1], v[2]]), a)
+            }
+            Err(_) => (([0.0; 3], [0.0; 3]), 0.0),
+        };
+        Ok(SnapshotData {
+            time_yr: units::code_to_years(time),
+            gas: read_phase(&f, "PartType0", star)?,
+            dust: read_phase(&f, "PartType3", star)?,
+            accreted_g: accreted * units::MASS_G,
+        })
+    };
+    go().map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// SPH interpolation of the gas at points: density and velocity.
+pub struct GasField<'a> {
+    gas: &'a PhaseData,
+    tree: KdTree,
+}
+
+impl<'a> GasField<'a> {
+    /// Build over the gas (a k-d tree of positions and h).
+    pub fn new(gas: &'a PhaseData) -> Self {
+        let pos: Vec<Vec3> = gas
+            .pos
+            .iter()
+            .map(|p| Vec3::new(p[0], p[1], p[2]))
+            .collect();
+        let tree = KdTree::build(&pos, &gas.h, crate::domain::Domain::open());
+        GasField { gas, tree }
+    }
+
+    /// Density sum_j m_j W(|x - x_j|, h_j) and the normalised velocity
+    /// sum_j (m_j / rho_j) v_j W / sum_j (m_j / rho_j) W at `x`.
+    pub fn at(&self, x: [f64; 3]) -> (f64, [f64; 3]) {
+        let g = self.gas;
+        let (mut rho, mut norm, mut v) = (0.0, 0.0, [0.0; 3]);
+        self.tree.for_each_symmetric(
+            Vec3::new(x[0], x[1], x[2]),
+            0.0,
+            CubicSpline::SUPPORT_Q,
+            |j, _dx, r2| {
+                let w = CubicSpline::w(r2.sqrt(), g.h[j]);
+                rho += g.mass[j] * w;
+                let vol = g.mass[j] / g.rho[j].max(1e-300);
+                norm += vol * w;
+                for k in 0..3 {
+                    v[k] += vol * w * g.vel[j][k];
+                }
+            },
+        );
+        if norm > 0.0 {
+            for c in &mut v {
+                *c /= norm;
+            }
+        }
+        (rho, v)
+    }
+}
