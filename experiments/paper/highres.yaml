@@ -72,7 +72,7 @@ profiles:
     n_gas: 1000
     stages:
       relax: { duration: 2000 yr, checkpoint_every_wall_s: 2 }
-      dust: { duration: 400 yr, outputs: { every: 200 yr }, checkpoint_every_wall_s: 2 }
+      dust: { duration: 400 yr, outputs: { every: 200 yr }, checkpoint_every_wall_s: 0.2 }
     slurm: { cpus_per_task: 1, time: "00:20:00", mem: 2G }
   quick:
     description: the default of make reproduce, sized by measurement to fit its 20 minutes on 2 cores

@@ -179,7 +179,7 @@ fn bad_studies_and_units_each_give_a_clear_message() {
         ),
         (
             "profile naming a stage that does not exist",
-            edit(&base, "relax: { duration: 100 yr,", "relx: { duration: 100 yr,"),
+            edit(&base, "relax: { duration: 2000 yr,", "relx: { duration: 100 yr,"),
             Some("smoke"),
             vec!["profiles.smoke.stages.relx", "relax"],
         ),
@@ -282,7 +282,7 @@ fn changing_one_size_changes_one_run_id_and_changing_the_relaxation_changes_all(
     let one = ids(&lowres().replace("1 mm, 100 um", "2 mm, 100 um"));
     let changed = base.iter().zip(&one).filter(|(a, b)| a != b).count();
     assert_eq!(changed, 1, "only the changed size's run");
-    let relax = ids(&lowres().replace("relax: { duration: 100 yr", "relax: { duration: 120 yr"));
+    let relax = ids(&lowres().replace("relax: { duration: 2000 yr", "relax: { duration: 2100 yr"));
     assert!(
         base.iter().zip(&relax).all(|(a, b)| a != b),
         "every run follows its relaxation"

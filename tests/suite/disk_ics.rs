@@ -7,7 +7,7 @@ use dustsph::runner;
 
 #[test]
 fn paper_disk_initial_conditions_follow_sigma_and_h() {
-    let e = experiment("experiments/paper/disk_lowres_relax.yaml");
+    let e = crate::common::paper_relax();
     let disk = runner::disk_of(&e).unwrap();
     let ic = runner::initial_conditions(&e);
     let p = &ic.particles;
@@ -61,7 +61,7 @@ fn quasi_random_disk_follows_sigma_with_less_noise() {
     use dustsph::config::SetupConfig;
     use dustsph::setup::disk::Sampling;
     let count_noise = |sampling: Sampling| -> (f64, f64) {
-        let mut e = experiment("experiments/paper/disk_lowres_relax.yaml");
+        let mut e = crate::common::paper_relax();
         if let SetupConfig::Disk { sampling: s, .. } = &mut e.setup {
             *s = sampling;
         }

@@ -31,7 +31,7 @@ add_dust: {{ grains: {{ size: 0.1 cm, density: 1.0 g/cm3 }}, dust_to_gas: 0.01, 
 physics:
   eos: {{ kind: locally_isothermal, c0: 0.1 code, q: 0.375 }}
   viscosity: {{ alpha: 0.1, beta: 0.0 }}
-  star: {{ mass: 1.0, accretion_radius: 0.04 }}
+  star: {{ mass: 1.0 Msun, accretion_radius: 4 AU }}
   h_floor_scale_height: true
   drag: {{ law: {{ kind: physical }}, subcycles: {{ kind: paper }} }}
 integrator: {{ t_end: 0.6 code }}

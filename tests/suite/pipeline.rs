@@ -145,23 +145,20 @@ fn matrix_killed_with_sigkill_finishes_on_the_next_call_bitwise() {
         "--quiet",
     ];
     let mut child = Command::new(bin()).args(args).spawn().unwrap();
-    // kill it a moment after the 1 mm run's first checkpoint (every 2 s of
-    // wall time, also inside block cycles)
+    // kill it at the 1 mm run's first checkpoint (every 0.2 s of wall time
+    // at the smoke profile, also inside block cycles)
     let ckpt = runs.join(&mm.id).join("checkpoint.h5");
     let t0 = Instant::now();
     while !ckpt.exists() && t0.elapsed() < Duration::from_secs(300) {
         std::thread::sleep(Duration::from_millis(20));
     }
     assert!(ckpt.exists(), "no checkpoint within 300 s");
-    std::thread::sleep(Duration::from_millis(300));
     child.kill().unwrap();
     let st = child.wait().unwrap();
-    let killed = !st.success();
+    assert!(!st.success(), "the run finished before the kill");
     let (ok, out) = dustsph(&args);
     assert!(ok, "{out}");
-    if killed {
-        assert!(out.contains("resumed from checkpoint"), "{out}");
-    }
+    assert!(out.contains("resumed from checkpoint"), "{out}");
     for r in [study.runs.iter().find(|r| r.stage == "relax").unwrap(), mm] {
         let a = full.join(&r.id).join("final.h5");
         let b = runs.join(&r.id).join("final.h5");
@@ -282,4 +279,43 @@ fn slurm_job_arrays_run_the_smoke_matrix_to_completion() {
     );
     let _ = std::fs::remove_dir_all(&dir);
     let _ = Path::new(&conf);
+}
+
+#[test]
+fn smoke_audit_passes_with_ten_assessable_checks_and_its_table_is_stable() {
+    let (runs, _) = smoke_matrix();
+    let reports = scratch("reports");
+    // `make test` runs the smoke audit without --report-only: a failed check fails
+    let (ok, out) = dustsph(&[
+        "audit",
+        lowres().to_str().unwrap(),
+        "--profile",
+        "smoke",
+        "--runs",
+        runs.to_str().unwrap(),
+        "--reports",
+        reports.to_str().unwrap(),
+    ]);
+    assert!(ok, "the smoke audit failed:\n{out}");
+    assert!(reports.join("smoke/audit_lowres.json").exists());
+    let study = Study::load(&lowres(), Some("smoke")).unwrap();
+    let a = dustsph::audit::audit(&study, runs).unwrap();
+    assert_eq!(a.failed(), 0, "{}", a.table());
+    assert!(a.assessable() >= 10, "{}", a.table());
+    let assessed = |prefix: &str| {
+        a.checks
+            .iter()
+            .any(|c| c.name.starts_with(prefix) && c.status == dustsph::audit::Status::Pass)
+    };
+    for kind in ["analytic.", "t_s_in_disk[", "garaud_slope[", "claim"] {
+        assert!(assessed(kind), "no passing `{kind}` check:\n{}", a.table());
+    }
+    // two significant digits: last-bit changes pass, real changes fail
+    let mut table = a.rounded_table(2);
+    table = table.replace(
+        &study.file.display().to_string(),
+        "experiments/paper/lowres.yaml",
+    );
+    insta::assert_snapshot!("smoke_audit_lowres", table);
+    let _ = std::fs::remove_dir_all(&reports);
 }

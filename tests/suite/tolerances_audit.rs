@@ -6,7 +6,12 @@ use crate::common::{root, tolerances};
 fn every_tolerance_is_documented_and_used() {
     let tols = tolerances();
     let mut used = String::new();
-    for f in std::fs::read_dir(root().join("tests/suite")).unwrap() {
+    // the audit's thresholds are used by src/audit (and judged by the smoke
+    // audit test)
+    for f in std::fs::read_dir(root().join("tests/suite"))
+        .unwrap()
+        .chain(std::fs::read_dir(root().join("src/audit")).unwrap())
+    {
         let path = f.unwrap().path();
         if path.is_file() {
             used += &std::fs::read_to_string(path).unwrap();

@@ -56,3 +56,15 @@ pub fn state_bits(sim: &dustsph::simulation::Simulation) -> Vec<u64> {
     }
     v
 }
+
+/// The paper's low-resolution relaxation (the `relax` stage of
+/// experiments/paper/lowres.yaml, as written: 25 000 gas, 8000 yr).
+pub fn paper_relax() -> Experiment {
+    let p = root().join("experiments/paper/lowres.yaml");
+    let s = dustsph::config::study::Study::load(&p, None).unwrap_or_else(|e| panic!("{e}"));
+    s.runs
+        .into_iter()
+        .find(|r| r.stage == "relax")
+        .expect("relax stage")
+        .experiment
+}
