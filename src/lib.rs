@@ -28,6 +28,7 @@ pub mod neighbours;
 pub mod particles;
 pub mod physics;
 pub mod pipeline;
+pub mod report;
 pub mod runner;
 pub mod setup;
 pub mod simulation;

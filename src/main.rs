@@ -95,6 +95,26 @@ enum Command {
         #[arg(long)]
         threads: Option<usize>,
     },
+    /// Draw the paper's figures from the cached runs of the two studies,
+    /// audit them (a failed check is reported, not an error) and write
+    /// `<reports>/<profile>/report.md` and `index.html`.
+    Report {
+        /// The low-resolution study.
+        #[arg(long, default_value = "experiments/paper/lowres.yaml")]
+        low: PathBuf,
+        /// The high-resolution study.
+        #[arg(long, default_value = "experiments/paper/highres.yaml")]
+        high: PathBuf,
+        /// Profile.
+        #[arg(long)]
+        profile: Option<String>,
+        /// Run cache (default $DUSTSPH_RUNS, else ./runs).
+        #[arg(long)]
+        runs: Option<PathBuf>,
+        /// Report directory.
+        #[arg(long, default_value = "reports")]
+        reports: PathBuf,
+    },
     /// Export a study for a batch system.
     Export {
         #[command(subcommand)]
@@ -404,6 +424,33 @@ fn main() -> ExitCode {
                 }
             }),
         Command::Audit { .. } => unreachable!("handled above"),
+        Command::Report {
+            low,
+            high,
+            profile,
+            runs,
+            reports,
+        } => (|| -> Result<(), String> {
+            let runs = absolute(&dustsph::pipeline::cache::runs_dir(runs.as_deref()));
+            let l = Study::load(&low, profile.as_deref()).map_err(|e| e.to_string())?;
+            let h = Study::load(&high, profile.as_deref()).map_err(|e| e.to_string())?;
+            let out = reports.join(profile.as_deref().unwrap_or("none"));
+            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+            let mut audits = Vec::new();
+            for s in [&l, &h] {
+                let a = dustsph::audit::audit(s, &runs)?;
+                let stem = s.file.file_stem().map(|x| x.to_string_lossy().into_owned()).unwrap_or_default();
+                let json = serde_json::to_string_pretty(&a).map_err(|e| e.to_string())?;
+                dustsph::io::atomic::write_bytes(&out.join(format!("audit_{stem}.json")), json.as_bytes())?;
+                audits.push(a);
+            }
+            let files = dustsph::report::write(&l, &h, &runs, &out, &audits)?;
+            for f in &files {
+                println!("{}", f.display());
+            }
+            println!("report: {}", out.join("index.html").display());
+            Ok(())
+        })(),
         Command::Run {
             experiment,
             out,
