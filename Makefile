@@ -5,7 +5,7 @@ CARGO ?= cargo
 SUDO := $(shell [ "$$(id -u)" = "0" ] || echo sudo)
 OUT ?= reports
 
-.PHONY: deps pydeps reproduce test bench verify clean
+.PHONY: deps pydeps testdeps reproduce test bench verify clean
 
 deps:
 	@if pkg-config --exists hdf5 2>/dev/null; then \
@@ -44,16 +44,31 @@ reproduce: deps
 	$(CARGO) build --release
 	./target/release/dustsph run experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS)
 	./target/release/dustsph run experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS)
-	./target/release/dustsph status experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/status_lowres_$(PROFILE).txt
-	./target/release/dustsph status experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/status_highres_$(PROFILE).txt
+	mkdir -p $(OUT)/$(PROFILE)
+	./target/release/dustsph status experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/$(PROFILE)/status_lowres.txt
+	./target/release/dustsph status experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/$(PROFILE)/status_highres.txt
+	./target/release/dustsph audit experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS) --reports $(OUT) --report-only
+	./target/release/dustsph audit experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS) --reports $(OUT) --report-only
+	./target/release/dustsph report --profile $(PROFILE) --runs $(RUNS) --reports $(OUT)
 	mkdir -p $(OUT)/runs
 	@rm -f $(OUT)/verification.txt.tmp; for f in experiments/verification/*.yaml; do \
 	  echo "== $$f"; ./target/release/dustsph verify $$f > $(OUT)/line.tmp || exit 1; \
 	  cat $(OUT)/line.tmp; cat $(OUT)/line.tmp >> $(OUT)/verification.txt.tmp; \
 	done; rm -f $(OUT)/line.tmp; mv $(OUT)/verification.txt.tmp $(OUT)/verification.txt
-	@echo "reproduce: results in $(OUT)/verification.txt"
+	@echo "reproduce: report in $(OUT)/$(PROFILE)/index.html (and report.md); verification errors in $(OUT)/verification.txt"
 
-test: deps pydeps
+# headless Chromium renders the smoke report in the test suite
+testdeps:
+	@if command -v chromium >/dev/null 2>&1 || command -v chromium-browser >/dev/null 2>&1; then \
+	  echo "testdeps: chromium found"; \
+	elif command -v apt-get >/dev/null 2>&1; then \
+	  echo "testdeps: installing chromium through apt"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium; \
+	else \
+	  echo "testdeps: chromium missing and apt-get is missing: install chromium"; exit 1; \
+	fi
+
+test: deps pydeps testdeps
 	$(CARGO) fmt --check
 	$(CARGO) clippy --all-targets --release -- -D warnings
 	$(CARGO) test --release

@@ -345,7 +345,13 @@ pub fn write(
         }
         html.push_str("</tr>");
     }
-    html.push_str("</table></body></html>\n");
+    // marks the page with the number of images that failed to load (the
+    // test suite renders it in headless Chromium and reads this back)
+    html.push_str(
+        "</table><script>window.addEventListener('load',function(){var n=0;\
+         for(var i of document.images){if(!i.complete||i.naturalWidth===0)n++;}\
+         document.body.setAttribute('data-missing-images',String(n));});</script></body></html>\n",
+    );
     let mdp = out.join("report.md");
     let hp = out.join("index.html");
     crate::io::atomic::write_bytes(&mdp, md.as_bytes())?;

@@ -319,3 +319,147 @@ fn smoke_audit_passes_with_ten_assessable_checks_and_its_table_is_stable() {
     insta::assert_snapshot!("smoke_audit_lowres", table);
     let _ = std::fs::remove_dir_all(&reports);
 }
+
+/// The fraction of pixels unlike the corner pixel, and the distinct colours.
+fn ink(path: &Path) -> (f64, usize) {
+    let img = image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgb8();
+    let bg = *img.get_pixel(0, 0);
+    let mut colours = std::collections::BTreeSet::new();
+    let mut other = 0usize;
+    for p in img.pixels() {
+        if *p != bg {
+            other += 1;
+        }
+        if colours.len() < 10_000 {
+            colours.insert(p.0);
+        }
+    }
+    (
+        other as f64 / (img.width() * img.height()) as f64,
+        colours.len(),
+    )
+}
+
+#[test]
+fn smoke_report_draws_every_figure_and_renders_in_headless_chromium() {
+    let (runs, _) = smoke_matrix();
+    // the high-resolution smoke runs are the low-resolution ones (one cache)
+    let high = root().join("experiments/paper/highres.yaml");
+    let (ok, out) = dustsph(&[
+        "run",
+        high.to_str().unwrap(),
+        "--profile",
+        "smoke",
+        "--runs",
+        runs.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(ok, "{out}");
+    assert!(
+        summary_lines(&out).iter().all(|l| l.ends_with("cached")),
+        "{out}"
+    );
+    let reports = scratch("report");
+    let (ok, out) = dustsph(&[
+        "report",
+        "--low",
+        lowres().to_str().unwrap(),
+        "--high",
+        high.to_str().unwrap(),
+        "--profile",
+        "smoke",
+        "--runs",
+        runs.to_str().unwrap(),
+        "--reports",
+        reports.to_str().unwrap(),
+    ]);
+    assert!(ok, "{out}");
+    let dir = reports.join("smoke");
+    let figs = [
+        "fig1_face_on.png",
+        "fig2_edge_on.png",
+        "fig3_mu_contours.png",
+        "fig4_sigma_rho.png",
+        "fig5_rho_z_150au.png",
+        "fig6_vz_z.png",
+        "fig7_migration_vs_size.png",
+        "fig8_ts_vs_eq19.png",
+    ];
+    for f in figs {
+        let (frac, colours) = ink(&dir.join(f));
+        // a drawn figure: axes, labels and data cover several percent of the
+        // canvas in many colours (a blank or one-colour canvas fails)
+        assert!(
+            frac > 0.03 && colours > 20,
+            "{f}: {frac:.3} of the pixels drawn, {colours} colours"
+        );
+    }
+    for f in [
+        "fig3_mu_contours.svg",
+        "fig4_sigma_rho.svg",
+        "fig6_vz_z.svg",
+    ] {
+        let t = std::fs::read_to_string(dir.join(f)).unwrap();
+        assert!(
+            t.contains("<svg") && t.matches("<polyline").count() + t.matches("<circle").count() > 3,
+            "{f}"
+        );
+    }
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    for f in figs {
+        assert!(md.contains(f), "report.md lacks {f}");
+    }
+    assert!(md.contains("## Provenance") && md.contains("## The whole audit"));
+    // headless Chromium: the page renders and every image loads
+    let chromium = ["chromium", "chromium-browser"]
+        .into_iter()
+        .find(|c| {
+            Command::new(c)
+                .arg("--version")
+                .output()
+                .is_ok_and(|o| o.status.success())
+        })
+        .expect("chromium (make testdeps installs it)");
+    let url = format!("file://{}", dir.join("index.html").display());
+    let shot = dir.join("screenshot.png");
+    let base = [
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--hide-scrollbars",
+        "--window-size=1300,2400",
+    ];
+    let o = Command::new(chromium)
+        .args(base)
+        .arg(format!("--screenshot={}", shot.display()))
+        .arg(&url)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success() && shot.exists(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let (frac, colours) = ink(&shot);
+    assert!(
+        frac > 0.05 && colours > 50,
+        "screenshot {frac:.3} drawn, {colours} colours"
+    );
+    let o = Command::new(chromium)
+        .args(base)
+        .args(["--virtual-time-budget=10000", "--dump-dom"])
+        .arg(&url)
+        .output()
+        .unwrap();
+    let dom = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        dom.contains("data-missing-images=\"0\""),
+        "images missing in the rendered report: {}",
+        dom.lines()
+            .find(|l| l.contains("data-missing"))
+            .unwrap_or("no marker")
+    );
+    let _ = std::fs::remove_dir_all(&reports);
+}
