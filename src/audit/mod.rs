@@ -105,6 +105,14 @@ fn check(
     }
 }
 
+/// Not assessable, with the value measured anyway (reported only).
+fn reported(name: String, what: &str, why: &str, measured: f64) -> Check {
+    Check {
+        measured: Some(measured),
+        ..not_assessable(name, what, why)
+    }
+}
+
 fn not_assessable(name: String, what: &str, why: &str) -> Check {
     Check {
         name,
@@ -158,16 +166,59 @@ pub fn disk_model(study: &Study) -> Option<PowerLawDisk> {
 }
 
 /// One dust run's snapshots: the first (dust just added), the one nearest
-/// 400 yr after, the final.
-struct DustRun {
-    size_cm: f64,
-    first: SnapshotData,
-    at400: SnapshotData,
-    last: SnapshotData,
-    dust_yr: f64,
+/// 400 yr after, the final, and the list of every output.
+pub struct DustRun {
+    /// `1 mm`.
+    pub label: String,
+    /// Grain radius, cm.
+    pub size_cm: f64,
+    /// Dust just added.
+    pub first: SnapshotData,
+    /// Nearest 400 yr after.
+    pub at400: SnapshotData,
+    /// Final.
+    pub last: SnapshotData,
+    /// Years of dust phase.
+    pub dust_yr: f64,
+    /// Every output: years after the dust was added, file.
+    pub outputs: Vec<(f64, std::path::PathBuf)>,
 }
 
-fn load_dust_runs(study: &Study, runs: &Path) -> Result<Vec<DustRun>, String> {
+impl DustRun {
+    /// Mean radial displacement rate (cm/s) of the dust minus the gas, with
+    /// its standard error, for the particles that start in [lo, hi) AU,
+    /// from the dust's addition to the end (particles tracked by id).
+    pub fn drift_slip(&self, lo: f64, hi: f64) -> (f64, f64) {
+        let dt = (self.last.time_yr - self.first.time_yr) * YR;
+        let rate = |a: &snapshot_data::PhaseData, b: &snapshot_data::PhaseData| {
+            let m0: BTreeMap<u64, f64> = (0..a.len()).map(|i| (a.id[i], a.r(i))).collect();
+            let v: Vec<f64> = (0..b.len())
+                .filter_map(|i| {
+                    let r0 = *m0.get(&b.id[i])?;
+                    (r0 >= lo * AU && r0 < hi * AU).then(|| (b.r(i) - r0) / dt)
+                })
+                .collect();
+            let n = v.len().max(2) as f64;
+            let mean = v.iter().sum::<f64>() / n;
+            let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
+            (mean, var / n)
+        };
+        let (md, vd) = rate(&self.first.dust, &self.last.dust);
+        let (mg, vg) = rate(&self.first.gas, &self.last.gas);
+        (md - mg, (vd + vg).sqrt())
+    }
+
+    /// Every output's snapshot.
+    pub fn load_all(&self) -> Result<Vec<(f64, SnapshotData)>, String> {
+        self.outputs
+            .iter()
+            .map(|(t, p)| Ok((*t, snapshot_data::read(p)?)))
+            .collect()
+    }
+}
+
+/// The dust runs of a study, in the study's order.
+pub fn load_dust_runs(study: &Study, runs: &Path) -> Result<Vec<DustRun>, String> {
     let mut out = Vec::new();
     for r in study
         .runs
@@ -184,23 +235,26 @@ fn load_dust_runs(study: &Study, runs: &Path) -> Result<Vec<DustRun>, String> {
             )
         })?;
         let t0 = m.outputs.first().map_or(0.0, |o| o.time_yr);
-        let near = m
+        let outputs: Vec<(f64, std::path::PathBuf)> = m
             .outputs
             .iter()
+            .map(|o| (o.time_yr - t0, d.dir.join(&o.file)))
+            .collect();
+        let near = outputs
+            .iter()
             .skip(1)
-            .min_by(|a, b| {
-                ((a.time_yr - t0) - 400.0)
-                    .abs()
-                    .total_cmp(&((b.time_yr - t0) - 400.0).abs())
-            })
+            .min_by(|a, b| (a.0 - 400.0).abs().total_cmp(&(b.0 - 400.0).abs()))
             .ok_or("no outputs")?;
-        let last = m.outputs.last().ok_or("no outputs")?;
+        let last = outputs.last().ok_or("no outputs")?;
+        let size = r.experiment.add_dust.expect("dust").grains.size;
         out.push(DustRun {
-            size_cm: r.experiment.add_dust.expect("dust").grains.size * units::LENGTH_CM,
-            first: snapshot_data::read(&d.dir.join(&m.outputs[0].file))?,
-            at400: snapshot_data::read(&d.dir.join(&near.file))?,
-            last: snapshot_data::read(&d.dir.join(&last.file))?,
-            dust_yr: last.time_yr - t0,
+            label: grain_label(size),
+            size_cm: size * units::LENGTH_CM,
+            first: snapshot_data::read(&outputs[0].1)?,
+            at400: snapshot_data::read(&near.1)?,
+            last: snapshot_data::read(&last.1)?,
+            dust_yr: last.0,
+            outputs,
         });
     }
     Ok(out)
@@ -488,14 +542,12 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
         }
         if (d.size_cm - 0.01).abs() < 1e-9 {
             let (b, _) = crate::audit::slope_through_origin(&xd, &yd);
-            checks.push(Check {
-                measured: Some(b),
-                ..not_assessable(
-                    format!("claim20.vz_vs_z[{label}]"),
-                    "claim 20 for 100 um: the paper finds it weaker or noisier",
-                    "the paper itself does not claim a clear v_z ∝ -z for 100 um (reported only)",
-                )
-            });
+            checks.push(reported(
+                format!("claim20.vz_vs_z[{label}]"),
+                "claim 20 for 100 um: the paper finds it weaker or noisier",
+                "the paper itself does not claim a clear v_z ∝ -z for 100 um (reported only)",
+                b,
+            ));
         }
         if (d.size_cm - 0.1).abs() < 1e-9 {
             let (b, ci) = crate::audit::slope_through_origin(&xd, &yd);
@@ -577,14 +629,12 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
             (rho_max / 5e-11).ln().abs() < tol("audit_claim4_rho_factor").ln(),
         )
     } else {
-        Check {
-            measured: Some(rho_max),
-            ..not_assessable(
-                "claim4.rho_gas_max".into(),
-                "claim 4: highest gas density 5e-11 g/cm^3",
-                "depends on the particle count; needs the paper's >= 25 000 gas",
-            )
-        }
+        reported(
+            "claim4.rho_gas_max".into(),
+            "claim 4: highest gas density 5e-11 g/cm^3",
+            "depends on the particle count; needs the paper's >= 25 000 gas",
+            rho_max,
+        )
     });
     // h = H: the radius inside which the median h exceeds H
     let mut hh: Vec<(f64, f64)> = (0..relaxed.gas.len())
@@ -618,14 +668,9 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
             r_res >= lo && r_res <= hi,
         )
     } else {
-        Check {
-            measured: Some(r_res),
-            ..not_assessable(
-                "claim5.h_equals_H_radius".into(),
+        reported("claim5.h_equals_H_radius".into(),
                 "claim 5: h = H at 6 AU (high) / 20-40 AU (low)",
-                "scales with the particle count; needs the paper's >= 25 000 gas",
-            )
-        }
+                "scales with the particle count; needs the paper's >= 25 000 gas", r_res)
     });
     let (hmin, hmax) = relaxed
         .gas
@@ -643,14 +688,9 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
             (hr.log10() - 3.0).abs() <= tol("audit_claim6_decades"),
         )
     } else {
-        Check {
-            measured: Some(hr),
-            ..not_assessable(
-                "claim6.h_range".into(),
+        reported("claim6.h_range".into(),
                 "claim 6: h varies by up to 1000x",
-                "the smallest h (inner disk) scales with the particle count; needs the paper's >= 25 000 gas",
-            )
-        }
+                "the smallest h (inner disk) scales with the particle count; needs the paper's >= 25 000 gas", hr)
     });
     for d in &dust {
         let label = grain_label(d.size_cm / units::LENGTH_CM);
@@ -693,33 +733,10 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
     }
 
     // ---- migration (claim 18) and the analytic drift ----
-    let t_span = |d: &DustRun| (d.last.time_yr - d.first.time_yr) * YR;
     for (b, &(lo, hi)) in DRIFT_BANDS.iter().enumerate() {
         let mut rates: Vec<(f64, f64, f64, f64)> = Vec::new(); // (size, measured slip, analytic, its standard error)
         for d in &dust {
-            let first: BTreeMap<u64, f64> = (0..d.first.dust.len())
-                .map(|i| (d.first.dust.id[i], d.first.dust.r(i)))
-                .collect();
-            let firstg: BTreeMap<u64, f64> = (0..d.first.gas.len())
-                .map(|i| (d.first.gas.id[i], d.first.gas.r(i)))
-                .collect();
-            let dt = t_span(d);
-            let mean_rate = |ph: &snapshot_data::PhaseData, m0: &BTreeMap<u64, f64>| {
-                let v: Vec<f64> = (0..ph.len())
-                    .filter_map(|i| {
-                        let r0 = *m0.get(&ph.id[i])?;
-                        (r0 >= lo * AU && r0 < hi * AU).then(|| (ph.r(i) - r0) / dt)
-                    })
-                    .collect();
-                let n = v.len().max(2) as f64;
-                let mean = v.iter().sum::<f64>() / n;
-                let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
-                (mean, (var / n).sqrt())
-            };
-            let (md, ed) = mean_rate(&d.last.dust, &first);
-            let (mg, eg) = mean_rate(&d.last.gas, &firstg);
-            let slip = md - mg;
-            let err = (ed * ed + eg * eg).sqrt();
+            let (slip, err) = d.drift_slip(lo, hi);
             let rc = (lo * hi).sqrt() * AU;
             let st = model.omega(rc)
                 * dm::t_stop(
@@ -745,16 +762,11 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
         let sigmas = fastest_run.map_or(0.0, |x| -x.1 / x.3);
         let band = format!("{lo:.0}-{hi:.0} AU");
         if sigmas < tol("audit_drift_significance") {
-            checks.push(Check {
-                measured: Some(fastest),
-                ..not_assessable(
-                    format!("drift_fastest_size[{band}]"),
+            checks.push(reported(format!("drift_fastest_size[{band}]"),
                     "the size with the fastest inward drift relative to the gas",
                     &format!(
                         "no size drifts inward significantly (fastest at {sigmas:.1} standard errors): too short a dust phase"
-                    ),
-                )
-            });
+                    ), fastest));
             continue;
         }
         let fastest_an = rates
@@ -818,7 +830,7 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
         // disk, normalised within it
         let (r0, r1) = (r_trust / AU, 300.0f64);
         let bins = |p: &snapshot_data::PhaseData| -> Vec<f64> {
-            let mut v = vec![0.0; 10];
+            let mut v = [0.0; 10];
             let mut tot = 0.0;
             for i in 0..p.len() {
                 let r = p.r(i) / AU;
@@ -854,10 +866,7 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
                     peak < tol("audit_claim10_increase"),
                 )
             } else {
-                Check {
-                    measured: Some(peak),
-                    ..not_assessable("claim10.no_increase[10 m]".into(), "claim 10", "a claim on the end of the 8000-yr dust phase")
-                }
+                reported("claim10.no_increase[10 m]".into(), "claim 10", "a claim on the end of the 8000-yr dust phase", peak)
             });
         }
         if is(0.1) {
@@ -872,10 +881,7 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
                     outer < tol("audit_claim14_depletion"),
                 )
             } else {
-                Check {
-                    measured: Some(outer),
-                    ..not_assessable("claim14.outer_depleted[1 mm]".into(), "claim 14", "a claim on the end of the 8000-yr dust phase")
-                }
+                reported("claim14.outer_depleted[1 mm]".into(), "claim 14", "a claim on the end of the 8000-yr dust phase", outer)
             });
         }
         if is(1e-4) {
@@ -919,10 +925,7 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
     }
     let full = dust.iter().all(|d| d.dust_yr >= PAPER_DUST_YR * 0.999);
     checks.push(if !high {
-        Check {
-            measured: Some(ratio_max),
-            ..not_assessable("claim17.dust_to_gas_max".into(), "claim 17", "a claim on the high-resolution runs (Fig. 4)")
-        }
+        reported("claim17.dust_to_gas_max".into(), "claim 17", "a claim on the high-resolution runs (Fig. 4)", ratio_max)
     } else if full {
         check(
             "claim17.dust_to_gas_max".into(),
@@ -933,10 +936,7 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
             ratio_max >= tol("audit_claim17_ratio"),
         )
     } else {
-        Check {
-            measured: Some(ratio_max),
-            ..not_assessable("claim17.dust_to_gas_max".into(), "claim 17", "a claim on the end of the 8000-yr dust phase")
-        }
+        reported("claim17.dust_to_gas_max".into(), "claim 17", "a claim on the end of the 8000-yr dust phase", ratio_max)
     });
     for (n, what) in [
         ("claim8", "large grains in mu > 1 settle and accrete fast; pile-up of smaller grains (qualitative)"),

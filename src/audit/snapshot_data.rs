@@ -176,8 +176,8 @@ impl<'a> GasField<'a> {
                 rho += g.mass[j] * w;
                 let vol = g.mass[j] / g.rho[j].max(1e-300);
                 norm += vol * w;
-                for k in 0..3 {
-                    v[k] += vol * w * g.vel[j][k];
+                for (vk, gk) in v.iter_mut().zip(g.vel[j]) {
+                    *vk += vol * w * gk;
                 }
             },
         );

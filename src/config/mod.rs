@@ -77,6 +77,21 @@ impl ConfigError {
     /// the text holds it: the dotted key's segments are looked for in
     /// order, each at or after the line of the one before.
     pub fn located(self, text: &str) -> Self {
+        self.map_invalid(|file, key, value, allowed| {
+            let file = match locate_key(text, &key) {
+                Some((l, c)) => PathBuf::from(format!("{}:{l}:{c}", file.display())),
+                None => file,
+            };
+            (file, key, value, allowed)
+        })
+    }
+
+    /// An `Invalid` error with its parts mapped (file, key, value,
+    /// allowed); other errors unchanged.
+    pub fn map_invalid(
+        self,
+        f: impl FnOnce(PathBuf, String, String, String) -> (PathBuf, String, String, String),
+    ) -> Self {
         match self {
             ConfigError::Invalid {
                 file,
@@ -84,11 +99,7 @@ impl ConfigError {
                 value,
                 allowed,
             } => {
-                let at = locate_key(text, &key);
-                let file = match at {
-                    Some((l, c)) => PathBuf::from(format!("{}:{l}:{c}", file.display())),
-                    None => file,
-                };
+                let (file, key, value, allowed) = f(file, key, value, allowed);
                 ConfigError::Invalid {
                     file,
                     key,
@@ -102,20 +113,7 @@ impl ConfigError {
 
     /// Say the unit of an `Invalid` error's value and bounds.
     fn in_units(self, unit: &str) -> Self {
-        match self {
-            ConfigError::Invalid {
-                file,
-                key,
-                value,
-                allowed,
-            } => ConfigError::Invalid {
-                file,
-                key,
-                value: format!("{value} {unit}"),
-                allowed: format!("{allowed} {unit}"),
-            },
-            e => e,
-        }
+        self.map_invalid(|f, k, v, a| (f, k, format!("{v} {unit}"), format!("{a} {unit}")))
     }
 }
 

@@ -596,19 +596,8 @@ impl StudyFile {
                     add_dust,
                     outputs: ov.outputs.clone().or(st.outputs.clone()),
                 };
-                let at = |m: ConfigError| match m {
-                    ConfigError::Invalid {
-                        file,
-                        key,
-                        value,
-                        allowed,
-                    } => ConfigError::Invalid {
-                        file,
-                        key: format!("stages.{name}.{key}"),
-                        value,
-                        allowed,
-                    },
-                    m => m,
+                let at = |m: ConfigError| {
+                    m.map_invalid(|f, k, v, a| (f, format!("stages.{name}.{k}"), v, a))
                 };
                 e.validate(file).map_err(at)?;
                 let up_id = upstream.as_ref().map(|u| u.0.clone());

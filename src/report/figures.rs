@@ -28,6 +28,25 @@ pub fn register_font() {
 }
 
 type Res = Result<(), String>;
+/// A labelled curve.
+type Curve = (String, Vec<(f64, f64)>);
+/// A labelled set of polylines (contours).
+type Contours = (String, Vec<Vec<(f64, f64)>>);
+/// A panel: title, points, line.
+type Panel = (String, Vec<(f64, f64)>, Vec<(f64, f64)>);
+
+/// The legend, one style for every figure.
+macro_rules! legend {
+    ($chart:expr) => {
+        $chart
+            .configure_series_labels()
+            .label_font((FONT, 12))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?
+    };
+}
 
 fn err<E: std::fmt::Debug>(e: E) -> String {
     format!("{e:?}")
@@ -44,26 +63,26 @@ fn finish(tmp: &Path, path: &Path) -> Res {
     std::fs::rename(tmp, path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
+/// Draw with `$f` on one backend into `$path` (temp file, then rename).
+macro_rules! draw_to {
+    ($backend:ident, $path:expr, $size:expr, $f:ident, $($arg:expr),*) => {{
+        let t = temp(&$path);
+        {
+            let root = $backend::new(&t, $size).into_drawing_area();
+            root.fill(&WHITE).map_err(err)?;
+            $f(&root, $($arg),*)?;
+            root.present().map_err(err)?;
+        }
+        finish(&t, &$path)?;
+    }};
+}
+
 macro_rules! png_and_svg {
     ($dir:expr, $stem:expr, $size:expr, $f:ident, $($arg:expr),*) => {{
         let png = $dir.join(format!("{}.png", $stem));
-        let t = temp(&png);
-        {
-            let root = BitMapBackend::new(&t, $size).into_drawing_area();
-            root.fill(&WHITE).map_err(err)?;
-            $f(&root, $($arg),*)?;
-            root.present().map_err(err)?;
-        }
-        finish(&t, &png)?;
+        draw_to!(BitMapBackend, png, $size, $f, $($arg),*);
         let svg = $dir.join(format!("{}.svg", $stem));
-        let t = temp(&svg);
-        {
-            let root = SVGBackend::new(&t, $size).into_drawing_area();
-            root.fill(&WHITE).map_err(err)?;
-            $f(&root, $($arg),*)?;
-            root.present().map_err(err)?;
-        }
-        finish(&t, &svg)?;
+        draw_to!(SVGBackend, svg, $size, $f, $($arg),*);
         Ok::<Vec<PathBuf>, String>(vec![png, svg])
     }};
 }
@@ -71,14 +90,7 @@ macro_rules! png_and_svg {
 macro_rules! png_only {
     ($dir:expr, $stem:expr, $size:expr, $f:ident, $($arg:expr),*) => {{
         let png = $dir.join(format!("{}.png", $stem));
-        let t = temp(&png);
-        {
-            let root = BitMapBackend::new(&t, $size).into_drawing_area();
-            root.fill(&WHITE).map_err(err)?;
-            $f(&root, $($arg),*)?;
-            root.present().map_err(err)?;
-        }
-        finish(&t, &png)?;
+        draw_to!(BitMapBackend, png, $size, $f, $($arg),*);
         Ok::<Vec<PathBuf>, String>(vec![png])
     }};
 }
@@ -357,10 +369,7 @@ fn mu_contour(
     Ok(out)
 }
 
-fn fig3_draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    sets: &[(String, Vec<Vec<(f64, f64)>>)],
-) -> Res {
+fn fig3_draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, sets: &[Contours]) -> Res {
     let mut chart = ChartBuilder::on(root)
         .caption(
             "Fig. 3: the mu = 1 contours (mu = 0.5 for 10 cm), high resolution",
@@ -394,13 +403,7 @@ fn fig3_draw<DB: DrawingBackend>(
             }
         }
     }
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 13))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
+    legend!(chart);
     Ok(())
 }
 
@@ -426,8 +429,6 @@ pub fn fig3(dir: &Path, model: &PowerLawDisk, high: &[&RunData]) -> Result<Vec<P
     }
     png_and_svg!(dir, "fig3_mu_contours", (900, 500), fig3_draw, &sets)
 }
-
-type Curve = (String, Vec<(f64, f64)>);
 
 fn log_lines<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -471,13 +472,7 @@ fn log_lines<DB: DrawingBackend>(
             .label(label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 12))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
+    legend!(chart);
     Ok(())
 }
 
@@ -561,6 +556,7 @@ pub fn fig4(dir: &Path, high: &[&RunData]) -> Result<Vec<PathBuf>, String> {
     png_and_svg!(dir, "fig4_sigma_rho", (900, 900), fig4_draw, &sig, &rho)
 }
 
+#[allow(clippy::too_many_arguments)]
 fn lin_lines<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
@@ -606,13 +602,7 @@ fn lin_lines<DB: DrawingBackend>(
             .label(label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .label_font((FONT, 12))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
+    legend!(chart);
     Ok(())
 }
 
@@ -661,10 +651,7 @@ pub fn fig5(dir: &Path, high: &[&RunData]) -> Result<Vec<PathBuf>, String> {
     )
 }
 
-fn fig6_draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    panels: &[(String, Vec<(f64, f64)>, Vec<(f64, f64)>)],
-) -> Res {
+fn fig6_draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, panels: &[Panel]) -> Res {
     let areas = root.split_evenly((1, panels.len().max(1)));
     for ((title, pts, line), a) in panels.iter().zip(areas) {
         let vmax = pts
@@ -700,13 +687,7 @@ fn fig6_draw<DB: DrawingBackend>(
             .map_err(err)?
             .label("eq. 22: -z Omega / mu (simulated gas)")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED.stroke_width(2)));
-        chart
-            .configure_series_labels()
-            .label_font((FONT, 12))
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
+        legend!(chart);
     }
     Ok(())
 }
@@ -755,10 +736,7 @@ pub fn fig6(dir: &Path, model: &PowerLawDisk, runs: &[&RunData]) -> Result<Vec<P
     png_and_svg!(dir, "fig6_vz_z", (1200, 520), fig6_draw, &panels)
 }
 
-fn fig7_draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    bands: &[(String, Vec<(f64, f64)>, Vec<(f64, f64)>)],
-) -> Res {
+fn fig7_draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, bands: &[Panel]) -> Res {
     let areas = root.split_evenly((1, bands.len().max(1)));
     for ((title, meas, an), a) in bands.iter().zip(areas) {
         let vmax = meas
@@ -793,13 +771,7 @@ fn fig7_draw<DB: DrawingBackend>(
             .map_err(err)?
             .label("measured (particles tracked from injection)")
             .legend(|(x, y)| Circle::new((x + 10, y), 4, BLUE.filled()));
-        chart
-            .configure_series_labels()
-            .label_font((FONT, 12))
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
+        legend!(chart);
     }
     Ok(())
 }
@@ -812,7 +784,7 @@ pub fn fig7(dir: &Path, model: &PowerLawDisk, runs: &[&RunData]) -> Result<Vec<P
     for &(lo, hi) in &crate::audit::DRIFT_BANDS {
         let mut meas = Vec::new();
         for r in runs {
-            meas.push((r.size_cm, r.drift_slip(lo, hi) / akyr));
+            meas.push((r.size_cm, r.drift_slip(lo, hi).0 / akyr));
         }
         let rc = (lo * hi).sqrt() * AU;
         let rho = model.rho(rc, 0.0);

@@ -6,99 +6,13 @@
 pub mod figures;
 pub mod maps;
 
-use crate::audit::snapshot_data::{self, SnapshotData};
 use crate::audit::{self, Audit, Status};
-use crate::config::study::{grain_label, Study};
+use crate::config::study::Study;
 use crate::pipeline::cache::RunDir;
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// One dust run's snapshots, as the figures use them.
-pub struct RunData {
-    /// `1 mm`.
-    pub label: String,
-    /// Grain radius, cm.
-    pub size_cm: f64,
-    /// Dust just added.
-    pub first: SnapshotData,
-    /// Nearest 400 yr after.
-    pub at400: SnapshotData,
-    /// Final.
-    pub last: SnapshotData,
-    /// Years of dust phase.
-    pub dust_yr: f64,
-    /// Every output: years after the dust was added, file.
-    pub outputs: Vec<(f64, PathBuf)>,
-    /// Wall seconds and id.
-    pub id: String,
-}
-
-impl RunData {
-    /// Mean radial displacement rate (cm/s) of the dust minus the gas, for
-    /// particles that start in [lo, hi] AU, from the dust's addition to the
-    /// end.
-    pub fn drift_slip(&self, lo: f64, hi: f64) -> f64 {
-        let au = crate::units::AU_CM;
-        let dt = (self.last.time_yr - self.first.time_yr) * crate::units::YEAR_S;
-        let rate = |a: &snapshot_data::PhaseData, b: &snapshot_data::PhaseData| {
-            let m0: BTreeMap<u64, f64> = (0..a.len()).map(|i| (a.id[i], a.r(i))).collect();
-            let v: Vec<f64> = (0..b.len())
-                .filter_map(|i| {
-                    let r0 = *m0.get(&b.id[i])?;
-                    (r0 >= lo * au && r0 < hi * au).then(|| (b.r(i) - r0) / dt)
-                })
-                .collect();
-            v.iter().sum::<f64>() / v.len().max(1) as f64
-        };
-        rate(&self.first.dust, &self.last.dust) - rate(&self.first.gas, &self.last.gas)
-    }
-
-    /// Every output's snapshot.
-    pub fn load_all(&self) -> Result<Vec<(f64, SnapshotData)>, String> {
-        self.outputs
-            .iter()
-            .map(|(t, p)| Ok((*t, snapshot_data::read(p)?)))
-            .collect()
-    }
-}
-
-/// The dust runs of a study, smallest grain last.
-pub fn load_runs(study: &Study, runs: &Path) -> Result<Vec<RunData>, String> {
-    let mut out = Vec::new();
-    for r in study
-        .runs
-        .iter()
-        .filter(|r| r.experiment.add_dust.is_some())
-    {
-        let d = RunDir::new(runs, &r.id);
-        let m = d
-            .manifest()?
-            .ok_or_else(|| format!("run {} ({}) is not in {}", r.id, r.label(), runs.display()))?;
-        let t0 = m.outputs.first().map_or(0.0, |o| o.time_yr);
-        let outputs: Vec<(f64, PathBuf)> = m
-            .outputs
-            .iter()
-            .map(|o| (o.time_yr - t0, d.dir.join(&o.file)))
-            .collect();
-        let near = outputs
-            .iter()
-            .skip(1)
-            .min_by(|a, b| (a.0 - 400.0).abs().total_cmp(&(b.0 - 400.0).abs()))
-            .ok_or("no outputs")?;
-        let size = r.experiment.add_dust.expect("dust").grains.size;
-        out.push(RunData {
-            label: grain_label(size),
-            size_cm: size * crate::units::LENGTH_CM,
-            first: snapshot_data::read(&outputs[0].1)?,
-            at400: snapshot_data::read(&near.1)?,
-            last: snapshot_data::read(&outputs.last().ok_or("no outputs")?.1)?,
-            dust_yr: outputs.last().map_or(0.0, |o| o.0),
-            outputs,
-            id: r.id.clone(),
-        });
-    }
-    Ok(out)
-}
+pub use crate::audit::DustRun as RunData;
 
 /// A figure of the report.
 struct Figure {
@@ -153,6 +67,24 @@ fn audit_rows(a: &Audit, prefixes: &[&str]) -> Vec<String> {
         .collect()
 }
 
+/// A markdown table row as an HTML row (a failed check in red).
+fn html_row(md_row: &str) -> String {
+    let mut h = String::from("<tr>");
+    for c in md_row.trim_matches('|').split(" | ") {
+        let c = c.trim();
+        let cls = if c.contains("FAIL") {
+            " class=\"fail\""
+        } else {
+            ""
+        };
+        h.push_str(&format!(
+            "<td{cls}>{}</td>",
+            html_escape(&c.replace("**", ""))
+        ));
+    }
+    h + "</tr>"
+}
+
 fn html_escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
@@ -172,8 +104,8 @@ pub fn write(
     figures::register_font();
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let model = audit::disk_model(low).ok_or("the low-resolution study is not a disk")?;
-    let lr = load_runs(low, runs)?;
-    let hr = load_runs(high, runs)?;
+    let lr = audit::load_dust_runs(low, runs)?;
+    let hr = audit::load_dust_runs(high, runs)?;
     let l: Vec<&RunData> = lr.iter().collect();
     let h: Vec<&RunData> = hr.iter().collect();
     let figs = vec![
@@ -303,21 +235,7 @@ pub fn write(
         for r in &rows {
             md.push_str(r);
             md.push('\n');
-            let cells: Vec<&str> = r.trim_matches('|').split(" | ").collect();
-            html.push_str("<tr>");
-            for c in cells {
-                let c = c.trim();
-                let cls = if c.contains("FAIL") {
-                    " class=\"fail\""
-                } else {
-                    ""
-                };
-                html.push_str(&format!(
-                    "<td{cls}>{}</td>",
-                    html_escape(&c.replace("**", ""))
-                ));
-            }
-            html.push_str("</tr>");
+            html.push_str(&html_row(r));
         }
         md.push('\n');
         html.push_str("</table>");
@@ -339,11 +257,7 @@ pub fn write(
         "<h2>Provenance</h2><p>Total wall time of the runs: {total:.1} s.</p><table><tr><th>study</th><th>run</th><th>id</th><th>state</th><th>wall [s]</th><th>commit</th></tr>"
     ));
     for r in &prov {
-        html.push_str("<tr>");
-        for c in r.trim_matches('|').split(" | ") {
-            html.push_str(&format!("<td>{}</td>", html_escape(c.trim())));
-        }
-        html.push_str("</tr>");
+        html.push_str(&html_row(r));
     }
     // marks the page with the number of images that failed to load (the
     // test suite renders it in headless Chromium and reads this back)

@@ -24,11 +24,11 @@ fn paper_disk() -> PowerLawDisk {
     }
 }
 
-/// Hand calculation (python, cgs): Sigma_0 = M / (2 pi r0^1.5 2 (sqrt(r_out)
-/// - sqrt(r_in))) = 0.425585 g/cm^2; H = 0.1 r0; rho_0 = Sigma_0 /
-/// (sqrt(2 pi) H) = 1.134936e-15 g/cm^3; c_s = 0.1 v_K = 2.97847e4 cm/s;
-/// t_s(1 mm, 1 g/cm^3) = 2.958255e9 s = 93.74 yr; Omega t_s = 0.58898;
-/// the St = 1 size 0.169784 cm.
+/// Hand calculation (python, cgs):
+/// Sigma_0 = M / (2 pi r0^1.5 2 (sqrt(r_out) - sqrt(r_in))) = 0.425585 g/cm^2;
+/// H = 0.1 r0; rho_0 = Sigma_0 / (sqrt(2 pi) H) = 1.134936e-15 g/cm^3;
+/// c_s = 0.1 v_K = 2.97847e4 cm/s; t_s(1 mm, 1 g/cm^3) = 2.958255e9 s =
+/// 93.74 yr; Omega t_s = 0.58898; the St = 1 size 0.169784 cm.
 #[test]
 fn epstein_stopping_time_of_1mm_at_100_au_matches_the_hand_calculation() {
     let d = paper_disk();

@@ -1,7 +1,7 @@
 //! The paper's disk at t = 0: Sigma ∝ r^-3/2 (fitted slope between 5 and 250
 //! AU within 0.05 of -1.5) and the vertical rms height within 5% of
 //! H = c_s / Omega_K in every radial bin; the sampling is reproducible.
-use crate::common::{experiment, tol};
+use crate::common::tol;
 use dustsph::analysis;
 use dustsph::runner;
 
