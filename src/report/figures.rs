@@ -580,7 +580,6 @@ fn lin_lines<DB: DrawingBackend>(
         .y_desc(yl)
         .label_style((FONT, 12))
         .axis_desc_style((FONT, 13))
-        .y_label_formatter(&|v| format!("{v:.2e}"))
         .draw()
         .map_err(err)?;
     let n = curves.len();
@@ -611,14 +610,21 @@ fn fig5_draw<DB: DrawingBackend>(
     curves: &[Curve],
     ymax: f64,
 ) -> Res {
+    // in units of 10^e g/cm^3 (plotters' ticks fail on a range of 1e-16)
+    let e = ymax.log10().floor();
+    let unit = 10f64.powf(e);
+    let scaled: Vec<Curve> = curves
+        .iter()
+        .map(|(l, p)| (l.clone(), p.iter().map(|&(z, r)| (z, r / unit)).collect()))
+        .collect();
     lin_lines(
         root,
         "Fig. 5: 100 um dust density at r = 150 AU, lightest = injection, darkest = end",
-        curves,
+        &scaled,
         (-50.0, 50.0),
-        (0.0, ymax),
+        (0.0, ymax / unit),
         "z [AU]",
-        "rho_d [g/cm^3]",
+        &format!("rho_d [1e{e:.0} g/cm^3]"),
         true,
     )
 }
