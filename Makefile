@@ -36,8 +36,9 @@ pydeps:
 	fi
 
 # The paper's two matrices at PROFILE (quick by default: minutes on 2 cores;
-# PROFILE=paper for the paper's resolution) through the run cache RUNS, then
-# every verification experiment.
+# PROFILE=paper for the paper's resolution) through the run cache RUNS; the
+# report audits both (report mode: printed, written, never fatal) and draws
+# the figures; then every verification experiment.
 PROFILE ?= quick
 RUNS ?= runs
 reproduce: deps
@@ -47,8 +48,6 @@ reproduce: deps
 	mkdir -p $(OUT)/$(PROFILE)
 	./target/release/dustsph status experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/$(PROFILE)/status_lowres.txt
 	./target/release/dustsph status experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/$(PROFILE)/status_highres.txt
-	./target/release/dustsph audit experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS) --reports $(OUT) --report-only
-	./target/release/dustsph audit experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS) --reports $(OUT) --report-only
 	./target/release/dustsph report --profile $(PROFILE) --runs $(RUNS) --reports $(OUT)
 	mkdir -p $(OUT)/runs
 	@rm -f $(OUT)/verification.txt.tmp; for f in experiments/verification/*.yaml; do \

@@ -291,15 +291,7 @@ fn audit_study(
     }
     let a = dustsph::audit::audit(&study, &runs)?;
     print!("{}", a.table());
-    let dir = reports.join(profile.unwrap_or("none"));
-    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let stem = file
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "audit".into());
-    let path = dir.join(format!("audit_{stem}.json"));
-    let json = serde_json::to_string_pretty(&a).map_err(|e| e.to_string())?;
-    dustsph::io::atomic::write_bytes(&path, json.as_bytes())?;
+    let path = a.write_json(&study, &reports.join(profile.unwrap_or("none")))?;
     println!("audit written to {}", path.display());
     Ok(if a.failed() > 0 && !report_only {
         eprintln!("{} check(s) failed", a.failed());
@@ -435,13 +427,12 @@ fn main() -> ExitCode {
             let l = Study::load(&low, profile.as_deref()).map_err(|e| e.to_string())?;
             let h = Study::load(&high, profile.as_deref()).map_err(|e| e.to_string())?;
             let out = reports.join(profile.as_deref().unwrap_or("none"));
-            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
             let mut audits = Vec::new();
             for s in [&l, &h] {
+                // report mode: a failed check goes into the report
                 let a = dustsph::audit::audit(s, &runs)?;
-                let stem = s.file.file_stem().map(|x| x.to_string_lossy().into_owned()).unwrap_or_default();
-                let json = serde_json::to_string_pretty(&a).map_err(|e| e.to_string())?;
-                dustsph::io::atomic::write_bytes(&out.join(format!("audit_{stem}.json")), json.as_bytes())?;
+                print!("{}", a.table());
+                println!("audit written to {}", a.write_json(s, &out)?.display());
                 audits.push(a);
             }
             let files = dustsph::report::write(&l, &h, &runs, &out, &audits)?;

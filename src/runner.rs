@@ -438,7 +438,8 @@ pub fn time_reached(sim: &Simulation) -> f64 {
 }
 
 impl Progress {
-    fn line(&self, sim: &Simulation) -> String {
+    /// Time reached, fraction done, updates per second, ETA in seconds.
+    fn numbers(&self, sim: &Simulation) -> (f64, f64, f64, f64) {
         let t = time_reached(sim);
         let frac = ((t - self.t_start) / (self.t_end - self.t_start)).clamp(0.0, 1.0);
         let wall = self.started.elapsed().as_secs_f64();
@@ -448,15 +449,7 @@ impl Progress {
         } else {
             f64::NAN
         };
-        format!(
-            "{}: t = {:.1} / {:.1} yr ({:.1}%), {:.3e} updates/s, ETA {:.0} s",
-            self.label,
-            units::code_to_years(t),
-            units::code_to_years(self.t_end),
-            100.0 * frac,
-            rate,
-            eta
-        )
+        (t, frac, rate, eta)
     }
 }
 
@@ -471,24 +464,23 @@ impl Observer for Progress {
 
     fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
         self.last_draw = std::time::Instant::now();
-        let t = time_reached(sim);
-        let frac = ((t - self.t_start) / (self.t_end - self.t_start)).clamp(0.0, 1.0);
+        let (t, frac, rate, eta) = self.numbers(sim);
+        let (t_yr, end_yr) = (units::code_to_years(t), units::code_to_years(self.t_end));
         if self.plain {
             if self.last_line.elapsed().as_secs_f64() >= PLAIN_EVERY_S {
-                eprintln!("{}", self.line(sim));
+                eprintln!(
+                    "{}: t = {t_yr:.1} / {end_yr:.1} yr ({:.1}%), {rate:.3e} updates/s, ETA {eta:.0} s",
+                    self.label,
+                    100.0 * frac,
+                );
                 self.last_line = std::time::Instant::now();
             }
             return Ok(());
         }
         self.bar.set_position((1000.0 * frac) as u64);
-        let wall = self.started.elapsed().as_secs_f64();
-        let rate = (sim.stats.updates - self.updates0) as f64 / wall.max(1e-9);
         self.bar.set_message(format!(
-            "{} t={:.0}/{:.0} yr {:.2e} upd/s",
-            self.label,
-            units::code_to_years(t),
-            units::code_to_years(self.t_end),
-            rate
+            "{} t={t_yr:.0}/{end_yr:.0} yr {rate:.2e} upd/s",
+            self.label
         ));
         Ok(())
     }
@@ -577,25 +569,12 @@ struct Checkpointer<'a> {
     last: std::time::Instant,
 }
 
-impl Observer for Checkpointer<'_> {
-    /// Inside a long block cycle: by wall time and on an interrupt (the
-    /// engine resumes such a checkpoint mid-cycle, bit for bit).
-    fn mid_cycle(&mut self, sim: &Simulation) -> Result<(), String> {
+impl Checkpointer<'_> {
+    /// Write when `due`, on an interrupt, or when the wall interval has
+    /// passed; stop the run on an interrupt.
+    fn check(&mut self, sim: &Simulation, due: bool) -> Result<(), String> {
         let interrupted = INTERRUPT.load(std::sync::atomic::Ordering::SeqCst);
-        if interrupted || self.last.elapsed().as_secs_f64() >= self.every_wall_s {
-            checkpoint::write(&self.path, sim, self.exp)?;
-            self.last = std::time::Instant::now();
-        }
-        if interrupted {
-            return Err(INTERRUPTED.into());
-        }
-        Ok(())
-    }
-
-    fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
-        let by_steps = self.every_steps.is_some_and(|n| sim.step.is_multiple_of(n));
-        let interrupted = INTERRUPT.load(std::sync::atomic::Ordering::SeqCst);
-        if by_steps || interrupted || self.last.elapsed().as_secs_f64() >= self.every_wall_s {
+        if due || interrupted || self.last.elapsed().as_secs_f64() >= self.every_wall_s {
             checkpoint::write(&self.path, sim, self.exp)?;
             self.last = std::time::Instant::now();
         }
@@ -606,9 +585,17 @@ impl Observer for Checkpointer<'_> {
     }
 }
 
-/// Path of an experiment's checkpoint in `out`.
-pub fn checkpoint_path(exp: &Experiment, out: &Path) -> PathBuf {
-    out.join(format!("{}_checkpoint.h5", exp.name))
+impl Observer for Checkpointer<'_> {
+    /// Inside a long block cycle: by wall time and on an interrupt (the
+    /// engine resumes such a checkpoint mid-cycle, bit for bit).
+    fn mid_cycle(&mut self, sim: &Simulation) -> Result<(), String> {
+        self.check(sim, false)
+    }
+
+    fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
+        let by_steps = self.every_steps.is_some_and(|n| sim.step.is_multiple_of(n));
+        self.check(sim, by_steps)
+    }
 }
 
 /// Run an experiment to its end and write the final snapshot into `out`,
@@ -698,31 +685,33 @@ pub fn run_with(
         time: t_start,
     }];
     let mut result = Ok(());
-    for (k, &t_out) in stops.iter().enumerate() {
-        let path = out.join(names.file(exp, &format!("out{:03}", k + 1)));
-        if sim.time < t_out * (1.0 - 1e-14) {
+    // the scheduled outputs, then the end (written below, after the checks)
+    let targets = stops.iter().copied().map(Some).chain(std::iter::once(None));
+    for (k, stop) in targets.enumerate() {
+        let target = stop.unwrap_or(t_end);
+        let path = stop.map(|_| out.join(names.file(exp, &format!("out{:03}", k + 1))));
+        if sim.time < target * (1.0 - 1e-14) {
             let mut obs: Vec<&mut dyn Observer> = vec![&mut progress, &mut checkpointer];
             obs.extend(extra.iter_mut().map(|o| &mut **o as &mut dyn Observer));
-            result = sim.run_until(t_out, &mut obs);
+            result = sim.run_until(target, &mut obs);
             if result.is_err() {
                 break;
             }
-            snapshot::write(&path, &sim, exp, provenance)
-                .map_err(|e| format!("{}: {e}", path.display()))?;
-        } else if !path.exists() {
+            if let Some(p) = &path {
+                snapshot::write(p, &sim, exp, provenance)
+                    .map_err(|e| format!("{}: {e}", p.display()))?;
+            }
+        } else if let Some(p) = path.as_ref().filter(|p| !p.exists()) {
             return Err(format!(
                 "{}: missing, and the checkpoint is past it (t = {:.1} yr); remove {} to rerun",
-                path.display(),
+                p.display(),
                 units::code_to_years(sim.time),
                 ckpt.display()
             ));
         }
-        outputs.push(Output { path, time: t_out });
-    }
-    if result.is_ok() {
-        let mut obs: Vec<&mut dyn Observer> = vec![&mut progress, &mut checkpointer];
-        obs.extend(extra.iter_mut().map(|o| &mut **o as &mut dyn Observer));
-        result = sim.run_until(t_end, &mut obs);
+        if let Some(path) = path {
+            outputs.push(Output { path, time: target });
+        }
     }
     progress.bar.finish_and_clear();
     if let Err(e) = result {

@@ -113,6 +113,17 @@ pub fn t_stop(s: f64, rho_s: f64, rho: f64, c_s: f64, lambda: f64) -> (f64, bool
     }
 }
 
+/// Mean molecular weight of the paper's gas (H2) and the config's default.
+pub const MU_H2: f64 = 2.0;
+/// H2 collision cross-section, cm^2 (physics.md; the config's default).
+pub const SIGMA_H2_CM2: f64 = 2.0e-15;
+
+/// [`t_stop`] in H2 gas ([`MU_H2`], [`SIGMA_H2_CM2`]): the mean free path
+/// from the gas density.
+pub fn t_stop_h2(s: f64, rho_s: f64, rho: f64, c_s: f64) -> (f64, bool) {
+    t_stop(s, rho_s, rho, c_s, mean_free_path(rho, MU_H2, SIGMA_H2_CM2))
+}
+
 /// The Epstein grain radius with Omega t_s = 1, cm: s = rho c_s / (rho_s Omega).
 pub fn size_stokes_one(rho: f64, c_s: f64, rho_s: f64, omega: f64) -> f64 {
     rho * c_s / (rho_s * omega)

@@ -275,6 +275,38 @@ fn median(mut v: Vec<f64>) -> f64 {
     }
 }
 
+/// The gas at dust grain `i` of a snapshot: its SPH density and velocity
+/// there, and the grain's t_s from eq. 19 (Stokes above 9 lambda / 4) with
+/// that density and the model's c_s(r).
+pub struct GasAtGrain {
+    /// Cylindrical radius, cm.
+    pub r: f64,
+    /// SPH gas density at the grain, g/cm^3.
+    pub rho: f64,
+    /// SPH gas velocity at the grain, cm/s.
+    pub vel: [f64; 3],
+    /// Analytic stopping time there, s.
+    pub t_s: f64,
+}
+
+/// [`GasAtGrain`] of grain `i` of `snap`, with `field` over its gas.
+pub fn gas_at_grain(
+    model: &PowerLawDisk,
+    snap: &SnapshotData,
+    field: &GasField,
+    i: usize,
+) -> GasAtGrain {
+    let r = snap.dust.r(i);
+    let (rho, vel) = field.at(snap.dust.pos[i]);
+    let (t_s, _) = dm::t_stop_h2(
+        snap.dust.grain_size[i],
+        snap.dust.grain_density[i],
+        rho,
+        model.sound_speed(r),
+    );
+    GasAtGrain { r, rho, vel, t_s }
+}
+
 /// Least-squares slope through the origin of y on x with its 95%
 /// confidence half-width (Student t, n - 1 degrees of freedom).
 pub fn slope_through_origin(x: &[f64], y: &[f64]) -> (f64, f64) {
@@ -306,6 +338,19 @@ pub struct Audit {
 }
 
 impl Audit {
+    /// Write `<dir>/audit_<study file stem>.json` (atomic); its path.
+    pub fn write_json(&self, study: &Study, dir: &Path) -> Result<std::path::PathBuf, String> {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let stem = study
+            .file
+            .file_stem()
+            .map_or_else(|| "audit".into(), |s| s.to_string_lossy().into_owned());
+        let path = dir.join(format!("audit_{stem}.json"));
+        let json = serde_json::to_string_pretty(self).map_err(|e| e.to_string())?;
+        crate::io::atomic::write_bytes(&path, json.as_bytes())?;
+        Ok(path)
+    }
+
     /// Failed checks.
     pub fn failed(&self) -> usize {
         self.checks
@@ -452,21 +497,10 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
         let field = GasField::new(&snap.gas);
         let mut ratios = Vec::new();
         for i in 0..snap.dust.len() {
-            let r = snap.dust.r(i);
-            if r < r_lo || r > r_hi {
-                continue;
+            let g = gas_at_grain(&model, snap, &field, i);
+            if g.r >= r_lo && g.r <= r_hi {
+                ratios.push(snap.dust.stopping_time[i] / g.t_s);
             }
-            let (rho_g, _) = field.at(snap.dust.pos[i]);
-            let cs = model.sound_speed(r);
-            let lambda = dm::mean_free_path(rho_g, 2.0, 2.0e-15);
-            let (ts, _) = dm::t_stop(
-                snap.dust.grain_size[i],
-                snap.dust.grain_density[i],
-                rho_g,
-                cs,
-                lambda,
-            );
-            ratios.push(snap.dust.stopping_time[i] / ts);
         }
         let med = median(ratios);
         checks.push(check(
@@ -483,28 +517,18 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
         let f400 = GasField::new(&s400.gas);
         let (mut x, mut y, mut xd, mut yd) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for i in 0..s400.dust.len() {
-            let r = s400.dust.r(i);
-            if r < r_lo || r > r_hi {
+            let g = gas_at_grain(&model, s400, &f400, i);
+            if g.r < r_lo || g.r > r_hi {
                 continue;
             }
             let z = s400.dust.pos[i][2];
-            let (rho_g, vg) = f400.at(s400.dust.pos[i]);
-            let om = model.omega(r);
-            let cs = model.sound_speed(r);
-            let lambda = dm::mean_free_path(rho_g, 2.0, 2.0e-15);
-            let (ts, _) = dm::t_stop(
-                s400.dust.grain_size[i],
-                s400.dust.grain_density[i],
-                rho_g,
-                cs,
-                lambda,
-            );
+            let om = model.omega(g.r);
             // claim 20: v_z against z itself
             xd.push(z / AU);
             yd.push(s400.dust.vel[i][2] / 1e5);
-            if om * ts < 0.5 {
-                x.push(settling::terminal_vz(z, om, ts) / 1e5);
-                y.push((s400.dust.vel[i][2] - vg[2]) / 1e5);
+            if om * g.t_s < 0.5 {
+                x.push(settling::terminal_vz(z, om, g.t_s) / 1e5);
+                y.push((s400.dust.vel[i][2] - g.vel[2]) / 1e5);
             }
         }
         let t400 = s400.time_yr - d.first.time_yr;
@@ -739,14 +763,7 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
             let (slip, err) = d.drift_slip(lo, hi);
             let rc = (lo * hi).sqrt() * AU;
             let st = model.omega(rc)
-                * dm::t_stop(
-                    d.size_cm,
-                    1.0,
-                    model.rho(rc, 0.0),
-                    model.sound_speed(rc),
-                    dm::mean_free_path(model.rho(rc, 0.0), 2.0, 2e-15),
-                )
-                .0;
+                * dm::t_stop_h2(d.size_cm, 1.0, model.rho(rc, 0.0), model.sound_speed(rc)).0;
             rates.push((
                 d.size_cm,
                 slip,

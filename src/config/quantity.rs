@@ -122,10 +122,10 @@ impl Dimension {
     /// messages).
     pub fn of_unit(unit: &str) -> Option<Dimension> {
         use Dimension::*;
+        // every unit but `code` belongs to one dimension
         [Time, Length, Mass, Density, SurfaceDensity, Velocity, Area]
             .into_iter()
-            .find(|d| *d != Dimension::Time && d.unit(unit).is_some() && unit != "code")
-            .or_else(|| (Time.unit(unit).is_some() && unit != "code").then_some(Time))
+            .find(|d| unit != "code" && d.unit(unit).is_some())
     }
 }
 

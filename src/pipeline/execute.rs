@@ -300,9 +300,6 @@ pub fn execute(study: &Study, opts: &ExecOptions) -> Result<Vec<(String, Outcome
                 if free == 0 {
                     break;
                 }
-                if r.upstream.as_ref().is_some_and(|u| in_flight.contains(u)) {
-                    continue;
-                }
                 let remaining = n_ready - k;
                 let threads = (free / remaining.min(free)).max(1);
                 free -= threads;

@@ -348,8 +348,7 @@ fn mu_contour(
                 let z = (j as f64 + 0.5) * z1 / nz as f64 * AU;
                 let rho = gas.azimuthal(rr, z, 8).max(1e-30);
                 let cs = model.sound_speed(rr);
-                let lambda = dm::mean_free_path(rho, 2.0, 2e-15);
-                let (ts, _) = dm::t_stop(s, 1.0, rho, cs, lambda);
+                let (ts, _) = dm::t_stop_h2(s, 1.0, rho, cs);
                 1.0 / (model.omega(rr) * ts)
             })
             .collect()
@@ -721,7 +720,7 @@ pub fn fig6(dir: &Path, model: &PowerLawDisk, runs: &[&RunData]) -> Result<Vec<P
             .map(|k| {
                 let z = -40.0 + k as f64;
                 let rho = gas.azimuthal(rc, z * AU, 16).max(1e-30);
-                let (ts, _) = dm::t_stop(size, 1.0, rho, cs, dm::mean_free_path(rho, 2.0, 2e-15));
+                let (ts, _) = dm::t_stop_h2(size, 1.0, rho, cs);
                 // terminal velocity, capped where Omega t_s > 1 (no terminal regime)
                 (
                     z,
@@ -797,13 +796,7 @@ pub fn fig7(dir: &Path, model: &PowerLawDisk, runs: &[&RunData]) -> Result<Vec<P
         let an: Vec<(f64, f64)> = (0..=140)
             .map(|k| {
                 let s = 10f64.powf(-4.0 + 7.0 * k as f64 / 140.0);
-                let (ts, _) = dm::t_stop(
-                    s,
-                    1.0,
-                    rho,
-                    model.sound_speed(rc),
-                    dm::mean_free_path(rho, 2.0, 2e-15),
-                );
+                let (ts, _) = dm::t_stop_h2(s, 1.0, rho, model.sound_speed(rc));
                 (
                     s,
                     drift::v_drift(model.omega(rc) * ts, model.eta(rc), model.v_kepler(rc)) / akyr,
@@ -892,14 +885,8 @@ pub fn fig8(dir: &Path, model: &PowerLawDisk, runs: &[&RunData]) -> Result<Vec<P
             if !(20.0 * AU..300.0 * AU).contains(&rr) {
                 continue;
             }
-            let (rho, _) = gas.at(s.dust.pos[i]);
-            let (ts, _) = dm::t_stop(
-                s.dust.grain_size[i],
-                s.dust.grain_density[i],
-                rho,
-                model.sound_speed(rr),
-                dm::mean_free_path(rho, 2.0, 2e-15),
-            );
+            let g = crate::audit::gas_at_grain(model, s, &gas, i);
+            let ts = g.t_s;
             pts.push((ts / yr, s.dust.stopping_time[i] / yr));
         }
         sets.push((r.label.clone(), pts));

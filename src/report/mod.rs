@@ -22,24 +22,23 @@ struct Figure {
     checks: &'static [&'static str],
 }
 
+/// The value after `key` and the separator on the first line of a /proc
+/// file that starts with `key`.
+fn proc_value(file: &str, key: &str) -> Option<String> {
+    let t = std::fs::read_to_string(file).ok()?;
+    let l = t.lines().find(|l| l.starts_with(key))?;
+    Some(
+        l[key.len()..]
+            .trim_start_matches([' ', '\t', ':'])
+            .trim()
+            .to_string(),
+    )
+}
+
 fn machine() -> String {
-    let cpu = std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|t| {
-            t.lines()
-                .find(|l| l.starts_with("model name"))
-                .and_then(|l| l.split(':').nth(1))
-                .map(|s| s.trim().to_string())
-        })
-        .unwrap_or_else(|| "unknown CPU".into());
-    let mem = std::fs::read_to_string("/proc/meminfo")
-        .ok()
-        .and_then(|t| {
-            t.lines()
-                .find(|l| l.starts_with("MemTotal"))
-                .and_then(|l| l.split_whitespace().nth(1))
-                .and_then(|k| k.parse::<f64>().ok())
-        })
+    let cpu = proc_value("/proc/cpuinfo", "model name").unwrap_or_else(|| "unknown CPU".into());
+    let mem = proc_value("/proc/meminfo", "MemTotal")
+        .and_then(|v| v.split_whitespace().next()?.parse::<f64>().ok())
         .map_or("?".into(), |k| format!("{:.0} GiB", k / 1048576.0));
     format!(
         "{cpu}, {} cores, {mem}",
@@ -183,6 +182,7 @@ pub fn write(
         }
     }
     let profile = low.profile.clone().unwrap_or_else(|| "none".into());
+    let (commit, machine) = (crate::pipeline::cache::current_commit(), machine());
     let rel = |p: &Path| {
         p.file_name()
             .map(|n| n.to_string_lossy().into_owned())
@@ -194,8 +194,8 @@ pub fn write(
          Each figure: the paper's statement (from `../shared/paper/reading.md` sect. 7), the figure drawn from this profile's runs, and the audit checks that belong to it. \
          At a reduced profile (`smoke`, `quick`) the dust phase is shorter than the paper's 8000 yr and the particle count lower: the checks on the final state and on the resolution say so (n/a).\n\n",
         runs.display(),
-        crate::pipeline::cache::current_commit(),
-        machine()
+        commit,
+        machine
     );
     let mut html = format!(
         "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>dustsph reproduction, profile {profile}</title>\
@@ -204,8 +204,8 @@ pub fn write(
          <h1>dustsph reproduction of Barrière-Fouchet et al. 2005, profile <code>{profile}</code></h1>\
          <p>Run cache <code>{}</code>; commit <code>{}</code>; {}.</p>",
         html_escape(&runs.display().to_string()),
-        html_escape(&crate::pipeline::cache::current_commit()),
-        html_escape(&machine())
+        html_escape(&commit),
+        html_escape(&machine)
     );
     for f in &figs {
         md.push_str(&format!("## {}\n\n**The paper:** {}\n\n", f.title, f.paper));
@@ -248,8 +248,8 @@ pub fn write(
     }
     md.push_str(&format!(
         "## Provenance\n\nCommit `{}`, machine: {}. Total wall time of the runs: {:.1} s.\n\n| study | run | id | state | wall [s] | commit |\n| --- | --- | --- | --- | --- | --- |\n{}\n",
-        crate::pipeline::cache::current_commit(),
-        machine(),
+        commit,
+        machine,
         total,
         prov.join("\n")
     ));

@@ -30,6 +30,20 @@ fn dustsph(args: &[&str]) -> (bool, String) {
     )
 }
 
+/// `dustsph <cmd...> <file> --profile smoke --runs <runs> <extra...>`.
+fn smoke(cmd: &[&str], file: &Path, runs: &Path, extra: &[&str]) -> (bool, String) {
+    let mut args: Vec<&str> = cmd.to_vec();
+    args.extend([
+        file.to_str().unwrap(),
+        "--profile",
+        "smoke",
+        "--runs",
+        runs.to_str().unwrap(),
+    ]);
+    args.extend(extra);
+    dustsph(&args)
+}
+
 fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("dustsph_pipeline_{name}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -42,15 +56,7 @@ fn smoke_matrix() -> &'static (PathBuf, String) {
     static M: OnceLock<(PathBuf, String)> = OnceLock::new();
     M.get_or_init(|| {
         let runs = scratch("smoke");
-        let (ok, out) = dustsph(&[
-            "run",
-            lowres().to_str().unwrap(),
-            "--profile",
-            "smoke",
-            "--runs",
-            runs.to_str().unwrap(),
-            "--quiet",
-        ]);
+        let (ok, out) = smoke(&["run"], &lowres(), &runs, &["--quiet"]);
         assert!(ok, "smoke matrix failed:\n{out}");
         (runs, out)
     })
@@ -73,27 +79,12 @@ fn smoke_matrix_computes_each_run_once_then_reports_every_run_cached() {
     assert_eq!(lines.len(), 9, "relax + eight sizes:\n{first}");
     assert!(lines.iter().all(|l| l.contains("computed")), "{first}");
     assert_eq!(lines.iter().filter(|l| l.contains(" relax ")).count(), 1);
-    let (ok, again) = dustsph(&[
-        "run",
-        lowres().to_str().unwrap(),
-        "--profile",
-        "smoke",
-        "--runs",
-        runs.to_str().unwrap(),
-        "--quiet",
-    ]);
+    let (ok, again) = smoke(&["run"], &lowres(), runs, &["--quiet"]);
     assert!(ok, "{again}");
     let lines = summary_lines(&again);
     assert_eq!(lines.len(), 9, "{again}");
     assert!(lines.iter().all(|l| l.ends_with("cached")), "{again}");
-    let (ok, status) = dustsph(&[
-        "status",
-        lowres().to_str().unwrap(),
-        "--profile",
-        "smoke",
-        "--runs",
-        runs.to_str().unwrap(),
-    ]);
+    let (ok, status) = smoke(&["status"], &lowres(), runs, &[]);
     assert!(ok, "{status}");
     assert_eq!(status.matches(" done ").count(), 9, "{status}");
     // every manifest records the run and its outputs with checksums
@@ -203,17 +194,12 @@ fn slurm_job_arrays_run_the_smoke_matrix_to_completion() {
     let runs = dir.join("runs");
     let file = root().join("experiments/paper/highres.yaml");
     let script = dir.join("submit.sh");
-    let (ok, out) = dustsph(&[
-        "export",
-        "slurm",
-        file.to_str().unwrap(),
-        "--profile",
-        "smoke",
-        "--runs",
-        runs.to_str().unwrap(),
-        "--output",
-        script.to_str().unwrap(),
-    ]);
+    let (ok, out) = smoke(
+        &["export", "slurm"],
+        &file,
+        &runs,
+        &["--output", script.to_str().unwrap()],
+    );
     assert!(ok, "{out}");
     let text = std::fs::read_to_string(&script).unwrap();
     assert!(
@@ -257,14 +243,7 @@ fn slurm_job_arrays_run_the_smoke_matrix_to_completion() {
         );
         std::thread::sleep(Duration::from_millis(500));
     }
-    let (ok, status) = dustsph(&[
-        "status",
-        file.to_str().unwrap(),
-        "--profile",
-        "smoke",
-        "--runs",
-        runs.to_str().unwrap(),
-    ]);
+    let (ok, status) = smoke(&["status"], &file, &runs, &[]);
     assert!(ok, "{status}");
     let logs: String = std::fs::read_dir(&runs)
         .unwrap()
@@ -286,16 +265,12 @@ fn smoke_audit_passes_with_ten_assessable_checks_and_its_table_is_stable() {
     let (runs, _) = smoke_matrix();
     let reports = scratch("reports");
     // `make test` runs the smoke audit without --report-only: a failed check fails
-    let (ok, out) = dustsph(&[
-        "audit",
-        lowres().to_str().unwrap(),
-        "--profile",
-        "smoke",
-        "--runs",
-        runs.to_str().unwrap(),
-        "--reports",
-        reports.to_str().unwrap(),
-    ]);
+    let (ok, out) = smoke(
+        &["audit"],
+        &lowres(),
+        runs,
+        &["--reports", reports.to_str().unwrap()],
+    );
     assert!(ok, "the smoke audit failed:\n{out}");
     assert!(reports.join("smoke/audit_lowres.json").exists());
     let study = Study::load(&lowres(), Some("smoke")).unwrap();
@@ -347,15 +322,7 @@ fn smoke_report_draws_every_figure_and_renders_in_headless_chromium() {
     let (runs, _) = smoke_matrix();
     // the high-resolution smoke runs are the low-resolution ones (one cache)
     let high = root().join("experiments/paper/highres.yaml");
-    let (ok, out) = dustsph(&[
-        "run",
-        high.to_str().unwrap(),
-        "--profile",
-        "smoke",
-        "--runs",
-        runs.to_str().unwrap(),
-        "--quiet",
-    ]);
+    let (ok, out) = smoke(&["run"], &high, runs, &["--quiet"]);
     assert!(ok, "{out}");
     assert!(
         summary_lines(&out).iter().all(|l| l.ends_with("cached")),
