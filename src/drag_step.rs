@@ -22,6 +22,7 @@ use crate::particles::{Particles, Phase, Vec3, NO_REGIME};
 use crate::physics::drag::exponential_pair::ExponentialPair;
 use crate::physics::drag::implicit_monaghan_1997::ImplicitMonaghan1997;
 use crate::physics::drag::law::{self, Convention, GrainState};
+use crate::physics::drag::slip::{self, Coupling, SlipStep};
 use crate::physics::drag::{pair, OneWayDenominator, PairScheme, PairState};
 use crate::physics::gravity;
 use crate::units;
@@ -110,6 +111,24 @@ pub enum DragKernel {
     MeanOfKernels,
 }
 
+/// How the drag is combined with the other forces over a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DragCoupling {
+    /// Its own operator, Strang-split around the kicks (half a step before
+    /// the hydro kick, half after), its pairs swept one after another (the
+    /// paper's Appendix A; needed for back-reaction). A grain with
+    /// `t_s << dt` then drifts with the slip that gravity and the gas's
+    /// pressure build up between the drag halves, about `g dt / 2` instead
+    /// of `g t_s`.
+    OperatorSplit,
+    /// Integrated with the gas motion it couples to, all of a grain's
+    /// pairs at once ([`crate::physics::drag::slip`]): the grain drifts
+    /// with the mean velocity of the exact (or implicit) solution over its
+    /// step, and ends at its end velocity. No back-reaction.
+    Integrated,
+}
+
 /// Numerical and physical parameters of the drag.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DragParams {
@@ -129,6 +148,8 @@ pub struct DragParams {
     pub subcycles: Subcycles,
     /// Smoothing length of the drag kernel.
     pub kernel: DragKernel,
+    /// How the drag enters the step.
+    pub coupling: DragCoupling,
 }
 
 /// One dust-gas pair.
@@ -401,6 +422,75 @@ impl DragPairs {
             vi += kick.dv_dust;
         }
         vi
+    }
+
+    /// [`DragCoupling::Integrated`]: each dust particle i with `dt[i] > 0`
+    /// and pairs, integrated over `dt[i]` against all its gas neighbours at
+    /// once, the gas moving with velocity `gas_vel[b]` and hydrodynamic
+    /// acceleration `gas_acc[b]` (see [`crate::physics::drag::slip`]).
+    /// Returns, in particle order, each particle's index and its mean and
+    /// end velocities, and the largest sub-step count (1 for the exact
+    /// scheme). A gather per dust particle over its pairs in gas-index
+    /// order: independent of the thread count, and of the pairs' order to
+    /// round-off.
+    pub fn integrate(
+        &self,
+        vel: &[Vec3],
+        gas_vel: &[Vec3],
+        gas_acc: &[Vec3],
+        mass: &[f64],
+        dt: &[f64],
+        dp: &DragParams,
+    ) -> (Vec<(usize, SlipStep)>, u32) {
+        let n_dust = self.start.len().saturating_sub(1);
+        let paper_denominator = dp.one_way == OneWayDenominator::Paper;
+        let out: Vec<(usize, SlipStep, u32)> = (0..n_dust)
+            .into_par_iter()
+            .with_min_len(256)
+            .filter_map(|i| {
+                let pairs = &self.pairs[self.start[i]..self.start[i + 1]];
+                if !(dt[i] > 0.0) || pairs.is_empty() {
+                    return None;
+                }
+                let c = self.coupling(i, pairs, gas_vel, gas_acc, mass, paper_denominator);
+                Some(match dp.scheme {
+                    DragScheme::Exponential => (i, slip::exact(&c, vel[i], dt[i]), 1),
+                    DragScheme::Monaghan1997 => {
+                        let n = self.substeps(dt[i], dp);
+                        (i, slip::backward_euler(&c, vel[i], dt[i], n), n)
+                    }
+                })
+            })
+            .collect();
+        let most = out.iter().map(|o| o.2).max().unwrap_or(0);
+        (out.into_iter().map(|(i, s, _)| (i, s)).collect(), most)
+    }
+
+    /// Dust particle i's coupling to its gas over its pairs `pairs`, summed
+    /// in their order.
+    fn coupling(
+        &self,
+        i: usize,
+        pairs: &[DragPair],
+        gas_vel: &[Vec3],
+        gas_acc: &[Vec3],
+        mass: &[f64],
+        paper_denominator: bool,
+    ) -> Coupling {
+        let mut c = Coupling::zero();
+        for pr in pairs {
+            let g = pr.gas as usize;
+            c.add_pair(
+                mass[g],
+                mass[i],
+                pr.s,
+                pr.r,
+                gas_vel[g],
+                gas_acc[g],
+                paper_denominator,
+            );
+        }
+        c
     }
 
     fn sweep<S: PairScheme>(&self, vel: &mut [Vec3], mass: &[f64], dt: f64, dp: &DragParams) {

@@ -38,7 +38,7 @@ macro_rules! for_each_field {
         $m!($($arg)*; pos, vel, acc_hydro, acc_ext, mass, h, rho, rho_other,
             number_density, omega, sound_speed, volume_fraction, dt_wanted,
             grain_size, grain_density, stopping_time, reynolds, drag_regime,
-            garaud_mu, phase, id);
+            garaud_mu, drag_close, phase, id);
     };
 }
 
@@ -94,6 +94,10 @@ pub struct Particles {
     pub drag_regime: Vec<u8>,
     /// Garaud's mu = 1/(Omega t_s) (dust, with a star; else 0).
     pub garaud_mu: Vec<f64>,
+    /// The integrated drag's velocity change still due when the particle's
+    /// current step closes (`end - mean` of [`crate::physics::drag::slip`];
+    /// zero for gas, between steps, and with the operator-split drag).
+    pub drag_close: Vec<Vec3>,
     /// Phase of each particle.
     pub phase: Vec<Phase>,
     /// Persistent particle identifiers (unchanged by accretion or reordering).
@@ -155,6 +159,7 @@ impl Particles {
         self.reynolds.push(0.0);
         self.drag_regime.push(NO_REGIME);
         self.garaud_mu.push(0.0);
+        self.drag_close.push(Vec3::zeros());
         self.phase.push(phase);
         self.id.push(id);
     }

@@ -93,6 +93,7 @@ pub fn drag_params_of(d: &DragConfig) -> DragParams {
         one_way: d.one_way_denominator,
         subcycles: d.subcycles,
         kernel: d.kernel,
+        coupling: d.coupling(),
     }
 }
 

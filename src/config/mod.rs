@@ -665,6 +665,26 @@ pub struct DragConfig {
     /// Smoothing length of the drag kernel: `gas_h` (default) or `mean_of_kernels`.
     #[serde(default = "d_drag_kernel")]
     pub kernel: crate::drag_step::DragKernel,
+    /// How the drag enters the step: `integrated` (the default without
+    /// back-reaction: each grain's drag integrated with the gas motion it
+    /// couples to, so that a grain with t_s << dt moves at the terminal
+    /// velocity) or `operator_split` (the paper's: drag halves around the
+    /// kicks, pairs swept in turn; the default, and the only choice, with
+    /// back-reaction).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coupling: Option<crate::drag_step::DragCoupling>,
+}
+
+impl DragConfig {
+    /// The coupling, resolved: as given, or by back-reaction.
+    pub fn coupling(&self) -> crate::drag_step::DragCoupling {
+        use crate::drag_step::DragCoupling;
+        self.coupling.unwrap_or(if self.back_reaction {
+            DragCoupling::OperatorSplit
+        } else {
+            DragCoupling::Integrated
+        })
+    }
 }
 
 fn d_drag_kernel() -> crate::drag_step::DragKernel {
@@ -1200,6 +1220,14 @@ impl Experiment {
                 }
             }
             c.range("physics.drag.regulariser", d.regulariser, 0.0, 1.0, false)?;
+            if d.back_reaction && d.coupling == Some(crate::drag_step::DragCoupling::Integrated) {
+                return Err(c.fail(
+                    "physics.drag.coupling",
+                    "integrated".into(),
+                    "operator_split with back_reaction: true (the integrated coupling moves \
+                     the dust only; give back_reaction: false for it)",
+                ));
+            }
             match d.subcycles {
                 Subcycles::Fixed { count } => {
                     c.count("physics.drag.subcycles.count", count as usize, 1, 1_000_000)?

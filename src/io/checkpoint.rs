@@ -41,6 +41,7 @@ const VEC3_FIELDS: &[(&str, V3Get, V3Set)] = &[
     ("vel", |p| &p.vel, |p| &mut p.vel),
     ("acc_hydro", |p| &p.acc_hydro, |p| &mut p.acc_hydro),
     ("acc_ext", |p| &p.acc_ext, |p| &mut p.acc_ext),
+    ("drag_close", |p| &p.drag_close, |p| &mut p.drag_close),
 ];
 
 const F64_FIELDS: &[(&str, FGet, FSet)] = &[
@@ -77,7 +78,7 @@ const F64_FIELDS: &[(&str, FGet, FSet)] = &[
 ];
 
 /// The format this version writes (and the newest it reads).
-const FORMAT_VERSION: u32 = 2;
+const FORMAT_VERSION: u32 = 3;
 
 /// Entries of `scalars` between cycles, and inside one (the cycle's length
 /// and degradation baseline appended).
@@ -304,8 +305,15 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
     }
     let mut p = Particles::default();
     for (name, _, set) in VEC3_FIELDS {
+        if *name == "drag_close" && version < 3 {
+            // format 2 had only the operator-split drag: nothing was due
+            continue;
+        }
         let v: Vec<f64> = g.dataset(name).and_then(|d| d.read_raw()).map_err(h)?;
         *set(&mut p) = unflat(&v);
+    }
+    if version < 3 {
+        p.drag_close = vec![Vec3::zeros(); p.pos.len()];
     }
     for (name, _, set) in F64_FIELDS {
         *set(&mut p) = g.dataset(name).and_then(|d| d.read_raw()).map_err(h)?;

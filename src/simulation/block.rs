@@ -51,7 +51,11 @@
 //!
 //! Known approximation: the drag applied at a woken dust particle's opening
 //! cannot be taken back, so its closing drag is cut instead; the step
-//! receives `max(len, drag_open)` of drag rather than `len`.
+//! receives `max(len, drag_open)` of drag rather than `len`. With the
+//! integrated drag a woken grain has drifted with the mean velocity of its
+//! longer step and closes with that step's end increment; the difference
+//! is a velocity error of order the gas's acceleration times the cut, which
+//! the next step's integration relaxes within t_s.
 
 use super::pair_kicks::PairClock;
 use super::{ExternalField, RunError, Simulation, TreeMode};
@@ -300,8 +304,14 @@ impl Simulation {
                 }
             })
             .collect();
-        // opening: the drag halves, then the hydro half kicks
-        if let Some(dp) = self.params.drag {
+        // opening: the drag halves (or the integrated drag over the whole
+        // step), then the hydro half kicks
+        if self.drag_integrated() {
+            let t_drag = std::time::Instant::now();
+            let len: Vec<f64> = half.iter().map(|h| 2.0 * h).collect();
+            self.open_drag_integrated(&len, None);
+            self.stats.drag_s += t_drag.elapsed().as_secs_f64();
+        } else if let Some(dp) = self.params.drag {
             let t_drag = std::time::Instant::now();
             let p = &mut self.particles;
             self.stats.drag_substeps =
@@ -606,8 +616,30 @@ impl Simulation {
             }
         }
         let new_len = |k: u8| (1u64 << (levels - k)) as f64 * tick_dt;
-        // drag: the closing half and the next opening half in one operator
-        if let Some(dp) = self.params.drag {
+        // drag: the closing half and the next opening half in one operator,
+        // or, integrated, the closing increment and the next step's opening
+        // against the gas at this tick (the inactive gas at its predicted
+        // velocity)
+        if self.drag_integrated() {
+            let t_drag = std::time::Instant::now();
+            self.close_drag_integrated(Some(&active));
+            if !last {
+                let p = &self.particles;
+                let mut dt = vec![0.0; n];
+                for &i in &idx {
+                    if p.phase[i] == Phase::Dust {
+                        dt[i] = new_len(new_bin[i]);
+                    }
+                }
+                let gas_vel: Vec<Vec3> = (0..n)
+                    .into_par_iter()
+                    .with_min_len(1024)
+                    .map(|j| if active[j] { p.vel[j] } else { self.vel_pred[j] })
+                    .collect();
+                self.open_drag_integrated(&dt, Some(&gas_vel));
+            }
+            self.stats.drag_s += t_drag.elapsed().as_secs_f64();
+        } else if let Some(dp) = self.params.drag {
             let mut dt = vec![0.0; n];
             for &i in &idx {
                 if self.particles.phase[i] != Phase::Dust {

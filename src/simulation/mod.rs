@@ -15,7 +15,7 @@
 //! (the star's pull) use fixed chunks summed in order.
 
 use crate::domain::Domain;
-use crate::drag_step::{BuildContext, DragPairs, DragParams};
+use crate::drag_step::{BuildContext, DragCoupling, DragPairs, DragParams};
 use crate::eos::Eos;
 use crate::integrator::{leapfrog, timestep};
 use crate::kernel::{CubicSpline, Kernel};
@@ -938,6 +938,53 @@ impl Simulation {
         }
     }
 
+    /// True when the drag is [`DragCoupling::Integrated`].
+    pub(crate) fn drag_integrated(&self) -> bool {
+        self.params
+            .drag
+            .is_some_and(|d| d.coupling == DragCoupling::Integrated)
+    }
+
+    /// [`DragCoupling::Integrated`]: open the steps of length `dt[i]` of
+    /// the dust particles (0: none), each against its gas moving with
+    /// `gas_vel` (the particles' own velocities when `None`) and its
+    /// hydrodynamic acceleration: the velocity is set to the step's mean,
+    /// with which the grain drifts, and the closing increment `end - mean`
+    /// goes to `drag_close`, to be added when the step closes
+    /// ([`Self::close_drag_integrated`]).
+    pub(crate) fn open_drag_integrated(&mut self, dt: &[f64], gas_vel: Option<&[Vec3]>) {
+        let Some(dp) = self.params.drag else {
+            return;
+        };
+        let p = &self.particles;
+        let (steps, most) = self.drag_pairs.integrate(
+            &p.vel,
+            gas_vel.unwrap_or(&p.vel),
+            &p.acc_hydro,
+            &p.mass,
+            dt,
+            &dp,
+        );
+        self.stats.drag_substeps = most;
+        let p = &mut self.particles;
+        for (i, st) in steps {
+            p.vel[i] = st.mean;
+            p.drag_close[i] = st.end - st.mean;
+        }
+    }
+
+    /// Close the integrated drag of the particles marked in `which` (all
+    /// when `None`): add their due increment.
+    pub(crate) fn close_drag_integrated(&mut self, which: Option<&[bool]>) {
+        let p = &mut self.particles;
+        for i in 0..p.len() {
+            if which.is_none_or(|w| w[i]) {
+                p.vel[i] += p.drag_close[i];
+                p.drag_close[i] = Vec3::zeros();
+            }
+        }
+    }
+
     /// Replace the particles and the drag pairs by a restored state (a
     /// checkpoint), with the predicted velocities of the last force
     /// evaluation where the checkpoint holds them.
@@ -1034,7 +1081,16 @@ impl Simulation {
             });
         }
         let half = 0.5 * dt;
-        self.apply_drag(half);
+        // the drag: split in two halves around the kicks, or integrated over
+        // the whole step with the gas motion (the grain drifts with the
+        // step's mean velocity; the rest is added at the step's end)
+        let integrated = self.drag_integrated();
+        if integrated {
+            let dts = vec![dt; self.particles.len()];
+            self.open_drag_integrated(&dts, None);
+        } else {
+            self.apply_drag(half);
+        }
         leapfrog::kick(&mut self.particles.vel, &self.particles.acc_hydro, half);
         let (n_sub, ds) = self.star_subcycle_dt(dt);
         self.stats.star_subcycles = n_sub;
@@ -1054,7 +1110,11 @@ impl Simulation {
         );
         self.compute_hydro()?;
         leapfrog::kick(&mut self.particles.vel, &self.particles.acc_hydro, half);
-        self.apply_drag(half);
+        if integrated {
+            self.close_drag_integrated(None);
+        } else {
+            self.apply_drag(half);
+        }
         if let Some(tau) = self.params.gas_damping_time {
             let f = (-dt / tau).exp();
             let p = &mut self.particles;

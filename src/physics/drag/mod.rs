@@ -7,11 +7,14 @@
 //!   acceleration.
 //! - [`implicit_monaghan_1997`], [`exponential_pair`]: two ways of
 //!   integrating one dust-gas pair over a step; one scheme per file.
+//! - [`slip`]: one grain against all its gas neighbours at once, the drag
+//!   integrated with the gas motion it couples to (no back-reaction).
 
 pub mod exponential_pair;
 pub mod implicit_monaghan_1997;
 pub mod law;
 pub mod pair;
+pub mod slip;
 
 use crate::particles::Vec3;
 
