@@ -304,3 +304,17 @@ audit_drift_significance:
   value: 3.0
   source: "the mean radial displacement rate of the dust relative to the gas per size and band, with its standard error (particles tracked by id from the dust's addition)"
   reason: "the fastest-drifting size is only located when its inward drift is at least 3 standard errors from zero; below that the comparison reads noise"
+
+shear_stiff_dust_velocity:
+  value: 5.0e-2
+  source: "issue 19 bar: a grain with stiff drag (decay time 1e-6 of the step) at 40 random places in the middle of a 16^3 gas lattice in linear shear v_y = S x, one step of the integrated drag; |v_dust - v_kernel-weighted gas| / (S h), largest over the grains (tests/suite/dust_shear.rs)"
+  reason: "the bar itself. Measured 2.3e-15 (exponential) and 8.8e-7 (Monaghan 1997, one implicit step at dt/t_s ~ 1e6): the grain relaxes to the kernel-weighted gas velocity at eq. 16's rate. Fails with drag.gas_velocity: pair_projected (the velocity eq. 16's pair sum implies, A^-1 sum m s r r^T v: 0.104) and with the paper's pair sweep (operator_split: 1.60, order dependence 2.5)"
+drag_pair_order_roundoff:
+  value: 1.0e-12
+  source: "tests/suite/dust_shear.rs: the same grains with every grain's pairs summed in reverse order; largest |v_forward - v_reversed| / (S h)"
+  reason: "round-off: the integrated coupling sums its pairs into one 3x3 system (~60 pairs at 1e-16 relative, and a 3x3 eigen-decomposition); any order-dependent update differs at order 1"
+
+settling_small_grains_vs_terminal:
+  value: 1.0e-1
+  source: "issue 19 bar: experiments/verification/settling_small.yaml (8 gas per column, Courant 0.6: Omega dt = 0.13) with Omega t_s = 2e-3, 1e-4, 1e-5; the settled fraction relative to tracer grains 1000x smaller laid beside them, 1 - z_rms,d / z_rms,tracer, against the terminal-velocity solution of each grain and its tracer, at each of 8 outputs over 3 code units (tests/suite/dust_settling.rs). Measured max 5.6e-2 (Monaghan 1997, one step), 5.3e-2 and 2.1e-2 (exponential) at 1e-5"
+  reason: "the bar itself. What remains is the SPH gas density at the grain (t_s from eq. 19 at rho_SPH, the terminal solution at the model's Gaussian) in a column resolved by 8 particles. The paper's operator-split drag fails by > 1 (the grain drifts with the slip of g dt / 2), and the integrated coupling with drag.rate: pair_sum (eq. 16's projected rate, 0.8 of the law vertically in the stretched column) settles 20% fast"

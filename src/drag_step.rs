@@ -129,6 +129,35 @@ pub enum DragCoupling {
     Integrated,
 }
 
+/// Which gas velocity a grain with the integrated coupling relaxes to
+/// (its rate is eq. 16's, `A = sum m s r r^T`, either way).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GasVelocityAtGrain {
+    /// The kernel-weighted mean of the gas neighbours' velocities (and
+    /// hydrodynamic accelerations), `sum m W v / sum m W`: the SPH estimate
+    /// of the gas velocity at the grain. The default.
+    KernelWeighted,
+    /// The one eq. 16's pair sum implies, `A^-1 sum m s r r^T v`: a second
+    /// estimator of the same field, 2-3x noisier in a shear flow (each
+    /// pair weighted by its axis' projection; tests/suite/dust_shear.rs).
+    PairProjected,
+}
+
+/// The rate at which a grain with the integrated coupling relaxes to its
+/// gas velocity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DragRate {
+    /// Eq. 16's pair sum, `A = sum m s r r^T`: the law's rate only where
+    /// the gas neighbours are isotropic about the grain (the vertical part
+    /// is 0.8 of it in the paper's disk, and in a stretched column).
+    PairSum,
+    /// The drag law's own rate, `1 / t_s` of eq. 19 at the SPH gas density,
+    /// in every direction. The default.
+    Law,
+}
+
 /// Numerical and physical parameters of the drag.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DragParams {
@@ -150,6 +179,10 @@ pub struct DragParams {
     pub kernel: DragKernel,
     /// How the drag enters the step.
     pub coupling: DragCoupling,
+    /// With the integrated coupling, the gas velocity a grain relaxes to.
+    pub gas_velocity: GasVelocityAtGrain,
+    /// With the integrated coupling, the rate it relaxes at.
+    pub rate: DragRate,
 }
 
 /// One dust-gas pair.
@@ -161,6 +194,9 @@ pub struct DragPair {
     pub r: Vec3,
     /// Pair factor s (see [`pair::pair_factor`]).
     pub s: f64,
+    /// The gas particle's weight in the gas density at the grain,
+    /// `m_gas W` with the drag kernel.
+    pub w: f64,
 }
 
 /// Per-dust-particle drag properties.
@@ -426,8 +462,14 @@ impl DragPairs {
 
     /// [`DragCoupling::Integrated`]: each dust particle i with `dt[i] > 0`
     /// and pairs, integrated over `dt[i]` against all its gas neighbours at
-    /// once, the gas moving with velocity `gas_vel[b]` and hydrodynamic
-    /// acceleration `gas_acc[b]` (see [`crate::physics::drag::slip`]).
+    /// once, the gas moving with velocity `gas_vel[b]` (see
+    /// [`crate::physics::drag::slip`]). `acc[j]` is every particle's
+    /// acceleration from everything but drag (hydrodynamic plus external),
+    /// which the step kicks outside this operator: the gas at the grain
+    /// accelerates, relative to the grain, by its own `acc` less the
+    /// grain's, so that the grain's terminal slip is `t_s` times the
+    /// difference (in a disk in hydrostatic balance, the pressure support
+    /// the gas has and the grain lacks).
     /// Returns, in particle order, each particle's index and its mean and
     /// end velocities, and the largest sub-step count (1 for the exact
     /// scheme). A gather per dust particle over its pairs in gas-index
@@ -435,9 +477,10 @@ impl DragPairs {
     /// round-off.
     pub fn integrate(
         &self,
+        p: &Particles,
         vel: &[Vec3],
         gas_vel: &[Vec3],
-        gas_acc: &[Vec3],
+        acc: &[Vec3],
         mass: &[f64],
         dt: &[f64],
         dp: &DragParams,
@@ -452,7 +495,15 @@ impl DragPairs {
                 if !(dt[i] > 0.0) || pairs.is_empty() {
                     return None;
                 }
-                let c = self.coupling(i, pairs, gas_vel, gas_acc, mass, paper_denominator);
+                let rate = (dp.rate == DragRate::Law).then(|| law_rate(p, i, dp));
+                let c = self.coupling(
+                    i,
+                    pairs,
+                    (gas_vel, acc),
+                    mass,
+                    paper_denominator,
+                    (dp.gas_velocity, rate),
+                );
                 Some(match dp.scheme {
                     DragScheme::Exponential => (i, slip::exact(&c, vel[i], dt[i]), 1),
                     DragScheme::Monaghan1997 => {
@@ -467,17 +518,23 @@ impl DragPairs {
     }
 
     /// Dust particle i's coupling to its gas over its pairs `pairs`, summed
-    /// in their order.
+    /// in their order; `gas` holds the velocities and the accelerations
+    /// kicked outside the drag (the grain's own subtracted); `how`, the gas
+    /// velocity the grain relaxes to and the isotropic rate replacing the
+    /// pair sum's, if any.
     fn coupling(
         &self,
         i: usize,
         pairs: &[DragPair],
-        gas_vel: &[Vec3],
-        gas_acc: &[Vec3],
+        gas: (&[Vec3], &[Vec3]),
         mass: &[f64],
         paper_denominator: bool,
+        how: (GasVelocityAtGrain, Option<f64>),
     ) -> Coupling {
+        let (target, rate) = how;
+        let (gas_vel, gas_acc) = gas;
         let mut c = Coupling::zero();
+        let (mut w_sum, mut wv, mut wa) = (0.0, Vec3::zeros(), Vec3::zeros());
         for pr in pairs {
             let g = pr.gas as usize;
             c.add_pair(
@@ -489,7 +546,23 @@ impl DragPairs {
                 gas_acc[g],
                 paper_denominator,
             );
+            w_sum += pr.w;
+            wv += gas_vel[g] * pr.w;
+            wa += gas_acc[g] * pr.w;
         }
+        // the gas velocity and acceleration the grain relaxes to
+        let (v_to, a_to) = match target {
+            GasVelocityAtGrain::KernelWeighted if w_sum > 0.0 => (wv / w_sum, wa / w_sum),
+            _ => match c.a.try_inverse() {
+                // A^-1 sum m s r r^T v: the velocity eq. 16's pair sum implies
+                Some(inv) => (inv * c.f0, inv * c.f1),
+                None => (wv / w_sum.max(f64::MIN_POSITIVE), wa / w_sum.max(f64::MIN_POSITIVE)),
+            },
+        };
+        if let Some(rate) = rate {
+            c.isotropic(rate);
+        }
+        c.relax_to(v_to, a_to - gas_acc[i]);
         c
     }
 
@@ -509,6 +582,19 @@ impl DragPairs {
             vel.copy_from_slice(&new);
         }
     }
+}
+
+/// Dust particle i's relative-velocity decay rate without back-reaction,
+/// from its stopping time (0 without drag).
+fn law_rate(p: &Particles, i: usize, dp: &DragParams) -> f64 {
+    let t_s = p.stopping_time[i];
+    if !(t_s.is_finite() && t_s > 0.0) {
+        return 0.0;
+    }
+    let convention = match dp.law {
+        DragLaw::ConstantK { convention, .. } | DragLaw::Physical { convention, .. } => convention,
+    };
+    law::rate_of_stopping_time(t_s, p.rho_other[i], p.rho[i], convention)
 }
 
 /// One dust particle's pairs and drag properties (a gather over the gas
@@ -627,7 +713,12 @@ fn dust_pairs(
         };
         let s = pair::pair_factor(dp.sigma, k, w, r * r, dp.regulariser, 0.5 * (hi + hj));
         if s > 0.0 && r > 0.0 {
-            pairs.push(DragPair { gas: j, r: d, s });
+            pairs.push(DragPair {
+                gas: j,
+                r: d,
+                s,
+                w: p.mass[ju] * w,
+            });
         }
     }
     (

@@ -94,6 +94,8 @@ pub fn drag_params_of(d: &DragConfig) -> DragParams {
         subcycles: d.subcycles,
         kernel: d.kernel,
         coupling: d.coupling(),
+        gas_velocity: d.gas_velocity,
+        rate: d.rate,
     }
 }
 

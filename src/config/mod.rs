@@ -673,6 +673,23 @@ pub struct DragConfig {
     /// back-reaction).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub coupling: Option<crate::drag_step::DragCoupling>,
+    /// With the integrated coupling, the gas velocity a grain relaxes to:
+    /// `kernel_weighted` (default) or `pair_projected` (eq. 16's pair sum).
+    #[serde(default = "d_gas_velocity")]
+    pub gas_velocity: crate::drag_step::GasVelocityAtGrain,
+    /// With the integrated coupling, the rate a grain relaxes at: `law`
+    /// (default: 1/t_s of the drag law in every direction) or `pair_sum`
+    /// (eq. 16's projected pair sum).
+    #[serde(default = "d_drag_rate")]
+    pub rate: crate::drag_step::DragRate,
+}
+
+fn d_drag_rate() -> crate::drag_step::DragRate {
+    crate::drag_step::DragRate::Law
+}
+
+fn d_gas_velocity() -> crate::drag_step::GasVelocityAtGrain {
+    crate::drag_step::GasVelocityAtGrain::KernelWeighted
 }
 
 impl DragConfig {

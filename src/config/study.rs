@@ -34,7 +34,7 @@ use std::path::{Path, PathBuf};
 /// - 2: block steps stop a particle at the accretion sphere inside its
 ///   star sub-cycles, whose length follows the current radius (small
 ///   grains plunging from the inner disk were ejected).
-pub const RESULTS_VERSION: u32 = 2;
+pub const RESULTS_VERSION: u32 = 3;
 
 fn d_seed() -> u64 {
     1

@@ -131,6 +131,8 @@ fn write_file(path: &Path, sim: &Simulation, exp: &Experiment) -> hdf5::Result<(
         .create("pair_r")?;
     let s: Vec<f64> = dp.pairs.iter().map(|q| q.s).collect();
     g.new_dataset_builder().with_data(&s).create("pair_s")?;
+    let w: Vec<f64> = dp.pairs.iter().map(|q| q.w).collect();
+    g.new_dataset_builder().with_data(&w).create("pair_w")?;
     // the last: the candidates per list entry of the last density pass
     // (the block integrator's tree-degradation test reads it)
     let mut scalars = vec![
@@ -342,6 +344,15 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
         .map_err(h)?;
     let r: Vec<f64> = g.dataset("pair_r").and_then(|d| d.read_raw()).map_err(h)?;
     let s: Vec<f64> = g.dataset("pair_s").and_then(|d| d.read_raw()).map_err(h)?;
+    // format 2 had no pair weights (only the operator-split drag read pairs)
+    let w: Vec<f64> = if version >= 3 {
+        g.dataset("pair_w").and_then(|d| d.read_raw()).map_err(h)?
+    } else {
+        vec![0.0; s.len()]
+    };
+    if w.len() != s.len() {
+        return Err("inconsistent pair array lengths".into());
+    }
     let sc: Vec<f64> = g.dataset("scalars").and_then(|d| d.read_raw()).map_err(h)?;
     let cycle_group = g.group("Cycle").ok();
     let in_cycle = match (sc.len(), &cycle_group) {
@@ -370,7 +381,8 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
             .iter()
             .zip(unflat(&r))
             .zip(&s)
-            .map(|((&gas, r), &s)| DragPair { gas, r, s })
+            .zip(&w)
+            .map(|(((&gas, r), &s), &w)| DragPair { gas, r, s, w })
             .collect(),
         max_rate: sc[2],
         min_grain_size_cm: sc[3],

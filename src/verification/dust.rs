@@ -382,6 +382,9 @@ pub fn dusty_shock(exp: &Experiment) -> Result<DustyShockResult, RunError> {
     })
 }
 
+/// Size of the tracer grains laid beside the settling grains, over theirs.
+pub const TRACER_SIZE: f64 = 1e-3;
+
 /// Result of the settling column.
 #[derive(Debug, Clone)]
 pub struct SettlingResult {
@@ -402,6 +405,26 @@ pub struct SettlingResult {
     pub stokes_midplane: f64,
     /// Dust particles tracked (those starting below `start_below_h` H).
     pub tracked: usize,
+    /// The rms height of the tracked grains' gas twins (the gas particles
+    /// they were laid on), over H: the gas column's own motion.
+    pub gas_twins: Vec<f64>,
+    /// The settled fraction relative to the tracers, `1 - z_d(t) /
+    /// z_tracers(t)` (rms heights): with `tracers`, each grain has a twin
+    /// grain 1000 times smaller laid at the same place, which moves with
+    /// the gas around it, so that the gas column's own motion cancels; without,
+    /// `1 - z_d(t) / z_d(0)`.
+    pub settled_relative: Vec<f64>,
+    /// The same fraction from the terminal solution of each grain and its
+    /// tracer.
+    pub settled_terminal: Vec<f64>,
+    /// max over the samples after the first of |settled_relative /
+    /// settled_terminal - 1|: the settling speed's error.
+    pub max_settling_error: f64,
+    /// Steps (or block cycles) taken in the dust phase, and the mean
+    /// Omega dt of a step.
+    pub steps: u64,
+    /// Omega times the mean step.
+    pub omega_dt: f64,
 }
 
 /// Terminal-velocity settling (physics.md, Garaud et al. 2004):
@@ -424,8 +447,14 @@ pub fn terminal_settling(z0: f64, t: f64, omega: f64, ts0: f64, h: f64) -> f64 {
 
 /// The full vertical equation of motion of a grain from rest in the gas
 /// column, `z'' = -Omega^2 z - z' / t_s(z)`, by RK4 (the terminal-velocity
-/// solution is its limit for Omega t_s << 1).
+/// solution is its limit for Omega t_s << 1). Below Omega t_s0 = 1e-3 the
+/// equation is too stiff for an explicit integrator and differs from the
+/// terminal solution by O((Omega t_s)^2) < 1e-6 in rate: the terminal
+/// solution is returned.
 pub fn damped_settling(z0: f64, t: f64, omega: f64, ts0: f64, h: f64) -> f64 {
+    if omega * ts0 < 1e-3 {
+        return terminal_settling(z0, t, omega, ts0, h);
+    }
     let f = |z: f64, v: f64| {
         let ts = ts0 * (0.5 * z * z / (h * h)).exp();
         (v, -omega * omega * z - v / ts)
@@ -449,12 +478,15 @@ pub fn damped_settling(z0: f64, t: f64, omega: f64, ts0: f64, h: f64) -> f64 {
 /// Relax the gas column, lay the dust on it, run the settling and compare the rms height of the dust that
 /// starts below `start_below_h` H (where Omega t_s < ~0.6 and the
 /// terminal-velocity solution holds) with the terminal-velocity settling of
-/// the same particles, every `sample_dt`.
+/// the same particles, every `sample_dt`. With `tracers`, every grain gets
+/// a twin 1000 times smaller at the same place (see
+/// [`SettlingResult::settled_relative`]).
 pub fn settling(
     exp: &Experiment,
     relax_orbits: f64,
     start_below_h: f64,
     sample_dt: f64,
+    tracers: bool,
 ) -> Result<SettlingResult, RunError> {
     let col = runner::settling_column_of(exp)
         .ok_or_else(|| RunError::Observer("not a settling column".into()))?;
@@ -491,6 +523,8 @@ pub fn settling(
     for v in p.vel.iter_mut() {
         *v = Vec3::zeros();
     }
+    let mut twin_of = std::collections::HashMap::new();
+    let mut tracer_of = std::collections::HashMap::new();
     let (a1, a2) = (0.754_877_666_246_692_7, 0.569_840_290_998_053_3);
     for i in 0..p.len() {
         let off = if col.dust_offset {
@@ -503,6 +537,13 @@ pub fn settling(
         let (m, h) = (p.mass[i] * col.dust_to_gas, p.h[i]);
         p.push(Phase::Dust, x, Vec3::zeros(), m, h);
         p.set_last_grain(col.grains.size, col.grains.density);
+        let id = p.id[p.len() - 1];
+        twin_of.insert(id, p.id[i]);
+        if tracers {
+            p.push(Phase::Dust, x, Vec3::zeros(), m, h);
+            p.set_last_grain(TRACER_SIZE * col.grains.size, col.grains.density);
+            tracer_of.insert(id, p.id[p.len() - 1]);
+        }
     }
     let mut sim = Simulation::new(p, ic.domain, eos, runner::params_of(exp), None);
     sim.initialise()?;
@@ -510,7 +551,10 @@ pub fn settling(
     let ts0 = col.grains.density * col.grains.size / (col.rho0() * col.sound_speed());
     let p = &sim.particles;
     let z0: std::collections::HashMap<u64, f64> = (0..p.len())
-        .filter(|&i| p.phase[i] == Phase::Dust && p.pos[i][2].abs() < start_below_h * h)
+        .filter(|&i| {
+            // the settling grains (not their tracers)
+            twin_of.contains_key(&p.id[i]) && p.pos[i][2].abs() < start_below_h * h
+        })
         .map(|i| (p.id[i], p.pos[i][2]))
         .collect();
     let rms = |sim: &Simulation| {
@@ -518,6 +562,38 @@ pub fn settling(
         let (mut s, mut n) = (0.0, 0usize);
         for i in 0..p.len() {
             if z0.contains_key(&p.id[i]) {
+                s += p.pos[i][2] * p.pos[i][2];
+                n += 1;
+            }
+        }
+        (s / n as f64).sqrt() / h
+    };
+    // each grain's gas twin: the gas particle it was laid on
+    let twins: std::collections::HashSet<u64> = z0.keys().map(|id| twin_of[id]).collect();
+    let tracer_ids: std::collections::HashSet<u64> = z0.keys().filter_map(|id| tracer_of.get(id).copied()).collect();
+    let rms_tracers = |sim: &Simulation| {
+        let p = &sim.particles;
+        let (mut s, mut n) = (0.0, 0usize);
+        for i in 0..p.len() {
+            if tracer_ids.contains(&p.id[i]) {
+                s += p.pos[i][2] * p.pos[i][2];
+                n += 1;
+            }
+        }
+        (s / n as f64).sqrt() / h
+    };
+    let predict_tracers = |t: f64| {
+        let s: f64 = z0
+            .values()
+            .map(|&z| terminal_settling(z, t, col.omega, TRACER_SIZE * ts0, h).powi(2))
+            .sum();
+        (s / z0.len() as f64).sqrt() / h
+    };
+    let rms_twins = |sim: &Simulation| {
+        let p = &sim.particles;
+        let (mut s, mut n) = (0.0, 0usize);
+        for i in 0..p.len() {
+            if p.phase[i] == Phase::Gas && twins.contains(&p.id[i]) {
                 s += p.pos[i][2] * p.pos[i][2];
                 n += 1;
             }
@@ -547,7 +623,15 @@ pub fn settling(
         max_relative_error_full: 0.0,
         stokes_midplane: col.omega * ts0,
         tracked: z0.len(),
+        gas_twins: vec![rms_twins(&sim)],
+        settled_relative: vec![0.0],
+        settled_terminal: vec![0.0],
+        max_settling_error: 0.0,
+        steps: 0,
+        omega_dt: 0.0,
     };
+
+    let (t_start, step0) = (sim.time, sim.step);
     let mut t_next = sample_dt;
     while t_next <= exp.integrator.t_end * (1.0 + 1e-12) {
         sim.run_until(t_next, &mut [])?;
@@ -559,8 +643,20 @@ pub fn settling(
         let qf = predict_full(sim.time);
         out.predicted_full.push(qf);
         out.max_relative_error_full = out.max_relative_error_full.max((m / qf - 1.0).abs());
+        let g = rms_twins(&sim);
+        let (rel, term) = if tracers {
+            (1.0 - m / rms_tracers(&sim), 1.0 - q / predict_tracers(sim.time))
+        } else {
+            (1.0 - m / out.measured[0], 1.0 - q / out.predicted[0])
+        };
+        out.gas_twins.push(g);
+        out.settled_relative.push(rel);
+        out.settled_terminal.push(term);
+        out.max_settling_error = out.max_settling_error.max((rel / term - 1.0).abs());
         t_next += sample_dt;
     }
+    out.steps = sim.step - step0;
+    out.omega_dt = col.omega * (sim.time - t_start) / out.steps.max(1) as f64;
     Ok(out)
 }
 
@@ -597,7 +693,7 @@ pub fn report(exp: &Experiment) -> Result<String, RunError> {
             )
         }
         SetupConfig::SettlingColumn { .. } => {
-            let r = settling(exp, 3.0, 1.5, exp.integrator.t_end / 8.0)?;
+            let r = settling(exp, 3.0, 1.5, exp.integrator.t_end / 8.0, true)?;
             let pairs: Vec<String> = (0..r.time.len())
                 .map(|k| {
                     format!(
@@ -607,12 +703,17 @@ pub fn report(exp: &Experiment) -> Result<String, RunError> {
                 })
                 .collect();
             format!(
-                "settling (St_mid {:.3}, {} grains from |z| < 1.5 H): rms z/H measured/terminal-velocity/full equation {}; max relative error vs terminal {:.3e}, vs full {:.3e}",
+                "settling (St_mid {:.3e}, {} grains from |z| < 1.5 H, {} steps, Omega dt {:.3}): rms z/H measured/terminal-velocity/full equation {}; max relative error vs terminal {:.3e}, vs full {:.3e}; settled fraction relative to tracers / terminal at the end {:.4e} / {:.4e}, max settling-speed error {:.3e}",
                 r.stokes_midplane,
                 r.tracked,
+                r.steps,
+                r.omega_dt,
                 pairs.join(", "),
                 r.max_relative_error,
-                r.max_relative_error_full
+                r.max_relative_error_full,
+                r.settled_relative.last().unwrap_or(&0.0),
+                r.settled_terminal.last().unwrap_or(&0.0),
+                r.max_settling_error
             )
         }
         _ => return Err(RunError::Observer("not a dusty verification setup".into())),

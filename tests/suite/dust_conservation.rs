@@ -48,6 +48,9 @@ fn cloud(scheme: DragScheme, k: f64) -> Simulation {
             one_way: OneWayDenominator::Consistent,
             subcycles: Subcycles::Fixed { count: 1 },
             kernel: dustsph::drag_step::DragKernel::MeanOfKernels,
+            coupling: dustsph::drag_step::DragCoupling::OperatorSplit,
+            gas_velocity: dustsph::drag_step::GasVelocityAtGrain::KernelWeighted,
+            rate: dustsph::drag_step::DragRate::Law,
         }),
         ..Params::default()
     };

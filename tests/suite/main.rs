@@ -15,6 +15,7 @@ mod dust_box;
 mod dust_conservation;
 mod dust_law;
 mod dust_settling;
+mod dust_shear;
 mod dust_shock;
 mod dust_terminal;
 mod dust_wave;

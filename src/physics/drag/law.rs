@@ -175,6 +175,16 @@ pub fn stopping_time(rate: f64, rho_gas: f64, rho_dust: f64, convention: Convent
     }
 }
 
+/// The single-grain rate `F / (dv m_grain)` from the stopping time a
+/// convention reports (the inverse of [`stopping_time`]).
+#[inline]
+pub fn rate_of_stopping_time(t_s: f64, rho_gas: f64, rho_dust: f64, convention: Convention) -> f64 {
+    match convention {
+        Convention::Paper => 1.0 / t_s,
+        Convention::Thermal => rho_gas / ((rho_gas + rho_dust) * t_s),
+    }
+}
+
 /// Garaud's mu = 1 / (Omega t_s): the orbital time over the stopping time.
 #[inline]
 pub fn garaud_mu(omega: f64, stopping_time: f64) -> f64 {

@@ -96,6 +96,29 @@ impl Coupling {
     }
 }
 
+impl Coupling {
+    /// Replace the pair sum's rate matrix by the isotropic `rate I` (the
+    /// drag law's rate), scaling the implicit denominator alike.
+    pub fn isotropic(&mut self, rate: f64) {
+        let tr = self.a.trace();
+        let ratio = if tr > 0.0 {
+            self.a_implicit.trace() / tr
+        } else {
+            1.0
+        };
+        self.a = Matrix3::identity() * rate;
+        self.a_implicit = self.a * ratio;
+    }
+
+    /// Relax towards a given gas velocity `v_gas + a_gas t` at the rate
+    /// `A`: `f0 = A v_gas`, `f1 = A a_gas` (the kernel-weighted gas
+    /// velocity at the grain in place of the pair-projected one).
+    pub fn relax_to(&mut self, v_gas: Vec3, a_gas: Vec3) {
+        self.f0 = self.a * v_gas;
+        self.f1 = self.a * a_gas;
+    }
+}
+
 /// The grain's velocity at the end of the step and its mean over the step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SlipStep {
