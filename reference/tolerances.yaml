@@ -318,3 +318,8 @@ settling_small_grains_vs_terminal:
   value: 1.0e-1
   source: "issue 19 bar: experiments/verification/settling_small.yaml (8 gas per column, Courant 0.6: Omega dt = 0.13) with Omega t_s = 2e-3, 1e-4, 1e-5; the settled fraction relative to tracer grains 1000x smaller laid beside them, 1 - z_rms,d / z_rms,tracer, against the terminal-velocity solution of each grain and its tracer, at each of 8 outputs over 3 code units (tests/suite/dust_settling.rs). Measured max 5.6e-2 (Monaghan 1997, one step), 5.3e-2 and 2.1e-2 (exponential) at 1e-5"
   reason: "the bar itself. What remains is the SPH gas density at the grain (t_s from eq. 19 at rho_SPH, the terminal solution at the model's Gaussian) in a column resolved by 8 particles. The paper's operator-split drag fails by > 1 (the grain drifts with the slip of g dt / 2), and the integrated coupling with drag.rate: pair_sum (eq. 16's projected rate, 0.8 of the law vertically in the stretched column) settles 20% fast"
+
+audit_unbound_fraction:
+  value: 1.0e-3
+  source: "issue 19 and 21 bar: unbound grains (positive energy about the star, the star's mass with what it accreted) at the end of each dust run, over the grains added, at most 0.1% at every profile"
+  reason: "the bar itself. No grain of a disk with 1% dust and no back-reaction can gain energy from the gas beyond the gas's own kinetic noise (sigma_v ~ 0.5 c_s << v_K); an unbound grain is an integration error. 1.4-1.8% of the 1-10 um grains were unbound after 4000 yr at the quick profile with the operator-split drag"

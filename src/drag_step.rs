@@ -464,12 +464,18 @@ impl DragPairs {
     /// and pairs, integrated over `dt[i]` against all its gas neighbours at
     /// once, the gas moving with velocity `gas_vel[b]` (see
     /// [`crate::physics::drag::slip`]). `acc[j]` is every particle's
-    /// acceleration from everything but drag (hydrodynamic plus external),
-    /// which the step kicks outside this operator: the gas at the grain
-    /// accelerates, relative to the grain, by its own `acc` less the
-    /// grain's, so that the grain's terminal slip is `t_s` times the
-    /// difference (in a disk in hydrostatic balance, the pressure support
-    /// the gas has and the grain lacks).
+    /// hydrodynamic acceleration, which the step kicks outside this
+    /// operator, as it does gravity. Following the grain, the gas velocity
+    /// at its position changes at the gas's acceleration there: gravity at
+    /// the grain, which the grain feels alike, plus the gas's hydrodynamic
+    /// acceleration interpolated to the grain. Relative to the grain, the
+    /// gas thus accelerates at that interpolated hydrodynamic acceleration
+    /// less the grain's own, and the grain's terminal slip is `t_s` times
+    /// the difference: in a disk in hydrostatic balance, the pressure
+    /// support the gas has and the grain lacks. (The gas particles' own
+    /// gravity must not be interpolated instead: where a kernel spans a
+    /// range of radii, the mean of `1/r^2` over it is not the gravity at
+    /// the grain, and grains in the inner disk were flung out.)
     /// Returns, in particle order, each particle's index and its mean and
     /// end velocities, and the largest sub-step count (1 for the exact
     /// scheme). A gather per dust particle over its pairs in gas-index
@@ -517,6 +523,20 @@ impl DragPairs {
         (out.into_iter().map(|(i, s, _)| (i, s)).collect(), most)
     }
 
+    /// The rate at which dust particle i's drag relaxes a uniform
+    /// x-velocity difference: the pair sum's `sum m s x^2` (the operator
+    /// split, or [`DragRate::PairSum`]), or the law's rate
+    /// ([`DragRate::Law`] with the integrated coupling).
+    pub fn relaxation_rate_x(&self, p: &Particles, i: usize, dp: &DragParams) -> f64 {
+        if dp.coupling == DragCoupling::Integrated && dp.rate == DragRate::Law {
+            return law_rate(p, i, dp);
+        }
+        self.pairs[self.start[i]..self.start[i + 1]]
+            .iter()
+            .map(|pr| p.mass[pr.gas as usize] * pr.s * pr.r[0] * pr.r[0])
+            .sum()
+    }
+
     /// Dust particle i's coupling to its gas over its pairs `pairs`, summed
     /// in their order; `gas` holds the velocities and the accelerations
     /// kicked outside the drag (the grain's own subtracted); `how`, the gas
@@ -556,7 +576,10 @@ impl DragPairs {
             _ => match c.a.try_inverse() {
                 // A^-1 sum m s r r^T v: the velocity eq. 16's pair sum implies
                 Some(inv) => (inv * c.f0, inv * c.f1),
-                None => (wv / w_sum.max(f64::MIN_POSITIVE), wa / w_sum.max(f64::MIN_POSITIVE)),
+                None => (
+                    wv / w_sum.max(f64::MIN_POSITIVE),
+                    wa / w_sum.max(f64::MIN_POSITIVE),
+                ),
             },
         };
         if let Some(rate) = rate {

@@ -165,6 +165,25 @@ pub fn disk_model(study: &Study) -> Option<PowerLawDisk> {
     })
 }
 
+/// The gas's pressure support eta in [lo, hi) AU from its rotation,
+/// `eta = (1 - (v_phi / v_K)^2) / 2` (median over the gas particles there).
+pub fn measured_eta(model: &PowerLawDisk, gas: &snapshot_data::PhaseData, lo: f64, hi: f64) -> f64 {
+    let v: Vec<f64> = (0..gas.len())
+        .filter(|&i| gas.r(i) >= lo * AU && gas.r(i) < hi * AU)
+        .map(|i| {
+            let r = gas.r(i);
+            let [x, y, _] = gas.pos[i];
+            let [u, w, _] = gas.vel[i];
+            let v_phi = (x * w - y * u) / r;
+            0.5 * (1.0 - (v_phi / model.v_kepler(r)).powi(2))
+        })
+        .collect();
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    median(v)
+}
+
 /// One dust run's snapshots: the first (dust just added), the one nearest
 /// 400 yr after, the final, and the list of every output.
 pub struct DustRun {
@@ -493,6 +512,29 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
     let (r_lo, r_hi) = (DISK_RANGE.0 * AU, DISK_RANGE.1 * AU);
     for d in &dust {
         let label = grain_label(d.size_cm / units::LENGTH_CM);
+        // grains the engine has ejected (positive energy about the star) at
+        // the end, and those the star accreted (physics: reported)
+        {
+            let last = &d.last;
+            let m_star = model.star_mass + last.accreted_g;
+            let n0 = d.first.dust.len().max(1) as f64;
+            let unbound = last.dust.unbound(m_star) as f64 / n0;
+            checks.push(check(
+                format!("unbound[{label}]"),
+                "dust particles with positive energy about the star at the end of the dust phase, over those added",
+                unbound,
+                format!("< {}", tol("audit_unbound_fraction")),
+                "audit_unbound_fraction",
+                unbound <= tol("audit_unbound_fraction"),
+            ));
+            let accreted = (d.first.dust.len() - last.dust.len()) as f64 / n0;
+            checks.push(reported(
+                format!("accreted[{label}]"),
+                "dust particles accreted by the star by the end of the dust phase, over those added (physics: not a check)",
+                "drift through the inner disk onto the star",
+                accreted,
+            ));
+        }
         let snap = &d.first;
         let field = GasField::new(&snap.gas);
         let mut ratios = Vec::new();
@@ -759,15 +801,27 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
     // ---- migration (claim 18) and the analytic drift ----
     for (b, &(lo, hi)) in DRIFT_BANDS.iter().enumerate() {
         let mut rates: Vec<(f64, f64, f64, f64)> = Vec::new(); // (size, measured slip, analytic, its standard error)
+                                                               // the gas's own pressure support in the band, from its rotation when
+                                                               // the dust is added: v_phi = v_K sqrt(1 - 2 eta) (the SPH gas lags
+                                                               // Kepler by more than the model's eta where its velocity noise
+                                                               // supports it too, and the drift follows the gas's eta)
+        let rc = (lo * hi).sqrt() * AU;
+        let eta_gas = dust
+            .first()
+            .map_or(f64::NAN, |d| measured_eta(&model, &d.first.gas, lo, hi));
+        let eta = if eta_gas.is_finite() && eta_gas > 0.0 {
+            eta_gas
+        } else {
+            model.eta(rc)
+        };
         for d in &dust {
             let (slip, err) = d.drift_slip(lo, hi);
-            let rc = (lo * hi).sqrt() * AU;
             let st = model.omega(rc)
                 * dm::t_stop_h2(d.size_cm, 1.0, model.rho(rc, 0.0), model.sound_speed(rc)).0;
             rates.push((
                 d.size_cm,
                 slip,
-                drift::v_drift(st, model.eta(rc), model.v_kepler(rc)),
+                drift::v_drift(st, eta, model.v_kepler(rc)),
                 err,
             ));
         }
@@ -821,11 +875,15 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
             .min_by(|a, b| a.2.total_cmp(&b.2))
         {
             let ratio = best.1 / best.2;
+            let ratio_model = ratio * eta / model.eta(rc);
             checks.push(check(
                 format!("drift_rate_ratio[{}, {band}]", grain_label(best.0 / units::LENGTH_CM)),
-                "measured mean drift relative to the gas / Nakagawa-Weidenschilling at the band's centre, for the size nearest St = 1",
+                "measured mean drift relative to the gas / Nakagawa-Weidenschilling at the band's centre with the gas's measured eta, for the size nearest St = 1",
                 ratio,
-                "1 (x0.33-3)".into(),
+                format!(
+                    "1 (x0.33-3); eta_gas {:.2} x the model's, against which {ratio_model:.2}",
+                    eta / model.eta(rc)
+                ),
                 "audit_drift_rate_factor",
                 ratio > 0.0 && ratio.ln().abs() < tol("audit_drift_rate_factor").ln(),
             ));

@@ -49,6 +49,20 @@ impl PhaseData {
         let r = self.r(i).max(1e-300);
         (self.pos[i][0] * self.vel[i][0] + self.pos[i][1] * self.vel[i][1]) / r
     }
+    /// Specific orbital energy about the star of mass `m_star_g`, erg/g:
+    /// positive for a particle that is not bound to it.
+    pub fn specific_energy(&self, i: usize, m_star_g: f64) -> f64 {
+        let [x, y, z] = self.pos[i];
+        let [u, v, w] = self.vel[i];
+        let r = (x * x + y * y + z * z).sqrt().max(1e-300);
+        0.5 * (u * u + v * v + w * w) - crate::units::G_CGS * m_star_g / r
+    }
+    /// Number of particles with positive energy about a star of `m_star_g`.
+    pub fn unbound(&self, m_star_g: f64) -> usize {
+        (0..self.len())
+            .filter(|&i| self.specific_energy(i, m_star_g) > 0.0)
+            .count()
+    }
     /// Number of particles.
     pub fn len(&self) -> usize {
         self.mass.len()

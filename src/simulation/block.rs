@@ -634,7 +634,13 @@ impl Simulation {
                 let gas_vel: Vec<Vec3> = (0..n)
                     .into_par_iter()
                     .with_min_len(1024)
-                    .map(|j| if active[j] { p.vel[j] } else { self.vel_pred[j] })
+                    .map(|j| {
+                        if active[j] {
+                            p.vel[j]
+                        } else {
+                            self.vel_pred[j]
+                        }
+                    })
                     .collect();
                 self.open_drag_integrated(&dt, Some(&gas_vel));
             }

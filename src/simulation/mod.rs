@@ -948,7 +948,7 @@ impl Simulation {
     /// [`DragCoupling::Integrated`]: open the steps of length `dt[i]` of
     /// the dust particles (0: none), each against its gas moving with
     /// `gas_vel` (the particles' own velocities when `None`) and its
-    /// hydrodynamic and external accelerations, relative to the grain's: the velocity is set to the step's mean,
+    /// hydrodynamic acceleration, relative to the grain's: the velocity is set to the step's mean,
     /// with which the grain drifts, and the closing increment `end - mean`
     /// goes to `drag_close`, to be added when the step closes
     /// ([`Self::close_drag_integrated`]).
@@ -957,18 +957,18 @@ impl Simulation {
             return;
         };
         let p = &self.particles;
-        // what the step kicks outside the drag: the hydrodynamic and the
-        // external accelerations
-        let acc: Vec<Vec3> = p
-            .acc_hydro
-            .par_iter()
-            .zip(p.acc_ext.par_iter())
-            .with_min_len(1024)
-            .map(|(a, b)| a + b)
-            .collect();
-        let (steps, most) =
-            self.drag_pairs
-                .integrate(p, &p.vel, gas_vel.unwrap_or(&p.vel), &acc, &p.mass, dt, &dp);
+        // the gas field's acceleration at the grain is its hydrodynamic
+        // one (interpolated) plus the gravity at the grain itself, which the
+        // grain feels too: only the hydrodynamic accelerations enter
+        let (steps, most) = self.drag_pairs.integrate(
+            p,
+            &p.vel,
+            gas_vel.unwrap_or(&p.vel),
+            &p.acc_hydro,
+            &p.mass,
+            dt,
+            &dp,
+        );
         self.stats.drag_substeps = most;
         let p = &mut self.particles;
         for (i, st) in steps {

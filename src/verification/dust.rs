@@ -141,18 +141,19 @@ pub fn dusty_box(exp: &Experiment) -> Result<DustyBoxResult, RunError> {
     })
 }
 
-/// Mean over dust particles of the x-drag rate of the pair sums,
-/// `sum_b m_b s_ib x_ib^2`: the rate at which the discrete SPH drag relaxes a
-/// uniform x-velocity difference.
+/// Mean over dust particles of the rate at which the discrete SPH drag
+/// relaxes a uniform x-velocity difference: the pair sums' `sum_b m_b s_ib
+/// x_ib^2`, or, with the integrated coupling at the law's rate, the law's
+/// rate at the SPH densities ([`crate::drag_step::DragPairs::relaxation_rate_x`]).
 pub fn discrete_rate(sim: &Simulation) -> f64 {
     let p = &sim.particles;
-    let dp = sim.drag_pairs();
+    let pairs = sim.drag_pairs();
+    let Some(dp) = sim.params.drag else {
+        return 0.0;
+    };
     let (mut sum, mut n) = (0.0, 0usize);
     for i in (0..p.len()).filter(|&i| p.phase[i] == Phase::Dust) {
-        sum += dp.pairs[dp.start[i]..dp.start[i + 1]]
-            .iter()
-            .map(|pr| p.mass[pr.gas as usize] * pr.s * pr.r[0] * pr.r[0])
-            .sum::<f64>();
+        sum += pairs.relaxation_rate_x(p, i, &dp);
         n += 1;
     }
     sum / n as f64
@@ -570,7 +571,10 @@ pub fn settling(
     };
     // each grain's gas twin: the gas particle it was laid on
     let twins: std::collections::HashSet<u64> = z0.keys().map(|id| twin_of[id]).collect();
-    let tracer_ids: std::collections::HashSet<u64> = z0.keys().filter_map(|id| tracer_of.get(id).copied()).collect();
+    let tracer_ids: std::collections::HashSet<u64> = z0
+        .keys()
+        .filter_map(|id| tracer_of.get(id).copied())
+        .collect();
     let rms_tracers = |sim: &Simulation| {
         let p = &sim.particles;
         let (mut s, mut n) = (0.0, 0usize);
@@ -645,7 +649,10 @@ pub fn settling(
         out.max_relative_error_full = out.max_relative_error_full.max((m / qf - 1.0).abs());
         let g = rms_twins(&sim);
         let (rel, term) = if tracers {
-            (1.0 - m / rms_tracers(&sim), 1.0 - q / predict_tracers(sim.time))
+            (
+                1.0 - m / rms_tracers(&sim),
+                1.0 - q / predict_tracers(sim.time),
+            )
         } else {
             (1.0 - m / out.measured[0], 1.0 - q / out.predicted[0])
         };

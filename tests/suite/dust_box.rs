@@ -7,6 +7,7 @@ use crate::common::{experiment, tol};
 use dustsph::config::{
     DragLawConfig, DragScheme, Experiment, SetupConfig, SigmaReading, Subcycles,
 };
+use dustsph::drag_step::DragCoupling;
 use dustsph::physics::drag::law::Convention;
 use dustsph::physics::drag::OneWayDenominator;
 use dustsph::verification::dust::{self, DustyBoxResult};
@@ -47,8 +48,11 @@ fn case(
 /// The cubic-spline lattice sums behind the discrete drag rate, written out
 /// here independently of the engine: gas density sum S0 (cubic lattice,
 /// self included) and dust-gas sum S1 (lattice offset by half a cell), at
-/// h/dx = 1.2 / 2^(1/3) (h from the number density of both phases).
-fn lattice_rate_factor() -> f64 {
+/// h/dx = 1.2 / 2^(1/3) (h from the number density of both phases). The
+/// pair sums relax at S1 / S0^2 of the exact rate; the integrated coupling
+/// without back-reaction relaxes at the law's rate K / rho_d with the SPH
+/// dust density, 1 / S0 of it.
+fn lattice_rate_factor(back_reaction: bool) -> f64 {
     let w = |q: f64| {
         let s = 1.0 / std::f64::consts::PI;
         if q < 1.0 {
@@ -71,8 +75,12 @@ fn lattice_rate_factor() -> f64 {
             }
         }
     }
-    // rate = K/(rho_d S0 rho_g S0) * rho_g S1 / (K/rho_d)
-    s1 / (s0 * s0)
+    if back_reaction {
+        // rate = K/(rho_d S0 rho_g S0) * rho_g S1 / (K/rho_d)
+        s1 / (s0 * s0)
+    } else {
+        1.0 / s0
+    }
 }
 
 fn check(label: &str, r: &DustyBoxResult, back_reaction: bool) {
@@ -101,12 +109,15 @@ fn check(label: &str, r: &DustyBoxResult, back_reaction: bool) {
 
 #[test]
 fn dustybox_matches_the_exact_decay_over_the_matrix() {
-    let lattice = lattice_rate_factor();
     for scheme in [DragScheme::Monaghan1997, DragScheme::Exponential] {
+        // sub-steps of t_s/250: one implicit step of the whole system (the
+        // integrated coupling) errs (ds / 2 t_s) (t / t_s) e^(-t/t_s), at
+        // most 0.18 ds / t_s = 7.4e-4 here
         let sub = Subcycles::Auto {
-            max_dt_over_ts: 0.005,
+            max_dt_over_ts: 0.004,
         };
         for back_reaction in [false, true] {
+            let lattice = lattice_rate_factor(back_reaction);
             for eps in [0.01, 1.0] {
                 for ts_over_dt in [0.1, 1.0, 10.0, 100.0] {
                     let r = dust::dusty_box(&case(scheme, back_reaction, eps, ts_over_dt, sub))
@@ -152,6 +163,9 @@ fn sigma_equal_to_the_dimension_is_the_reading_that_decays_at_the_exact_rate() {
         100.0,
         Subcycles::Fixed { count: 1 },
     );
+    // sigma is eq. 16's: it sets the pair sums of the paper's operator
+    // (the integrated coupling relaxes at the law's own rate)
+    e.physics.drag.as_mut().unwrap().coupling = Some(DragCoupling::OperatorSplit);
     let right = dust::dusty_box(&e).unwrap();
     e.physics.drag.as_mut().unwrap().sigma = SigmaReading::InverseDimension;
     let wrong = dust::dusty_box(&e).unwrap();

@@ -138,7 +138,9 @@ fn measure(scheme: DragScheme, coupling: DragCoupling, target: GasVelocityAtGrai
     let dp = params(scheme, coupling, target);
     let sim = sheared_box(dp);
     let p = &sim.particles;
-    let dust: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Dust).collect();
+    let dust: Vec<usize> = (0..p.len())
+        .filter(|&i| p.phase[i] == Phase::Dust)
+        .collect();
     let forward = dust_after(&sim, sim.drag_pairs(), &dp, 1.0);
     let backward = dust_after(&sim, &reversed(sim.drag_pairs()), &dp, 1.0);
     let (mut err, mut order) = (0.0f64, 0.0f64);
@@ -168,7 +170,10 @@ fn stiff_grain_in_shear_moves_with_the_kernel_weighted_gas_in_any_pair_order() {
              operator split {err_split:.2e}, order {order_split:.1e}"
         );
         assert!(err < tol("shear_stiff_dust_velocity"), "{scheme:?}: {err}");
-        assert!(order < tol("drag_pair_order_roundoff"), "{scheme:?}: {order}");
+        assert!(
+            order < tol("drag_pair_order_roundoff"),
+            "{scheme:?}: {order}"
+        );
         // the pair sweep is what the integrated coupling replaces: its answer
         // depends on the order of the pairs by more than the bar above
         assert!(

@@ -160,7 +160,11 @@ pub fn phi(z: f64) -> [f64; 4] {
 pub fn exact(c: &Coupling, u0: Vec3, dt: f64) -> SlipStep {
     let eig = SymmetricEigen::new(c.a);
     let q = eig.eigenvectors;
-    let (u, f0, f1) = (q.transpose() * u0, q.transpose() * c.f0, q.transpose() * c.f1);
+    let (u, f0, f1) = (
+        q.transpose() * u0,
+        q.transpose() * c.f0,
+        q.transpose() * c.f1,
+    );
     let (mut end, mut mean) = (Vec3::zeros(), Vec3::zeros());
     for k in 0..3 {
         let lambda = eig.eigenvalues[k].max(0.0);
