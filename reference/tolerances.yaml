@@ -158,9 +158,9 @@ disk_scale_height:
   reason: "the bar itself; the rms of N Gaussian samples scatters by 1/sqrt(2N) = 2.6% in the sparsest bin (~700 particles at 5-7 AU)"
 
 settling_vs_full_equation:
-  value: 7.0e-2
-  source: "the vertical equation of motion of each tracked grain from rest, z'' = -Omega^2 z - z'/t_s(z), t_s(z) = t_s0 exp(z^2/2H^2) (Epstein, paper eq. 20), integrated by RK4; rms height of the grains starting below 1.5 H, sampled 8 times over 3 code units (2.2 e-folds); measured max 5.4e-2 (the layer settles slightly faster, growing to -5% at the end)"
-  reason: "measured + 30%. What remains is SPH discretisation: the drag pair sum on the relaxed column differs from the continuum by a few per cent (the lattice sum of the drag kernel; 0.3% on a cubic lattice, up to 14% for a grain falling along a lattice line, which the quasi-random grain offsets average out). Breaking the drag (sigma = 1/3) makes the layer settle ~9x slower and fails by > 1"
+  value: 2.0e-2
+  source: "the vertical equation of motion of each tracked grain from rest, z'' = -Omega^2 z - z'/t_s(z), t_s(z) = t_s0 exp(z^2/2H^2) (Epstein, paper eq. 20), integrated by RK4; rms height of the grains starting below 1.5 H, sampled 8 times over 3 code units (2.2 e-folds); measured max 8.4e-3 with the integrated drag (issue 19; 5.4e-2 with the operator-split drag, the layer settling faster)"
+  reason: "TIGHTENED from 7e-2 (issue 19): measured 8.4e-3 x 2.4. What remains is SPH discretisation: t_s from the SPH gas density at the grain against the model's Gaussian, and the gas's pressure acceleration interpolated to the grain. With drag.rate: pair_sum or the operator-split drag the pair sum's rate differs from the law by a few per cent (0.3% on a cubic lattice, up to 14% for a grain falling along a lattice line), and sigma = 1/3 makes the layer settle ~9x slower and fails by > 1; with the default rate (the law's) sigma does not enter the one-way drag"
 
 settling_vs_terminal_velocity:
   value: 1.3e-1

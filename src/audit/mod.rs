@@ -206,15 +206,19 @@ pub struct DustRun {
 impl DustRun {
     /// Mean radial displacement rate (cm/s) of the dust minus the gas, with
     /// its standard error, for the particles that start in [lo, hi) AU,
-    /// from the dust's addition to the end (particles tracked by id).
+    /// from the dust's addition to the end (particles tracked by id). A
+    /// particle the star accreted counts as having reached r = 0 at the end
+    /// (a lower bound on its drift): left out, the fastest drifters of a
+    /// band would vanish from its mean.
     pub fn drift_slip(&self, lo: f64, hi: f64) -> (f64, f64) {
         let dt = (self.last.time_yr - self.first.time_yr) * YR;
         let rate = |a: &snapshot_data::PhaseData, b: &snapshot_data::PhaseData| {
-            let m0: BTreeMap<u64, f64> = (0..a.len()).map(|i| (a.id[i], a.r(i))).collect();
-            let v: Vec<f64> = (0..b.len())
+            let r_end: BTreeMap<u64, f64> = (0..b.len()).map(|i| (b.id[i], b.r(i))).collect();
+            let v: Vec<f64> = (0..a.len())
                 .filter_map(|i| {
-                    let r0 = *m0.get(&b.id[i])?;
-                    (r0 >= lo * AU && r0 < hi * AU).then(|| (b.r(i) - r0) / dt)
+                    let r0 = a.r(i);
+                    let r1 = r_end.get(&a.id[i]).copied().unwrap_or(0.0);
+                    (r0 >= lo * AU && r0 < hi * AU).then(|| (r1 - r0) / dt)
                 })
                 .collect();
             let n = v.len().max(2) as f64;

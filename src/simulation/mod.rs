@@ -958,17 +958,27 @@ impl Simulation {
         };
         let p = &self.particles;
         // the gas field's acceleration at the grain is its hydrodynamic
-        // one (interpolated) plus the gravity at the grain itself, which the
-        // grain feels too: only the hydrodynamic accelerations enter
-        let (steps, most) = self.drag_pairs.integrate(
-            p,
-            &p.vel,
-            gas_vel.unwrap_or(&p.vel),
-            &p.acc_hydro,
-            &p.mass,
-            dt,
-            &dp,
-        );
+        // one (interpolated) plus the external field at the grain itself,
+        // which the grain feels too where it acts on both phases (the star):
+        // the hydrodynamic accelerations enter, and, for a grain, whatever of
+        // the external field acts on the gas and not on it (a uniform field
+        // on the dust alone), with the sign of a grain acceleration
+        let ext = self.external_field();
+        let acc: Vec<Vec3> = (0..p.len())
+            .into_par_iter()
+            .with_min_len(1024)
+            .map(|i| {
+                if p.phase[i] == Phase::Dust && ext.any() {
+                    let x = p.pos[i];
+                    p.acc_hydro[i] - (ext.at(x, Phase::Gas) - ext.at(x, Phase::Dust))
+                } else {
+                    p.acc_hydro[i]
+                }
+            })
+            .collect();
+        let (steps, most) =
+            self.drag_pairs
+                .integrate(p, &p.vel, gas_vel.unwrap_or(&p.vel), &acc, &p.mass, dt, &dp);
         self.stats.drag_substeps = most;
         let p = &mut self.particles;
         for (i, st) in steps {
