@@ -72,7 +72,7 @@ dustybox_rate_factor_lattice:
 dustybox_velocity_vs_discrete:
   value: 1.0e-3
   source: "issue 3 bar: velocity error against the exact decay at most 1e-3 of dv0 up to t = 5 t_s; here against the exact decay at the discrete SPH rate (previous entry)"
-  reason: "the bar itself, applied to the time integration: implicit pair sweeps with automatic sub-steps of at most t_s/200 (first-order error ~0.37 x sub-step / (2 t_s) = 9e-4 at worst); measured <= 7e-4"
+  reason: "the bar itself, applied to the time integration: implicit steps with automatic sub-steps of at most t_s/250 (t_s/200 before issue 19: one implicit step of a grain's whole 3x3 system, the integrated coupling, errs (ds / 2 t_s)(t / t_s) e^(-t/t_s) <= 7.4e-4, where many small pair updates erred less); measured <= 7.3e-4"
 
 dustybox_velocity_vs_exact:
   value: 1.6e-3
