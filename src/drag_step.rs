@@ -481,6 +481,7 @@ impl DragPairs {
     /// scheme). A gather per dust particle over its pairs in gas-index
     /// order: independent of the thread count, and of the pairs' order to
     /// round-off.
+    #[allow(clippy::too_many_arguments)]
     pub fn integrate(
         &self,
         p: &Particles,
@@ -498,7 +499,7 @@ impl DragPairs {
             .with_min_len(256)
             .filter_map(|i| {
                 let pairs = &self.pairs[self.start[i]..self.start[i + 1]];
-                if !(dt[i] > 0.0) || pairs.is_empty() {
+                if dt[i].is_nan() || dt[i] <= 0.0 || pairs.is_empty() {
                     return None;
                 }
                 let rate = (dp.rate == DragRate::Law).then(|| law_rate(p, i, dp));

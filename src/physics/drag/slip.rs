@@ -224,7 +224,7 @@ mod tests {
     fn phi_functions_are_continuous_at_the_series_switch() {
         for z in [-0.4999999, -0.5000001, -2.0, -30.0, -1e-9] {
             let [p0, p1, p2, p3] = phi(z);
-            let em1 = (z as f64).exp_m1();
+            let em1 = z.exp_m1();
             assert!((p0 - z.exp()).abs() < 1e-14);
             assert!((p1 - em1 / z).abs() < 1e-12 * p1.abs().max(1.0));
             if z.abs() > 1e-3 {
