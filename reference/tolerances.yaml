@@ -323,3 +323,8 @@ audit_unbound_fraction:
   value: 1.0e-3
   source: "issue 19 and 21 bar: unbound grains (positive energy about the star, the star's mass with what it accreted) at the end of each dust run, over the grains added, at most 0.1% at every profile"
   reason: "the bar itself. No grain of a disk with 1% dust and no back-reaction can gain energy from the gas beyond the gas's own kinetic noise (sigma_v ~ 0.5 c_s << v_K); an unbound grain is an integration error. 1.4-1.8% of the 1-10 um grains were unbound after 4000 yr at the quick profile with the operator-split drag"
+
+disk_drift_fraction_min:
+  value: 0.3
+  source: "tests/suite/dust_drift.rs: 10 um and 100 um grains with tracer twins 1000x smaller on the smoke profile's relaxed disk (1000 gas, 2000 yr), the dust stage's physics, 200 yr; median radial displacement relative to the tracers in 40-80 and 80-150 AU over the terminal drift -2 eta v_K St, eta the median of (1 - (v_phi/v_K)^2)/2 of the gas particles the grains were laid on; measured 0.44-0.61 (Monaghan 1997), 0.41-0.59 (exponential)"
+  reason: "a lower bound, not a tolerance about 1: the smoke gas is held up by its velocity noise (its pressure acceleration at the grains points inwards, eta_P ~ -0.007, while its rotation gives eta 0.034-0.041), and grains that follow the kernel-weighted gas inherit part of that noise and of its support; what fraction is the SPH disk's property, not the drag's. The bound catches a drift lost or reversed (no drag, a flipped sign); the upper bound 1 (the full support) a drift too fast"

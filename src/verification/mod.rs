@@ -1,6 +1,7 @@
 //! Measurements of the verification experiments against their exact
 //! answers. Tests assert on these numbers; `dustsph verify` prints them.
 
+pub mod disk_drift;
 pub mod dust;
 
 use crate::analysis;

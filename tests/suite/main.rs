@@ -13,6 +13,7 @@ mod disk_ics;
 mod disk_smoke;
 mod dust_box;
 mod dust_conservation;
+mod dust_drift;
 mod dust_law;
 mod dust_settling;
 mod dust_shear;
