@@ -50,7 +50,11 @@ stages:
     physics:
       <<: *gas
       # Epstein or Stokes per particle; the paper's drag sub-cycles
-      # 1 / 5 / 25 / 100 for >= 1 mm / 100 um / 10 um / 1 um; no back-reaction
+      # 1 / 5 / 25 / 100 for >= 1 mm / 100 um / 10 um / 1 um; no back-reaction,
+      # so the drag is integrated with the gas motion it couples to (coupling:
+      # integrated, the default: grains with t_s << dt move at the terminal
+      # velocity; coupling: operator_split is the paper's split, which made
+      # them settle several times too fast; CHANGELOG, issue 19)
       drag: { law: { kind: physical }, subcycles: { kind: paper } }
     integrator:
       duration: 8000 yr
