@@ -317,7 +317,7 @@ drag_pair_order_roundoff:
 settling_small_grains_vs_terminal:
   value: 1.0e-1
   source: "issue 19 bar: experiments/verification/settling_small.yaml (8 gas per column, Courant 0.6: Omega dt = 0.13) with Omega t_s = 2e-3, 1e-4, 1e-5; the settled fraction relative to tracer grains 1000x smaller laid beside them, 1 - z_rms,d / z_rms,tracer, against the terminal-velocity solution of each grain and its tracer, at each of 8 outputs over 3 code units (tests/suite/dust_settling.rs). Measured max 5.6e-2 (Monaghan 1997, one step), 5.3e-2 and 2.1e-2 (exponential) at 1e-5"
-  reason: "the bar itself. What remains is the SPH gas density at the grain (t_s from eq. 19 at rho_SPH, the terminal solution at the model's Gaussian) in a column resolved by 8 particles. The paper's operator-split drag fails by > 1 (the grain drifts with the slip of g dt / 2), and the integrated coupling with drag.rate: pair_sum (eq. 16's projected rate, 0.8 of the law vertically in the stretched column) settles 20% fast"
+  reason: "the bar itself. What remains is the SPH gas density at the grain (t_s from eq. 19 at rho_SPH, the terminal solution at the model's Gaussian) in a column resolved by 8 particles. The paper's operator-split drag fails by > 1 (the grain drifts with the slip of g dt / 2), and the integrated coupling with drag.rate: pair_sum (eq. 16's projected rate, 0.8 of the law vertically in the stretched column) settles 20% fast. Mutations of the integrated coupling, each run once: the gas's relative acceleration with a flipped sign fails by 0.28, the law's rate halved by 0.93, the grain drifting with its end velocity instead of the step's mean by 0.59"
 
 audit_unbound_fraction:
   value: 1.0e-3
