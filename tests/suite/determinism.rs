@@ -67,3 +67,66 @@ fn dusty_runs_are_bitwise_identical_on_one_and_two_threads() {
         );
     }
 }
+
+/// The paper's dust stage (block steps, the integrated drag, a live star)
+/// on a short relaxation of the smoke disk: bitwise the same on one and two
+/// threads.
+#[test]
+fn block_dust_disk_with_integrated_drag_is_bitwise_identical_on_one_and_two_threads() {
+    use dustsph::config::study::Study;
+    let s = Study::load(
+        &crate::common::root().join("experiments/paper/lowres.yaml"),
+        Some("smoke"),
+    )
+    .unwrap();
+    let mut relax = s
+        .runs
+        .iter()
+        .find(|r| r.stage == "relax")
+        .unwrap()
+        .experiment
+        .clone();
+    relax.integrator.t_end = dustsph::units::years_to_code(100.0);
+    let dust = s
+        .runs
+        .iter()
+        .find(|r| r.stage == "dust" && r.experiment.add_dust.is_some())
+        .unwrap()
+        .experiment
+        .clone();
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let mut gas = runner::build(&relax).unwrap();
+            gas.run_until(relax.integrator.t_end, &mut []).unwrap();
+            let mut p = gas.particles.clone();
+            runner::add_dust(&mut p, dust.add_dust.as_ref().unwrap());
+            let mut sim = Simulation::new(
+                p,
+                gas.domain,
+                runner::eos_of(&dust.physics.eos),
+                runner::params_of(&dust),
+                gas.star,
+            );
+            sim.time = gas.time;
+            sim.initialise().unwrap();
+            sim.run_until(sim.time + dustsph::units::years_to_code(100.0), &mut [])
+                .unwrap();
+            sim
+        })
+    };
+    let (a, b) = (run(1), run(2));
+    eprintln!("{} cycles, {} ticks", a.step, a.stats.ticks);
+    assert!(a.stats.ticks > 10, "{} ticks", a.stats.ticks);
+    assert!(
+        a.particles.drag_close.iter().all(|d| d.norm() == 0.0),
+        "synchronised: no drag increment due"
+    );
+    assert!(
+        state_bits(&a) == state_bits(&b),
+        "1- and 2-thread runs differ"
+    );
+}
