@@ -461,37 +461,40 @@ impl DragPairs {
     }
 
     /// [`DragCoupling::Integrated`]: each dust particle i with `dt[i] > 0`
-    /// and pairs, integrated over `dt[i]` against all its gas neighbours at
-    /// once, the gas moving with velocity `gas_vel[b]` (see
-    /// [`crate::physics::drag::slip`]). `acc[j]` is every particle's
-    /// hydrodynamic acceleration, which the step kicks outside this
-    /// operator, as it does gravity. Following the grain, the gas velocity
-    /// at its position changes at the gas's acceleration there: gravity at
-    /// the grain, which the grain feels alike, plus the gas's hydrodynamic
-    /// acceleration interpolated to the grain. Relative to the grain, the
-    /// gas thus accelerates at that interpolated hydrodynamic acceleration
-    /// less the grain's own, and the grain's terminal slip is `t_s` times
-    /// the difference: in a disk in hydrostatic balance, the pressure
-    /// support the gas has and the grain lacks. (The gas particles' own
-    /// gravity must not be interpolated instead: where a kernel spans a
-    /// range of radii, the mean of `1/r^2` over it is not the gravity at
-    /// the grain, and grains in the inner disk were flung out.)
+    /// and pairs, integrated over `dt[i]` from its velocity in `p` against
+    /// all its gas neighbours at once, gas particle b moving with velocity
+    /// `gas_vel(b)` (see [`crate::physics::drag::slip`]). `acc(j)` is a
+    /// particle's acceleration that the step kicks outside this operator
+    /// and that the gas at a grain does not share with it: the
+    /// hydrodynamic one (and, for a grain, a field on the dust alone).
+    /// Following the grain, the gas velocity at its position changes at the
+    /// gas's acceleration there: gravity at the grain, which the grain
+    /// feels alike, plus the gas's hydrodynamic acceleration interpolated
+    /// to the grain. Relative to the grain, the gas thus accelerates at
+    /// that interpolated acceleration less the grain's own, and the grain's
+    /// terminal slip is `t_s` times the difference: in a disk in
+    /// hydrostatic balance, the pressure support the gas has and the grain
+    /// lacks. (The gas particles' own gravity must not be interpolated
+    /// instead: where a kernel spans a range of radii, the mean of `1/r^2`
+    /// over it is not the gravity at the grain, and grains in the inner
+    /// disk were flung out.)
     /// Returns, in particle order, each particle's index and its mean and
     /// end velocities, and the largest sub-step count (1 for the exact
     /// scheme). A gather per dust particle over its pairs in gas-index
     /// order: independent of the thread count, and of the pairs' order to
     /// round-off.
-    #[allow(clippy::too_many_arguments)]
-    pub fn integrate(
+    pub fn integrate<G, A>(
         &self,
         p: &Particles,
-        vel: &[Vec3],
-        gas_vel: &[Vec3],
-        acc: &[Vec3],
-        mass: &[f64],
+        gas_vel: G,
+        acc: A,
         dt: &[f64],
         dp: &DragParams,
-    ) -> (Vec<(usize, SlipStep)>, u32) {
+    ) -> (Vec<(usize, SlipStep)>, u32)
+    where
+        G: Fn(usize) -> Vec3 + Sync,
+        A: Fn(usize) -> Vec3 + Sync,
+    {
         let n_dust = self.start.len().saturating_sub(1);
         let paper_denominator = dp.one_way == OneWayDenominator::Paper;
         let out: Vec<(usize, SlipStep, u32)> = (0..n_dust)
@@ -503,19 +506,20 @@ impl DragPairs {
                     return None;
                 }
                 let rate = (dp.rate == DragRate::Law).then(|| law_rate(p, i, dp));
-                let c = self.coupling(
+                let c = coupling(
+                    p,
                     i,
                     pairs,
-                    (gas_vel, acc),
-                    mass,
+                    (&gas_vel, &acc),
                     paper_denominator,
                     (dp.gas_velocity, rate),
                 );
+                let v = p.vel[i];
                 Some(match dp.scheme {
-                    DragScheme::Exponential => (i, slip::exact(&c, vel[i], dt[i]), 1),
+                    DragScheme::Exponential => (i, slip::exact(&c, v, dt[i]), 1),
                     DragScheme::Monaghan1997 => {
                         let n = self.substeps(dt[i], dp);
-                        (i, slip::backward_euler(&c, vel[i], dt[i], n), n)
+                        (i, slip::backward_euler(&c, v, dt[i], n), n)
                     }
                 })
             })
@@ -538,58 +542,6 @@ impl DragPairs {
             .sum()
     }
 
-    /// Dust particle i's coupling to its gas over its pairs `pairs`, summed
-    /// in their order; `gas` holds the velocities and the accelerations
-    /// kicked outside the drag (the grain's own subtracted); `how`, the gas
-    /// velocity the grain relaxes to and the isotropic rate replacing the
-    /// pair sum's, if any.
-    fn coupling(
-        &self,
-        i: usize,
-        pairs: &[DragPair],
-        gas: (&[Vec3], &[Vec3]),
-        mass: &[f64],
-        paper_denominator: bool,
-        how: (GasVelocityAtGrain, Option<f64>),
-    ) -> Coupling {
-        let (target, rate) = how;
-        let (gas_vel, gas_acc) = gas;
-        let mut c = Coupling::zero();
-        let (mut w_sum, mut wv, mut wa) = (0.0, Vec3::zeros(), Vec3::zeros());
-        for pr in pairs {
-            let g = pr.gas as usize;
-            c.add_pair(
-                mass[g],
-                mass[i],
-                pr.s,
-                pr.r,
-                gas_vel[g],
-                gas_acc[g],
-                paper_denominator,
-            );
-            w_sum += pr.w;
-            wv += gas_vel[g] * pr.w;
-            wa += gas_acc[g] * pr.w;
-        }
-        // the gas velocity and acceleration the grain relaxes to
-        let (v_to, a_to) = match target {
-            GasVelocityAtGrain::KernelWeighted if w_sum > 0.0 => (wv / w_sum, wa / w_sum),
-            _ => match c.a.try_inverse() {
-                // A^-1 sum m s r r^T v: the velocity eq. 16's pair sum implies
-                Some(inv) => (inv * c.f0, inv * c.f1),
-                None => (
-                    wv / w_sum.max(f64::MIN_POSITIVE),
-                    wa / w_sum.max(f64::MIN_POSITIVE),
-                ),
-            },
-        };
-        if let Some(rate) = rate {
-            c.isotropic(rate);
-        }
-        c.relax_to(v_to, a_to - gas_acc[i]);
-        c
-    }
-
     fn sweep<S: PairScheme>(&self, vel: &mut [Vec3], mass: &[f64], dt: f64, dp: &DragParams) {
         let (br, ow) = (dp.back_reaction, dp.one_way);
         if br {
@@ -606,6 +558,95 @@ impl DragPairs {
             vel.copy_from_slice(&new);
         }
     }
+}
+
+/// Dust particle i's coupling to its gas over its pairs `pairs`, summed in
+/// their order; `gas` gives the gas velocities and the accelerations kicked
+/// outside the drag (the grain's own subtracted); `how`, the gas velocity
+/// the grain relaxes to and the isotropic rate replacing the pair sum's, if
+/// any. With the law's rate and the kernel-weighted velocity (the defaults)
+/// the pair sum's matrices are not needed, and not summed.
+fn coupling<G, A>(
+    p: &Particles,
+    i: usize,
+    pairs: &[DragPair],
+    gas: (&G, &A),
+    paper_denominator: bool,
+    how: (GasVelocityAtGrain, Option<f64>),
+) -> Coupling
+where
+    G: Fn(usize) -> Vec3,
+    A: Fn(usize) -> Vec3,
+{
+    let (target, rate) = how;
+    let (gas_vel, gas_acc) = gas;
+    let mass = &p.mass;
+    let (mut w_sum, mut wv, mut wa) = (0.0, Vec3::zeros(), Vec3::zeros());
+    for pr in pairs {
+        let g = pr.gas as usize;
+        w_sum += pr.w;
+        wv += gas_vel(g) * pr.w;
+        wa += gas_acc(g) * pr.w;
+    }
+    let kernel_weighted = target == GasVelocityAtGrain::KernelWeighted && w_sum > 0.0;
+    let mut c = Coupling::zero();
+    let (v_to, a_to) = match (rate, kernel_weighted) {
+        (Some(rate), true) => {
+            // the law's rate, isotropic; the implicit denominator's ratio
+            // to it is the pairs' (1 but for the paper's one-way reading)
+            let ratio = if paper_denominator {
+                let (mut sum, mut sum_impl) = (0.0, 0.0);
+                for pr in pairs {
+                    let m_gas = mass[pr.gas as usize];
+                    let r2 = pr.r.norm_squared();
+                    sum += m_gas * pr.s * r2;
+                    sum_impl += (m_gas + mass[i]) * pr.s * r2;
+                }
+                if sum > 0.0 {
+                    sum_impl / sum
+                } else {
+                    1.0
+                }
+            } else {
+                1.0
+            };
+            c.set_isotropic(rate, ratio);
+            (wv / w_sum, wa / w_sum)
+        }
+        _ => {
+            for pr in pairs {
+                let g = pr.gas as usize;
+                c.add_pair(
+                    mass[g],
+                    mass[i],
+                    pr.s,
+                    pr.r,
+                    gas_vel(g),
+                    gas_acc(g),
+                    paper_denominator,
+                );
+            }
+            // the gas velocity and acceleration the grain relaxes to
+            let to = if kernel_weighted {
+                (wv / w_sum, wa / w_sum)
+            } else {
+                match c.a.try_inverse() {
+                    // A^-1 sum m s r r^T v: the velocity eq. 16's pair sum implies
+                    Some(inv) => (inv * c.f0, inv * c.f1),
+                    None => (
+                        wv / w_sum.max(f64::MIN_POSITIVE),
+                        wa / w_sum.max(f64::MIN_POSITIVE),
+                    ),
+                }
+            };
+            if let Some(rate) = rate {
+                c.isotropic(rate);
+            }
+            to
+        }
+    };
+    c.relax_to(v_to, a_to - gas_acc(i));
+    c
 }
 
 /// Dust particle i's relative-velocity decay rate without back-reaction,

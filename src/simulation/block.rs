@@ -58,7 +58,7 @@
 //! the next step's integration relaxes within t_s.
 
 use super::pair_kicks::PairClock;
-use super::{ExternalField, RunError, Simulation, TreeMode};
+use super::{ExternalField, GasVelocities, RunError, Simulation, TreeMode};
 use crate::integrator::timestep;
 use crate::kernel::Kernel;
 use crate::neighbours::{KdTree, NeighbourLists};
@@ -309,7 +309,7 @@ impl Simulation {
         if self.drag_integrated() {
             let t_drag = std::time::Instant::now();
             let len: Vec<f64> = half.iter().map(|h| 2.0 * h).collect();
-            self.open_drag_integrated(&len, None);
+            self.open_drag_integrated(&len, GasVelocities::Current);
             self.stats.drag_s += t_drag.elapsed().as_secs_f64();
         } else if let Some(dp) = self.params.drag {
             let t_drag = std::time::Instant::now();
@@ -622,7 +622,7 @@ impl Simulation {
         // velocity)
         if self.drag_integrated() {
             let t_drag = std::time::Instant::now();
-            self.close_drag_integrated(Some(&active));
+            self.close_drag_integrated(Some(&idx));
             if !last {
                 let p = &self.particles;
                 let mut dt = vec![0.0; n];
@@ -631,18 +631,7 @@ impl Simulation {
                         dt[i] = new_len(new_bin[i]);
                     }
                 }
-                let gas_vel: Vec<Vec3> = (0..n)
-                    .into_par_iter()
-                    .with_min_len(1024)
-                    .map(|j| {
-                        if active[j] {
-                            p.vel[j]
-                        } else {
-                            self.vel_pred[j]
-                        }
-                    })
-                    .collect();
-                self.open_drag_integrated(&dt, Some(&gas_vel));
+                self.open_drag_integrated(&dt, GasVelocities::PredictedUnless(&active));
             }
             self.stats.drag_s += t_drag.elapsed().as_secs_f64();
         } else if let Some(dp) = self.params.drag {

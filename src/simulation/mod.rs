@@ -422,6 +422,16 @@ struct LeafDensity {
     candidates: u64,
 }
 
+/// The gas velocities the integrated drag opens a step against.
+#[derive(Clone, Copy)]
+pub(crate) enum GasVelocities<'a> {
+    /// The particles' own (a synchronised state).
+    Current,
+    /// The predicted velocities, but the particles' own where `active`
+    /// (inside a block cycle: the gas whose step closed at this tick).
+    PredictedUnless(&'a [bool]),
+}
+
 /// Sum of `f(i)` for i in 0..n, in fixed chunks so that the result does not
 /// depend on the thread count.
 fn det_sum_vec3<F: Fn(usize) -> Vec3 + Sync>(n: usize, f: F) -> Vec3 {
@@ -946,17 +956,23 @@ impl Simulation {
     }
 
     /// [`DragCoupling::Integrated`]: open the steps of length `dt[i]` of
-    /// the dust particles (0: none), each against its gas moving with
-    /// `gas_vel` (the particles' own velocities when `None`) and its
-    /// hydrodynamic acceleration, relative to the grain's: the velocity is set to the step's mean,
+    /// the dust particles (0: none), each against its gas moving with the
+    /// velocities `gas_vel` names and its hydrodynamic acceleration,
+    /// relative to the grain's: the velocity is set to the step's mean,
     /// with which the grain drifts, and the closing increment `end - mean`
     /// goes to `drag_close`, to be added when the step closes
     /// ([`Self::close_drag_integrated`]).
-    pub(crate) fn open_drag_integrated(&mut self, dt: &[f64], gas_vel: Option<&[Vec3]>) {
+    pub(crate) fn open_drag_integrated(&mut self, dt: &[f64], gas_vel: GasVelocities) {
         let Some(dp) = self.params.drag else {
             return;
         };
         let p = &self.particles;
+        let vel_pred = &self.vel_pred;
+        let gas_vel = |j: usize| match gas_vel {
+            GasVelocities::Current => p.vel[j],
+            GasVelocities::PredictedUnless(active) if !active[j] => vel_pred[j],
+            GasVelocities::PredictedUnless(_) => p.vel[j],
+        };
         // the gas field's acceleration at the grain is its hydrodynamic
         // one (interpolated) plus the external field at the grain itself,
         // which the grain feels too where it acts on both phases (the star):
@@ -964,21 +980,16 @@ impl Simulation {
         // the external field acts on the gas and not on it (a uniform field
         // on the dust alone), with the sign of a grain acceleration
         let ext = self.external_field();
-        let acc: Vec<Vec3> = (0..p.len())
-            .into_par_iter()
-            .with_min_len(1024)
-            .map(|i| {
-                if p.phase[i] == Phase::Dust && ext.any() {
-                    let x = p.pos[i];
-                    p.acc_hydro[i] - (ext.at(x, Phase::Gas) - ext.at(x, Phase::Dust))
-                } else {
-                    p.acc_hydro[i]
-                }
-            })
-            .collect();
-        let (steps, most) =
-            self.drag_pairs
-                .integrate(p, &p.vel, gas_vel.unwrap_or(&p.vel), &acc, &p.mass, dt, &dp);
+        let with_ext = ext.any();
+        let acc = |i: usize| {
+            if with_ext && p.phase[i] == Phase::Dust {
+                let x = p.pos[i];
+                p.acc_hydro[i] - (ext.at(x, Phase::Gas) - ext.at(x, Phase::Dust))
+            } else {
+                p.acc_hydro[i]
+            }
+        };
+        let (steps, most) = self.drag_pairs.integrate(p, gas_vel, acc, dt, &dp);
         self.stats.drag_substeps = most;
         let p = &mut self.particles;
         for (i, st) in steps {
@@ -987,15 +998,18 @@ impl Simulation {
         }
     }
 
-    /// Close the integrated drag of the particles marked in `which` (all
-    /// when `None`): add their due increment.
-    pub(crate) fn close_drag_integrated(&mut self, which: Option<&[bool]>) {
+    /// Close the integrated drag of the particles `which` (all when
+    /// `None`): add their due increment.
+    pub(crate) fn close_drag_integrated(&mut self, which: Option<&[usize]>) {
         let p = &mut self.particles;
-        for i in 0..p.len() {
-            if which.is_none_or(|w| w[i]) {
-                p.vel[i] += p.drag_close[i];
-                p.drag_close[i] = Vec3::zeros();
-            }
+        let n = p.len();
+        let mut close = |i: usize| {
+            p.vel[i] += p.drag_close[i];
+            p.drag_close[i] = Vec3::zeros();
+        };
+        match which {
+            Some(idx) => idx.iter().for_each(|&i| close(i)),
+            None => (0..n).for_each(close),
         }
     }
 
@@ -1101,7 +1115,7 @@ impl Simulation {
         let integrated = self.drag_integrated();
         if integrated {
             let dts = vec![dt; self.particles.len()];
-            self.open_drag_integrated(&dts, None);
+            self.open_drag_integrated(&dts, GasVelocities::Current);
         } else {
             self.apply_drag(half);
         }

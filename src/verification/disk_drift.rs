@@ -19,9 +19,10 @@
 //! drift is the grain's radius less its tracer's.
 
 use crate::config::Experiment;
-use crate::particles::{Phase, Vec3};
+use crate::particles::Vec3;
+use crate::physics::gravity::kepler_omega;
 use crate::runner;
-use crate::simulation::{RunError, Simulation};
+use crate::simulation::{RunError, Simulation, Star};
 use crate::units;
 
 /// Size of a tracer grain over the grain's.
@@ -66,34 +67,59 @@ pub struct DiskDriftResult {
     pub years: f64,
 }
 
-/// Relax the gas of `relax` (as written), lay grains of `size` (code
-/// length) and density `density` (code density) and their tracers on it
-/// with the gas's velocities, evolve them with the physics and integrator
-/// of `dust` for `years`, and measure the drift in `bands` (AU).
+/// A particle's cylindrical radius, azimuthal velocity and Keplerian
+/// angular velocity about the star.
+fn orbit(sim: &Simulation, star: &Star, i: usize) -> (f64, f64, f64) {
+    let d = sim.particles.pos[i] - star.pos;
+    let v = sim.particles.vel[i] - star.vel;
+    let r = (d[0] * d[0] + d[1] * d[1]).sqrt();
+    let v_phi = (d[0] * v[1] - d[1] * v[0]) / r;
+    (r, v_phi, kepler_omega(r, star.mass))
+}
+
+/// The pressure support a rotation at radius `r` implies,
+/// `(1 - (v_phi / v_K)^2) / 2`.
+fn eta_of_rotation(r: f64, v_phi: f64, omega: f64) -> f64 {
+    0.5 * (1.0 - (v_phi / (omega * r)).powi(2))
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Relax the gas of `relax` (as written), lay grains of radius `size`
+/// (code length) with the dust stage's `add_dust` (its density and
+/// dust-to-gas ratio) and their tracers on it, with the gas's velocities,
+/// evolve them with the physics and integrator of `dust` for `years`, and
+/// measure the drift in `bands` (AU).
 pub fn disk_drift(
     relax: &Experiment,
     dust: &Experiment,
-    grain: (f64, f64),
+    size: f64,
     years: f64,
     bands: &[(f64, f64)],
 ) -> Result<DiskDriftResult, RunError> {
-    let (size, density) = grain;
+    let add = dust
+        .add_dust
+        .ok_or_else(|| RunError::Setup("the dust stage adds no dust".into()))?;
     let mut gas = runner::build(relax)?;
     gas.run_until(relax.integrator.t_end, &mut [])?;
     let mut p = gas.particles.clone();
-    let n = p.len();
-    let m_gas: f64 = (0..n).map(|i| p.mass[i]).sum();
-    let m = 0.01 * m_gas / n as f64;
-    let mut twins = Vec::with_capacity(n);
-    for i in 0..n {
-        let (x, v, h) = (p.pos[i], p.vel[i], p.h[i]);
-        p.push(Phase::Dust, x, v, m, h);
-        p.set_last_grain(size, density);
-        let g = p.id[p.len() - 1];
-        p.push(Phase::Dust, x, v, m, h);
-        p.set_last_grain(TRACER_SIZE * size, density);
-        twins.push((g, p.id[p.len() - 1]));
+    let n_gas = p.len();
+    // the grains, then their tracers, each laid on the gas in its order
+    for s in [size, TRACER_SIZE * size] {
+        let mut a = add;
+        a.grains.size = s;
+        runner::add_dust(&mut p, &a);
     }
+    let n_grains = p.len() - n_gas;
+    let twins: Vec<(u64, u64)> = (0..n_grains / 2)
+        .map(|k| (p.id[n_gas + k], p.id[n_gas + n_grains / 2 + k]))
+        .collect();
     let mut sim = Simulation::new(
         p,
         gas.domain,
@@ -111,11 +137,6 @@ pub fn disk_drift(
             .map(|i| (sim.particles.id[i], i))
             .collect()
     };
-    let radius = |sim: &Simulation, i: usize| {
-        let s = sim.star.map_or(Vec3::zeros(), |s| s.pos);
-        let d = sim.particles.pos[i] - s;
-        (d[0] * d[0] + d[1] * d[1]).sqrt()
-    };
     // at the start: each grain's radius, t_s, and the gas's radial
     // pressure acceleration at it (kernel-weighted over its drag pairs)
     let idx0 = at(&sim);
@@ -125,9 +146,10 @@ pub fn disk_drift(
         grain: u64,
         tracer: u64,
         r: f64,
+        omega: f64,
         a_pr: f64,
+        ts: f64,
         dts: f64,
-        st: f64,
         eta_rot: f64,
     }
     let mut start = Vec::new();
@@ -135,9 +157,6 @@ pub fn disk_drift(
         let (Some(&i), Some(&j)) = (idx0.get(&g), idx0.get(&t)) else {
             continue;
         };
-        let d = p.pos[i] - star.pos;
-        let r = (d[0] * d[0] + d[1] * d[1]).sqrt();
-        let rhat = Vec3::new(d[0] / r, d[1] / r, 0.0);
         let (mut w, mut a) = (0.0, Vec3::zeros());
         for pr in &pairs.pairs[pairs.start[i]..pairs.start[i + 1]] {
             w += pr.w;
@@ -146,37 +165,28 @@ pub fn disk_drift(
         if w <= 0.0 {
             continue;
         }
-        let omega = crate::physics::gravity::kepler_omega(r, star.mass);
-        let v = p.vel[i] - star.vel;
-        let v_phi = (d[0] * v[1] - d[1] * v[0]) / r;
-        let v_k = omega * r;
+        let (r, v_phi, omega) = orbit(&sim, &star, i);
+        let d = p.pos[i] - star.pos;
+        let rhat = Vec3::new(d[0] / r, d[1] / r, 0.0);
         start.push(Start {
             grain: g,
             tracer: t,
             r,
+            omega,
             a_pr: (a / w).dot(&rhat),
+            ts: p.stopping_time[i],
             dts: p.stopping_time[i] - p.stopping_time[j],
-            st: omega * p.stopping_time[i],
-            eta_rot: 0.5 * (1.0 - (v_phi / v_k).powi(2)),
+            eta_rot: eta_of_rotation(r, v_phi, omega),
         });
     }
     let t0 = sim.time;
-    let t_end = t0 + units::years_to_code(years);
-    sim.run_until(t_end, &mut [])?;
+    sim.run_until(t0 + units::years_to_code(years), &mut [])?;
     let dt = sim.time - t0;
+    let star_end = sim.star.unwrap_or(star);
     let idx = at(&sim);
     let au = units::au_to_code(1.0);
-    let median = |mut v: Vec<f64>| -> f64 {
-        if v.is_empty() {
-            return f64::NAN;
-        }
-        v.sort_by(f64::total_cmp);
-        v[v.len() / 2]
-    };
     let mut out = Vec::new();
     for &(lo, hi) in bands {
-        let (mut meas, mut pred, mut eta_r, mut eta_p, mut st) =
-            (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let in_band: Vec<&Start> = start
             .iter()
             .filter(|s| s.r >= lo * au && s.r < hi * au)
@@ -186,49 +196,40 @@ pub fn disk_drift(
         // (the prediction's), and from the tracers' rotation at the end,
         // the kernel-weighted gas flow the grains follow (reported)
         let eta_gas = median(in_band.iter().map(|s| s.eta_rot).collect());
-        let eta_band = median(
+        let eta_tracers = median(
             in_band
                 .iter()
                 .filter_map(|s| idx.get(&s.tracer))
                 .map(|&j| {
-                    let sp = sim
-                        .star
-                        .map_or((Vec3::zeros(), Vec3::zeros()), |s| (s.pos, s.vel));
-                    let d = sim.particles.pos[j] - sp.0;
-                    let v = sim.particles.vel[j] - sp.1;
-                    let r = (d[0] * d[0] + d[1] * d[1]).sqrt();
-                    let v_k = crate::physics::gravity::kepler_omega(r, star.mass) * r;
-                    let v_phi = (d[0] * v[1] - d[1] * v[0]) / r;
-                    0.5 * (1.0 - (v_phi / v_k).powi(2))
+                    let (r, v_phi, omega) = orbit(&sim, &star_end, j);
+                    eta_of_rotation(r, v_phi, omega)
                 })
                 .collect(),
         );
+        let (mut meas, mut pred, mut eta_p, mut st) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for s in in_band {
             let (Some(&i), Some(&j)) = (idx.get(&s.grain), idx.get(&s.tracer)) else {
                 continue;
             };
-            meas.push((radius(&sim, i) - radius(&sim, j)) / au);
-            let omega = crate::physics::gravity::kepler_omega(s.r, star.mass);
+            meas.push((orbit(&sim, &star_end, i).0 - orbit(&sim, &star_end, j).0) / au);
             // v_r = -2 eta v_K St, the grain's St less its tracer's
-            pred.push(-2.0 * eta_gas * omega * s.r * omega * s.dts * dt / au);
-            let omega = crate::physics::gravity::kepler_omega(s.r, star.mass);
-            eta_p.push(-s.a_pr / (2.0 * omega * omega * s.r));
-            eta_r.push(s.eta_rot);
-            st.push(s.st);
+            pred.push(-2.0 * eta_gas * s.omega * s.r * s.omega * s.dts * dt / au);
+            eta_p.push(-s.a_pr / (2.0 * s.omega * s.omega * s.r));
+            st.push(s.omega * s.ts);
         }
         let k = meas.len();
-        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
-        let mm = mean(&meas);
+        let mm = meas.iter().sum::<f64>() / k.max(1) as f64;
         let var = meas.iter().map(|x| (x - mm).powi(2)).sum::<f64>() / (k.max(2) - 1) as f64;
         out.push(BandDrift {
             lo_au: lo,
             hi_au: hi,
             pairs: k,
-            measured_au: median(meas.clone()),
+            measured_au: median(meas),
             error_au: (var / k.max(1) as f64).sqrt(),
             predicted_au: median(pred),
-            eta_rotation: median(eta_r),
-            eta_tracers: eta_band,
+            eta_rotation: eta_gas,
+            eta_tracers,
             eta_pressure: median(eta_p),
             stokes: median(st),
         });

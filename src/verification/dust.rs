@@ -558,66 +558,40 @@ pub fn settling(
         })
         .map(|i| (p.id[i], p.pos[i][2]))
         .collect();
-    let rms = |sim: &Simulation| {
+    // the rms height over H of the particles whose ids are in `ids`
+    let rms_of = |sim: &Simulation, ids: &std::collections::HashSet<u64>| {
         let p = &sim.particles;
         let (mut s, mut n) = (0.0, 0usize);
         for i in 0..p.len() {
-            if z0.contains_key(&p.id[i]) {
+            if ids.contains(&p.id[i]) {
                 s += p.pos[i][2] * p.pos[i][2];
                 n += 1;
             }
         }
         (s / n as f64).sqrt() / h
     };
-    // each grain's gas twin: the gas particle it was laid on
+    let grains: std::collections::HashSet<u64> = z0.keys().copied().collect();
+    // each grain's gas twin (the gas particle it was laid on) and tracer
     let twins: std::collections::HashSet<u64> = z0.keys().map(|id| twin_of[id]).collect();
     let tracer_ids: std::collections::HashSet<u64> = z0
         .keys()
         .filter_map(|id| tracer_of.get(id).copied())
         .collect();
-    let rms_tracers = |sim: &Simulation| {
-        let p = &sim.particles;
-        let (mut s, mut n) = (0.0, 0usize);
-        for i in 0..p.len() {
-            if tracer_ids.contains(&p.id[i]) {
-                s += p.pos[i][2] * p.pos[i][2];
-                n += 1;
-            }
-        }
-        (s / n as f64).sqrt() / h
-    };
-    let predict_tracers = |t: f64| {
+    let rms = |sim: &Simulation| rms_of(sim, &grains);
+    let rms_twins = |sim: &Simulation| rms_of(sim, &twins);
+    let rms_tracers = |sim: &Simulation| rms_of(sim, &tracer_ids);
+    // the rms height over H of the same grains under `solution` with the
+    // midplane stopping time `ts`
+    let predict_with = |t: f64, ts: f64, solution: fn(f64, f64, f64, f64, f64) -> f64| {
         let s: f64 = z0
             .values()
-            .map(|&z| terminal_settling(z, t, col.omega, TRACER_SIZE * ts0, h).powi(2))
+            .map(|&z| solution(z, t, col.omega, ts, h).powi(2))
             .sum();
         (s / z0.len() as f64).sqrt() / h
     };
-    let rms_twins = |sim: &Simulation| {
-        let p = &sim.particles;
-        let (mut s, mut n) = (0.0, 0usize);
-        for i in 0..p.len() {
-            if p.phase[i] == Phase::Gas && twins.contains(&p.id[i]) {
-                s += p.pos[i][2] * p.pos[i][2];
-                n += 1;
-            }
-        }
-        (s / n as f64).sqrt() / h
-    };
-    let predict = |t: f64| {
-        let s: f64 = z0
-            .values()
-            .map(|&z| terminal_settling(z, t, col.omega, ts0, h).powi(2))
-            .sum();
-        (s / z0.len() as f64).sqrt() / h
-    };
-    let predict_full = |t: f64| {
-        let s: f64 = z0
-            .values()
-            .map(|&z| damped_settling(z, t, col.omega, ts0, h).powi(2))
-            .sum();
-        (s / z0.len() as f64).sqrt() / h
-    };
+    let predict = |t: f64| predict_with(t, ts0, terminal_settling);
+    let predict_tracers = |t: f64| predict_with(t, TRACER_SIZE * ts0, terminal_settling);
+    let predict_full = |t: f64| predict_with(t, ts0, damped_settling);
     let mut out = SettlingResult {
         time: vec![0.0],
         measured: vec![rms(&sim)],

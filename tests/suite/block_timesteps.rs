@@ -5,7 +5,7 @@
 //! angular momentum; on the paper's gas disk it gives the global run's
 //! Sigma(r) and angular momentum; it is bitwise independent of the thread
 //! count.
-use crate::common::{experiment, state_bits, tol};
+use crate::common::{experiment, on_threads, state_bits, tol};
 use dustsph::config::{Experiment, TimestepsConfig};
 use dustsph::diagnostics;
 use dustsph::runner;
@@ -175,11 +175,7 @@ fn block_disk_conserves_momentum_and_matches_the_global_disk() {
 #[test]
 fn block_run_is_bitwise_identical_on_one_and_two_threads() {
     let go = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| {
+        on_threads(threads, || {
             let mut e = experiment("experiments/verification/orbit.yaml");
             block(&mut e, 2);
             run(&e, 1.0)

@@ -1,14 +1,10 @@
 //! The same run on 1 and 2 threads ends bitwise identical.
-use crate::common::{experiment, state_bits};
+use crate::common::{experiment, on_threads, state_bits};
 use dustsph::runner;
 use dustsph::simulation::Simulation;
 
 fn run_on(threads: usize, rel: &str, t_end: f64) -> Simulation {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap();
-    pool.install(|| {
+    on_threads(threads, || {
         let e = experiment(rel);
         let mut sim = runner::build(&e).unwrap();
         sim.run_until(t_end, &mut []).unwrap();
@@ -46,11 +42,7 @@ fn dusty_runs_are_bitwise_identical_on_one_and_two_threads() {
     // parallel, so run the wave both ways
     for back_reaction in [true, false] {
         let run = |threads: usize| {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            pool.install(|| {
+            on_threads(threads, || {
                 let mut e = experiment("experiments/verification/dustywave.yaml");
                 e.physics.drag.as_mut().unwrap().back_reaction = back_reaction;
                 let mut sim = runner::build(&e).unwrap();
@@ -95,11 +87,7 @@ fn block_dust_disk_with_integrated_drag_is_bitwise_identical_on_one_and_two_thre
         .experiment
         .clone();
     let run = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| {
+        on_threads(threads, || {
             let mut gas = runner::build(&relax).unwrap();
             gas.run_until(relax.integrator.t_end, &mut []).unwrap();
             let mut p = gas.particles.clone();

@@ -3,10 +3,8 @@
 //! angular momentum to round-off (every impulse is along the pair's line of
 //! centres), and never increases the kinetic energy, for both schemes and
 //! dt/t_s from 1e-2 to 1e4.
-use crate::common::tol;
-use dustsph::domain::Domain;
+use crate::common::{open_isothermal, tol};
 use dustsph::drag_step::{DragLaw, DragParams, DragScheme, Subcycles};
-use dustsph::eos::Eos;
 use dustsph::particles::{Particles, Phase, Vec3};
 use dustsph::physics::drag::law::Convention;
 use dustsph::physics::drag::OneWayDenominator;
@@ -54,15 +52,7 @@ fn cloud(scheme: DragScheme, k: f64) -> Simulation {
         }),
         ..Params::default()
     };
-    let mut sim = Simulation::new(
-        p,
-        Domain::open(),
-        Eos::Isothermal { sound_speed: 1.0 },
-        params,
-        None,
-    );
-    sim.initialise().unwrap();
-    sim
+    open_isothermal(p, params)
 }
 
 #[test]

@@ -3,16 +3,15 @@
 //! the gas's rotation (src/verification/disk_drift.rs), measured against
 //! tracer grains 1000 times smaller laid beside them.
 //!
-//! Measured on the smoke disk (1000 gas, h ~ 2H), 200 yr: 0.44-0.61 of it
-//! for 10 um and 100 um in 40-80 and 80-150 AU, both pair schemes. The
+//! Measured on the smoke disk (1000 gas, h ~ 2H), 200 yr: 0.43-0.59 of it
+//! for 10 um and 100 um in 40-80 and 80-150 AU, with the implicit scheme. The
 //! gas's pressure acceleration at the grains points slightly inwards
 //! there (eta_P ~ -0.007): the gas is held up by its velocity noise, and
 //! the grains, which follow the kernel-weighted gas with its noise, share
 //! part of that support. The test holds the drift inwards, significant,
 //! and within [lo, 1] of the full-support prediction; the operator-split
 //! drag's pairs part by 0.3-1.2 AU in the same 200 yr (10x the integrated
-//! coupling's scatter). Mutations: no drag (grains leave their tracers),
-//! a flipped drift (outwards).
+//! coupling's scatter).
 use crate::common::{root, tol};
 use dustsph::config::study::Study;
 use dustsph::units;
@@ -38,7 +37,7 @@ fn tightly_coupled_grains_drift_at_the_terminal_velocity_through_the_disk() {
         let r = disk_drift::disk_drift(
             relax,
             dust,
-            (units::cm_to_code(size_cm), units::g_cm3_to_code(1.0)),
+            units::cm_to_code(size_cm),
             200.0,
             &[(40.0, 80.0), (80.0, 150.0)],
         )

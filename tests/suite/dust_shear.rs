@@ -6,11 +6,9 @@
 //! measured beside it: with stiff pairs each update sets the slip along
 //! its own pair's axis to zero, so the grain ends with the velocity of the
 //! last gas neighbours swept.
-use crate::common::tol;
-use dustsph::domain::Domain;
+use crate::common::{open_isothermal, tol};
 use dustsph::drag_step::{DragCoupling, DragKernel, DragLaw, DragPairs, DragParams, DragScheme};
 use dustsph::drag_step::{GasVelocityAtGrain, Subcycles};
-use dustsph::eos::Eos;
 use dustsph::kernel::{CubicSpline, Kernel};
 use dustsph::particles::{Particles, Phase, Vec3};
 use dustsph::physics::drag::law::Convention;
@@ -73,15 +71,7 @@ fn sheared_box(dp: DragParams) -> Simulation {
         drag: Some(dp),
         ..Params::default()
     };
-    let mut sim = Simulation::new(
-        p,
-        Domain::open(),
-        Eos::Isothermal { sound_speed: 1.0 },
-        params,
-        None,
-    );
-    sim.initialise().unwrap();
-    sim
+    open_isothermal(p, params)
 }
 
 /// The kernel-weighted gas velocity at particle i, with the drag kernel
@@ -115,9 +105,8 @@ fn dust_after(sim: &Simulation, pairs: &DragPairs, dp: &DragParams, dt: f64) -> 
     let mut vel = p.vel.clone();
     match dp.coupling {
         DragCoupling::Integrated => {
-            let zero = vec![Vec3::zeros(); p.len()];
             let dts = vec![dt; p.len()];
-            let (steps, _) = pairs.integrate(p, &p.vel, &p.vel, &zero, &p.mass, &dts, dp);
+            let (steps, _) = pairs.integrate(p, |j| p.vel[j], |_| Vec3::zeros(), &dts, dp);
             for (i, s) in steps {
                 vel[i] = s.end;
             }

@@ -106,6 +106,12 @@ impl Coupling {
         } else {
             1.0
         };
+        self.set_isotropic(rate, ratio);
+    }
+
+    /// The isotropic rate `rate I`, with the implicit denominator's matrix
+    /// `ratio` times it.
+    pub fn set_isotropic(&mut self, rate: f64, ratio: f64) {
         self.a = Matrix3::identity() * rate;
         self.a_implicit = self.a * ratio;
     }

@@ -68,3 +68,29 @@ pub fn paper_relax() -> Experiment {
         .expect("relax stage")
         .experiment
 }
+
+/// `f` run inside a rayon pool of `threads` threads.
+pub fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(f)
+}
+
+/// A simulation of `p` in an open domain, isothermal at sound speed 1,
+/// initialised (densities, forces, drag pairs).
+pub fn open_isothermal(
+    p: dustsph::particles::Particles,
+    params: dustsph::simulation::Params,
+) -> dustsph::simulation::Simulation {
+    let mut sim = dustsph::simulation::Simulation::new(
+        p,
+        dustsph::domain::Domain::open(),
+        dustsph::eos::Eos::Isothermal { sound_speed: 1.0 },
+        params,
+        None,
+    );
+    sim.initialise().unwrap();
+    sim
+}
