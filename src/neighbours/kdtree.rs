@@ -281,6 +281,11 @@ impl KdTree {
         }
     }
 
+    /// The domain the tree was built in.
+    pub fn domain(&self) -> Domain {
+        self.domain
+    }
+
     /// Particle indices in tree order (spatially coherent).
     pub fn order(&self) -> &[u32] {
         &self.order

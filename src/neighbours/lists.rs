@@ -10,7 +10,7 @@
 //! ([`NeighbourLists::covers`]); otherwise the caller walks the tree.
 
 use crate::domain::Domain;
-use crate::neighbours::KdTree;
+use crate::neighbours::{KdTree, LeafCandidates};
 use crate::particles::Vec3;
 use rayon::prelude::*;
 
@@ -116,6 +116,126 @@ impl NeighbourLists {
         out
     }
 
+    /// The exact symmetric lists at the current smoothing lengths when the
+    /// particles in `grown` (ascending, each with h grown by more than
+    /// [`MARGIN`] since the lists were built) outgrew them. A grown
+    /// particle's list is walked from `tree` (which holds the new h). Every
+    /// other particle with a list (marked in `active`, all for `None`)
+    /// keeps its compacted list without the grown particles, followed by
+    /// the grown particles whose walk reached it, in ascending order: the
+    /// pair condition is symmetric, so those are exactly the grown j with
+    /// `|r_ij| < support max(h_i, h_j)`, and each pair appears in both
+    /// lists or in neither. A pair of two particles that did not grow
+    /// satisfies the condition [`Self::compact`] relies on. Costs one tree
+    /// walk per grown particle, where [`Self::symmetric_of`] walks for
+    /// every active one; independent of the threads.
+    #[allow(clippy::too_many_arguments)] // the state of one pass, read only
+    pub fn compact_patched(
+        &self,
+        tree: &KdTree,
+        pos: &[Vec3],
+        h: &[f64],
+        support: f64,
+        domain: &Domain,
+        active: Option<&[bool]>,
+        grown: &[usize],
+    ) -> Self {
+        const CHUNK: usize = 1024;
+        let n = self.len();
+        let periodic = domain.any_periodic();
+        let listed = |i: usize| active.is_none_or(|o| o[i]);
+        let mut is_grown = vec![false; n];
+        for &g in grown {
+            is_grown[g] = true;
+        }
+        let walks: Vec<Vec<u32>> = grown
+            .par_iter()
+            .map(|&g| {
+                let mut v = Vec::new();
+                tree.for_each_symmetric(pos[g], h[g], support, |j, _, _| {
+                    if j != g {
+                        v.push(j as u32)
+                    }
+                });
+                v
+            })
+            .collect();
+        // the grown particles each other particle joins, ascending (CSR)
+        let mut extra_start = vec![0usize; n + 1];
+        for w in &walks {
+            for &j in w {
+                let ju = j as usize;
+                if !is_grown[ju] && listed(ju) {
+                    extra_start[ju + 1] += 1;
+                }
+            }
+        }
+        for i in 0..n {
+            extra_start[i + 1] += extra_start[i];
+        }
+        let mut extra = vec![0u32; extra_start[n]];
+        let mut fill = extra_start.clone();
+        for (&g, w) in grown.iter().zip(&walks) {
+            for &j in w {
+                let ju = j as usize;
+                if !is_grown[ju] && listed(ju) {
+                    extra[fill[ju]] = g as u32;
+                    fill[ju] += 1;
+                }
+            }
+        }
+        let walk_of: Vec<usize> = {
+            let mut w = vec![usize::MAX; n];
+            for (k, &g) in grown.iter().enumerate() {
+                w[g] = k;
+            }
+            w
+        };
+        let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|c| {
+                let (a, b) = (c * CHUNK, ((c + 1) * CHUNK).min(n));
+                let mut counts = Vec::with_capacity(b - a);
+                let mut flat = Vec::with_capacity(self.start[b] - self.start[a]);
+                for i in a..b {
+                    let before = flat.len();
+                    if !listed(i) {
+                        counts.push(0);
+                        continue;
+                    }
+                    if is_grown[i] {
+                        flat.extend_from_slice(&walks[walk_of[i]]);
+                        counts.push((flat.len() - before) as u32);
+                        continue;
+                    }
+                    let (xi, hi) = (pos[i], h[i]);
+                    for &j in self.of(i) {
+                        let ju = j as usize;
+                        if is_grown[ju] {
+                            continue;
+                        }
+                        let mut d = xi - pos[ju];
+                        if periodic {
+                            d = domain.min_image(d);
+                        }
+                        let r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                        let rs = support * hi.max(h[ju]);
+                        if r2 < rs * rs && ju != i {
+                            flat.push(j);
+                        }
+                    }
+                    flat.extend_from_slice(&extra[extra_start[i]..extra_start[i + 1]]);
+                    counts.push((flat.len() - before) as u32);
+                }
+                (counts, flat)
+            })
+            .collect();
+        let mut out = Self::from_chunks(parts.iter().map(|(c, f)| (c.as_slice(), f.as_slice())));
+        out.max_growth = 1.0;
+        out.exact = true;
+        out
+    }
+
     /// The exact symmetric neighbour sets of every particle from a tree
     /// over the current positions and h (each list in the tree's visit
     /// order).
@@ -132,22 +252,43 @@ impl NeighbourLists {
         support: f64,
         only: Option<&[bool]>,
     ) -> Self {
-        let per: Vec<Vec<u32>> = (0..pos.len())
-            .into_par_iter()
-            .with_min_len(256)
-            .map(|i| {
-                let mut v = Vec::new();
-                if only.is_some_and(|o| !o[i]) {
-                    return v;
-                }
-                tree.for_each_symmetric(pos[i], h[i], support, |j, _, _| {
-                    if j != i {
-                        v.push(j as u32)
+        // one walk per leaf for its candidates; each particle of the leaf
+        // keeps those within support max(h_i, h_j), in candidate order
+        let domain = tree.domain();
+        let periodic = domain.any_periodic().then_some(&domain);
+        let order = tree.order();
+        let leaves = tree.leaves();
+        let per_leaf: Vec<Vec<(u32, Vec<u32>)>> = leaves
+            .par_iter()
+            .map_init(
+                || (Vec::<u32>::new(), LeafCandidates::default()),
+                |(cand, lc), &(node, start, end)| {
+                    let members = order[start..end].iter().map(|&i| i as usize);
+                    if !members.clone().any(|i| only.is_none_or(|o| o[i])) {
+                        return Vec::new();
                     }
-                });
-                v
-            })
+                    tree.leaf_candidates_symmetric(node, support, cand);
+                    lc.load(cand, pos, h);
+                    members
+                        .filter(|&i| only.is_none_or(|o| o[i]))
+                        .map(|i| {
+                            lc.select(pos[i], h[i], support, periodic);
+                            let v: Vec<u32> = lc
+                                .selected
+                                .iter()
+                                .map(|&(k, _)| cand[k as usize])
+                                .filter(|&j| j as usize != i)
+                                .collect();
+                            (i as u32, v)
+                        })
+                        .collect()
+                },
+            )
             .collect();
+        let mut per: Vec<Vec<u32>> = vec![Vec::new(); pos.len()];
+        for (i, v) in per_leaf.into_iter().flatten() {
+            per[i as usize] = v;
+        }
         let counts: Vec<u32> = per.iter().map(|v| v.len() as u32).collect();
         let flat: Vec<u32> = per.concat();
         let mut out = Self::from_chunks(std::iter::once((counts.as_slice(), flat.as_slice())));

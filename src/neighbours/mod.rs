@@ -18,7 +18,9 @@
 
 pub mod brute;
 mod kdtree;
+mod leaf;
 pub mod lists;
 
 pub use kdtree::{KdTree, TreeStructure};
+pub use leaf::LeafCandidates;
 pub use lists::NeighbourLists;

@@ -19,7 +19,7 @@ use crate::drag_step::{BuildContext, DragCoupling, DragPairs, DragParams};
 use crate::eos::Eos;
 use crate::integrator::{leapfrog, timestep};
 use crate::kernel::{CubicSpline, Kernel};
-use crate::neighbours::{lists, KdTree, NeighbourLists, TreeStructure};
+use crate::neighbours::{lists, KdTree, LeafCandidates, NeighbourLists, TreeStructure};
 use crate::particles::{Particles, Phase, Vec3};
 use crate::physics::{density, gravity, viscosity};
 use rayon::prelude::*;
@@ -237,6 +237,13 @@ pub struct PassStats {
     pub ticks: u64,
     /// Steps cut short by the timestep limiter so far.
     pub woken: u64,
+    /// Passes whose lists some h outgrew, patched for the few that grew
+    /// ([`NeighbourLists::compact_patched`]), so far.
+    pub lists_patched: u64,
+    /// Passes whose lists more than [`MAX_PATCHED_FRACTION`] of the active
+    /// particles' h outgrew, walked
+    /// again from the tree for every active particle, so far.
+    pub lists_walked: u64,
     /// Wall seconds in tree builds, refits and re-sorting so far.
     pub tree_s: f64,
     /// Mean length of the force neighbour lists (symmetric, within
@@ -335,79 +342,6 @@ const CHUNK: usize = 4096;
 /// Outcome of one particle's h solve: (h, sums, Omega) or its id.
 type HSolve = Result<(f64, density::DensitySums, f64), u64>;
 
-/// A leaf's candidate neighbours, copied into contiguous arrays once so that
-/// each particle of the leaf filters them with a branch-free loop.
-#[derive(Default)]
-struct LeafCandidates {
-    x: Vec<f64>,
-    y: Vec<f64>,
-    z: Vec<f64>,
-    h: Vec<f64>,
-    /// (slot, r^2) of the candidates selected by the last [`Self::select`].
-    selected: Vec<(u32, f64)>,
-}
-
-impl LeafCandidates {
-    fn load(&mut self, cand: &[u32], p: &Particles) {
-        self.x.clear();
-        self.y.clear();
-        self.z.clear();
-        self.h.clear();
-        for &j in cand {
-            let x = p.pos[j as usize];
-            self.x.push(x[0]);
-            self.y.push(x[1]);
-            self.z.push(x[2]);
-            self.h.push(p.h[j as usize]);
-        }
-    }
-
-    /// Select the slots k with `|x - x_k| < q max(h, h_k)` (minimum image
-    /// when a periodic domain is given), in slot order.
-    fn select(&mut self, x: Vec3, h: f64, q: f64, periodic: Option<&Domain>) {
-        let n = self.x.len();
-        self.selected.clear();
-        // Blocks of 64: the tests first, into a bit mask (no dependency from
-        // one candidate to the next, so they pipeline), then the set bits.
-        let mut r2s = [0.0f64; 64];
-        for k0 in (0..n).step_by(64) {
-            let len = (n - k0).min(64);
-            let mut bits = 0u64;
-            let (xs, ys, zs, hs) = (
-                &self.x[k0..k0 + len],
-                &self.y[k0..k0 + len],
-                &self.z[k0..k0 + len],
-                &self.h[k0..k0 + len],
-            );
-            match periodic {
-                None => {
-                    for t in 0..len {
-                        let (dx, dy, dz) = (x[0] - xs[t], x[1] - ys[t], x[2] - zs[t]);
-                        let r2 = dx * dx + dy * dy + dz * dz;
-                        let rl = q * h.max(hs[t]);
-                        r2s[t] = r2;
-                        bits |= ((r2 < rl * rl) as u64) << t;
-                    }
-                }
-                Some(dom) => {
-                    for t in 0..len {
-                        let d = dom.min_image(Vec3::new(x[0] - xs[t], x[1] - ys[t], x[2] - zs[t]));
-                        let r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-                        let rl = q * h.max(hs[t]);
-                        r2s[t] = r2;
-                        bits |= ((r2 < rl * rl) as u64) << t;
-                    }
-                }
-            }
-            while bits != 0 {
-                let t = bits.trailing_zeros() as usize;
-                self.selected.push(((k0 + t) as u32, r2s[t]));
-                bits &= bits - 1;
-            }
-        }
-    }
-}
-
 /// One leaf's share of the density pass.
 struct LeafDensity {
     /// `None` for an inactive particle.
@@ -431,6 +365,11 @@ pub(crate) enum GasVelocities<'a> {
     /// (inside a block cycle: the gas whose step closed at this tick).
     PredictedUnless(&'a [bool]),
 }
+
+/// Largest fraction of the active particles whose h may outgrow the
+/// density pass's lists for the lists to be patched (a tree walk for each
+/// of them); beyond, every active particle walks the tree.
+const MAX_PATCHED_FRACTION: f64 = 0.25;
 
 /// Sum of `f(i)` for i in 0..n, in fixed chunks so that the result does not
 /// depend on the thread count.
@@ -520,12 +459,15 @@ impl Simulation {
         let active = active.as_deref();
         self.stats.tree_s += t0.elapsed().as_secs_f64();
         let t0 = std::time::Instant::now();
+        let h_before = self.particles.h.clone();
+        let n_active = active.map_or(self.particles.len(), |a| a.iter().filter(|&&x| x).count());
         self.density_pass(&tree, active)?;
         let t1 = t0.elapsed().as_secs_f64();
         tree.update_h(&self.particles.h);
         // exact symmetric lists at the new h for the force and drag loops:
-        // compacted from the density pass's, or walked again where some h
-        // outgrew them
+        // compacted from the density pass's; where a few h outgrew them,
+        // those few walk the tree again and join the lists that reach them;
+        // where many did, every active particle walks
         self.lists = if self.lists.covers() {
             self.lists.compact(
                 &self.particles.pos,
@@ -534,15 +476,31 @@ impl Simulation {
                 &self.domain,
             )
         } else {
-            NeighbourLists::symmetric_of(
-                &tree,
-                &self.particles.pos,
-                &self.particles.h,
-                K::SUPPORT_Q,
-                active,
-            )
+            let grown: Vec<usize> = (0..h_before.len())
+                .filter(|&i| self.particles.h[i] > lists::MARGIN * h_before[i])
+                .collect();
+            if grown.len() as f64 <= MAX_PATCHED_FRACTION * n_active as f64 {
+                self.stats.lists_patched += 1;
+                self.lists.compact_patched(
+                    &tree,
+                    &self.particles.pos,
+                    &self.particles.h,
+                    K::SUPPORT_Q,
+                    &self.domain,
+                    active,
+                    &grown,
+                )
+            } else {
+                self.stats.lists_walked += 1;
+                NeighbourLists::symmetric_of(
+                    &tree,
+                    &self.particles.pos,
+                    &self.particles.h,
+                    K::SUPPORT_Q,
+                    active,
+                )
+            }
         };
-        let n_active = active.map_or(self.particles.len(), |a| a.iter().filter(|&&x| x).count());
         self.stats.mean_list = self.lists.entries() as f64 / n_active.max(1) as f64;
         let t2 = t0.elapsed().as_secs_f64();
         self.force_pass(active);
@@ -721,7 +679,7 @@ impl Simulation {
                         return out;
                     }
                     tree.leaf_candidates_symmetric(node, list_q, leaf_cand);
-                    lc.load(leaf_cand, p);
+                    lc.load(leaf_cand, &p.pos, &p.h);
                     out.flat.reserve((end - start) * 96);
                     for i in start..end {
                         if !is_active(i) {

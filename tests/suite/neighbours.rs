@@ -1,7 +1,7 @@
 //! The k-d tree against brute force, with h over three decades and
 //! periodic wrap.
 use dustsph::domain::Domain;
-use dustsph::neighbours::{brute, KdTree};
+use dustsph::neighbours::{brute, lists, KdTree, NeighbourLists};
 use dustsph::particles::Vec3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -111,5 +111,95 @@ fn leaf_candidate_lists_contain_every_brute_force_neighbour() {
                 }
             }
         }
+    }
+}
+
+/// The brute-force symmetric set of i without i itself (the lists leave
+/// the particle out).
+fn others(pos: &[Vec3], h: &[f64], domain: &Domain, i: usize) -> Vec<u32> {
+    let mut v = brute::symmetric(pos, h, domain, i, 2.0);
+    v.retain(|&j| j as usize != i);
+    v
+}
+
+/// Sorted copy of particle i's list.
+fn sorted(lists: &NeighbourLists, i: usize) -> Vec<u32> {
+    let mut v = lists.of(i).to_vec();
+    v.sort_unstable();
+    v
+}
+
+/// The leaf-walk symmetric lists (every particle, or only the marked ones)
+/// are the brute-force symmetric sets, in a tree whose particles are not in
+/// index order.
+#[test]
+fn symmetric_lists_match_brute_force_for_all_and_for_a_subset() {
+    for (domain, seed) in [
+        (Domain::open(), 5),
+        (Domain::periodic_box([0.0; 3], [1.0; 3]), 6),
+    ] {
+        let (pos, h) = particles(1500, seed);
+        let tree = KdTree::build(&pos, &h, domain);
+        let only: Vec<bool> = (0..pos.len()).map(|i| i % 7 == 2).collect();
+        let all = NeighbourLists::symmetric_of(&tree, &pos, &h, 2.0, None);
+        let some = NeighbourLists::symmetric_of(&tree, &pos, &h, 2.0, Some(&only));
+        for i in 0..pos.len() {
+            let want = others(&pos, &h, &domain, i);
+            assert_eq!(sorted(&all, i), want, "all: particle {i}");
+            let want_some = if only[i] { want } else { Vec::new() };
+            assert_eq!(sorted(&some, i), want_some, "subset: particle {i}");
+        }
+    }
+}
+
+/// Lists built with the margin at the old h, after a few particles' h grew
+/// past the margin and the rest by less: the patched compaction gives the
+/// exact symmetric sets at the new h for every listed particle (the grown
+/// ones walk, the others gain the grown ones that now reach them).
+#[test]
+fn patched_lists_are_the_exact_symmetric_sets_after_a_few_h_outgrew_them() {
+    for (domain, seed) in [
+        (Domain::open(), 7),
+        (Domain::periodic_box([0.0; 3], [1.0; 3]), 8),
+    ] {
+        let (pos, h_old) = particles(1500, seed);
+        let tree_old = KdTree::build(&pos, &h_old, domain);
+        let margin_lists =
+            NeighbourLists::symmetric_of(&tree_old, &pos, &h_old, lists::MARGIN * 2.0, None);
+        let grown: Vec<usize> = (0..pos.len()).filter(|i| i % 97 == 5).collect();
+        let h: Vec<f64> = (0..pos.len())
+            .map(|i| {
+                let f = if grown.contains(&i) {
+                    1.6
+                } else {
+                    0.9 + 0.2 * ((i % 11) as f64 / 10.0)
+                };
+                h_old[i] * f
+            })
+            .collect();
+        let mut tree = tree_old.clone();
+        tree.update_h(&h);
+        let active: Vec<bool> = (0..pos.len())
+            .map(|i| i % 3 != 0 || grown.contains(&i))
+            .collect();
+        let patched =
+            margin_lists.compact_patched(&tree, &pos, &h, 2.0, &domain, Some(&active), &grown);
+        let mut gained = 0;
+        for i in 0..pos.len() {
+            let want = if active[i] {
+                others(&pos, &h, &domain, i)
+            } else {
+                Vec::new()
+            };
+            assert_eq!(sorted(&patched, i), want, "particle {i}");
+            gained += want
+                .iter()
+                .filter(|&&j| !margin_lists.of(i).contains(&j))
+                .count();
+        }
+        assert!(
+            gained > 0,
+            "the test must grow some h past the margin's reach"
+        );
     }
 }
