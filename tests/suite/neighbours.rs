@@ -143,10 +143,10 @@ fn symmetric_lists_match_brute_force_for_all_and_for_a_subset() {
         let only: Vec<bool> = (0..pos.len()).map(|i| i % 7 == 2).collect();
         let all = NeighbourLists::symmetric_of(&tree, &pos, &h, 2.0, None);
         let some = NeighbourLists::symmetric_of(&tree, &pos, &h, 2.0, Some(&only));
-        for i in 0..pos.len() {
+        for (i, &marked) in only.iter().enumerate() {
             let want = others(&pos, &h, &domain, i);
             assert_eq!(sorted(&all, i), want, "all: particle {i}");
-            let want_some = if only[i] { want } else { Vec::new() };
+            let want_some = if marked { want } else { Vec::new() };
             assert_eq!(sorted(&some, i), want_some, "subset: particle {i}");
         }
     }
@@ -185,8 +185,8 @@ fn patched_lists_are_the_exact_symmetric_sets_after_a_few_h_outgrew_them() {
         let patched =
             margin_lists.compact_patched(&tree, &pos, &h, 2.0, &domain, Some(&active), &grown);
         let mut gained = 0;
-        for i in 0..pos.len() {
-            let want = if active[i] {
+        for (i, &listed) in active.iter().enumerate() {
+            let want = if listed {
                 others(&pos, &h, &domain, i)
             } else {
                 Vec::new()
