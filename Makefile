@@ -74,7 +74,7 @@ test: deps pydeps testdeps
 
 bench: deps
 	$(CARGO) build --release
-	./target/release/dustsph bench --sizes 25000,160000 --evaluations 3 --sim-time 0.02
+	./target/release/dustsph bench --runs $(RUNS)
 
 clean:
 	$(CARGO) clean

@@ -1,6 +1,17 @@
 //! `dustsph bench`: the cost of the paper's disk, measured.
 //!
-//! On `experiments/paper/bench_disk.yaml` (the paper's disk with one 1 mm
+//! **Where the runs spend their time** (first, and the default): the
+//! low-resolution study's own relaxation and 1 mm dust stage
+//! (`experiments/paper/lowres.yaml`, profile `paper`), started from its
+//! relaxed gas disk in the run cache (the relaxation's final snapshot, at
+//! 8000 yr) and stepped with block timesteps over a short span, on 1 and on
+//! all threads ([`relaxed_phase`]). It prints one line per phase,
+//! `relaxation:` and `dust phase:`, with the thread time per update and the
+//! speed-up, then the wall time per pass and where the updates go by radius
+//! ([`UpdateTally`]: the criterion that set each step, the steps the limiter
+//! cut short).
+//!
+//! **From t = 0** (`--sizes`): on `experiments/paper/bench_disk.yaml` (the paper's disk with one 1 mm
 //! dust particle per gas particle, physical drag, h from the number
 //! density as the paper reads, block timesteps) at a given total particle
 //! count:
@@ -18,10 +29,13 @@
 //! inner disk (the finest bins, most of the cost) is still full; it drains
 //! within ~10^3 yr in every run so far, so the projection errs long.
 
+use crate::config::study::Study;
 use crate::config::{Experiment, SetupConfig};
 use crate::drag_step::paper_subcycles;
+use crate::particles::Phase;
+use crate::pipeline::cache::RunDir;
 use crate::runner;
-use crate::simulation::{cycle_length, Simulation};
+use crate::simulation::{cycle_length, PassTotals, Simulation, UpdateTally};
 use std::path::Path;
 use std::time::Instant;
 
@@ -261,6 +275,282 @@ pub fn report_matrix(
     s += &format!(
         "  matrix (one relaxation per resolution + every dust phase): {:.2} h\n",
         total / 3600.0
+    );
+    s
+}
+
+/// The two phases of the paper's runs as the study resolves them, started
+/// from the relaxed gas of the run cache and stepped over `span` (code
+/// units): the relaxation (gas alone, the relax stage's settings) and the
+/// dust phase of the matrix point `point` (e.g. `grain_size = 1 mm`).
+pub fn relaxed_phases(
+    study: &Path,
+    runs: &Path,
+    point: &str,
+    span: f64,
+) -> Result<(Experiment, Experiment), String> {
+    let st = Study::load(study, Some("paper")).map_err(|e| e.to_string())?;
+    let relax = st
+        .runs
+        .iter()
+        .find(|r| r.upstream.is_none())
+        .ok_or_else(|| format!("{}: no stage without upstream", study.display()))?;
+    let dust = st
+        .runs
+        .iter()
+        .find(|r| {
+            r.upstream.as_deref() == Some(relax.id.as_str()) && r.point.as_deref() == Some(point)
+        })
+        .ok_or_else(|| {
+            format!(
+                "{}: no run at `{point}` after {}",
+                study.display(),
+                relax.stage
+            )
+        })?;
+    if !RunDir::new(runs, &relax.id).is_done() {
+        return Err(format!(
+            "the relaxed disk is not in the run cache {}: run `dustsph run {} --profile paper --only stage={} --runs {}` first (the bench steps from its final snapshot)",
+            runs.display(),
+            study.display(),
+            relax.stage,
+            runs.display()
+        ));
+    }
+    let t0 = relax.experiment.integrator.t_end;
+    let mut gas = relax.experiment.clone();
+    gas.setup = SetupConfig::Snapshot {
+        path: format!("run:{}", relax.id),
+    };
+    gas.integrator.t_end = t0 + span;
+    let mut dusty = dust.experiment.clone();
+    dusty.integrator.t_end = t0 + span;
+    Ok((gas, dusty))
+}
+
+/// A timed stretch of block steps from a relaxed state.
+#[derive(Debug, Clone)]
+pub struct PhaseBench {
+    /// Gas and dust particles.
+    pub n_gas: usize,
+    /// See `n_gas`.
+    pub n_dust: usize,
+    /// Rayon threads.
+    pub threads: usize,
+    /// Simulated time stepped, code units.
+    pub span: f64,
+    /// Wall seconds of the stepping (set-up excluded).
+    pub wall_s: f64,
+    /// Particle updates (density + force).
+    pub updates: u64,
+    /// Block ticks.
+    pub ticks: u64,
+    /// Tree rebuilds.
+    pub rebuilds: u64,
+    /// Wall seconds per pass.
+    pub totals: PassTotals,
+    /// Wall seconds in drag sweeps.
+    pub drag_s: f64,
+    /// Wall seconds in tree builds, refits and re-sorting.
+    pub tree_s: f64,
+}
+
+impl PhaseBench {
+    /// Thread time per particle update, ns.
+    pub fn ns_per_update(&self) -> f64 {
+        self.wall_s * self.threads as f64 * 1e9 / self.updates.max(1) as f64
+    }
+}
+
+/// Step `exp` (whose setup reads the run cache `runs`) to its `t_end` on
+/// `threads` threads, timed; with `tally`, the simulation is returned with
+/// its update tallies.
+pub fn relaxed_phase(
+    exp: &Experiment,
+    runs: &Path,
+    threads: usize,
+    tally: bool,
+) -> Result<(PhaseBench, Option<Simulation>), String> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| e.to_string())?;
+    pool.install(|| {
+        let mut sim = runner::build_in(exp, Some(runs)).map_err(|e| e.to_string())?;
+        if tally {
+            sim.tally = Some(UpdateTally::default());
+        }
+        let s0 = sim.stats;
+        let t_start = sim.time;
+        let t_end = exp.integrator.t_end;
+        let t0 = Instant::now();
+        while sim.time < t_end * (1.0 - 1e-14) {
+            let dt = sim.dt_next.min(t_end - sim.time);
+            sim.advance_block(dt).map_err(|e| e.to_string())?;
+        }
+        let wall_s = t0.elapsed().as_secs_f64();
+        let (a, b) = (&s0.totals, &sim.stats.totals);
+        let p = &sim.particles;
+        let bench = PhaseBench {
+            n_gas: p.phase.iter().filter(|&&ph| ph == Phase::Gas).count(),
+            n_dust: p.phase.iter().filter(|&&ph| ph == Phase::Dust).count(),
+            threads,
+            span: sim.time - t_start,
+            wall_s,
+            updates: sim.stats.updates - s0.updates,
+            ticks: sim.stats.ticks - s0.ticks,
+            rebuilds: sim.stats.rebuilds - s0.rebuilds,
+            totals: PassTotals {
+                density_s: b.density_s - a.density_s,
+                lists_s: b.lists_s - a.lists_s,
+                force_s: b.force_s - a.force_s,
+                drag_pairs_s: b.drag_pairs_s - a.drag_pairs_s,
+                drift_s: b.drift_s - a.drift_s,
+            },
+            drag_s: sim.stats.drag_s - s0.drag_s,
+            tree_s: sim.stats.tree_s - s0.tree_s,
+        };
+        Ok((bench, tally.then_some(sim)))
+    })
+}
+
+/// The line of one phase: the median wall time of each thread count's
+/// repeats, the thread time per update and the speed-up of the most
+/// threads against one; then the wall time per pass of the median run at
+/// the most threads.
+pub fn report_phase(label: &str, by_threads: &[Vec<PhaseBench>]) -> String {
+    let median = |v: &[PhaseBench]| -> PhaseBench {
+        let mut v = v.to_vec();
+        v.sort_by(|a, b| a.wall_s.total_cmp(&b.wall_s));
+        v[v.len() / 2].clone()
+    };
+    let meds: Vec<PhaseBench> = by_threads.iter().map(|v| median(v)).collect();
+    let Some(first) = meds.first() else {
+        return format!("{label}: not measured\n");
+    };
+    let yr = |t: f64| t * 1000.0 / std::f64::consts::TAU;
+    let mut s = format!(
+        "{label}: {} gas + {} dust, {:.0} yr of block steps, {} updates in {} ticks ({} rebuilds)",
+        first.n_gas,
+        first.n_dust,
+        yr(first.span),
+        first.updates,
+        first.ticks,
+        first.rebuilds
+    );
+    for (m, runs) in meds.iter().zip(by_threads) {
+        s += &format!(
+            "; {} thread{}: {:.2} s wall (median of {}), {:.0} ns thread time per update, {:.0} updates/s",
+            m.threads,
+            if m.threads == 1 { "" } else { "s" },
+            m.wall_s,
+            runs.len(),
+            m.ns_per_update(),
+            m.updates as f64 / m.wall_s
+        );
+    }
+    let last = meds.last().expect("non-empty");
+    if meds.len() > 1 {
+        s += &format!(
+            "; speed-up {:.2} ({} against {} threads)",
+            first.wall_s / last.wall_s,
+            last.threads,
+            first.threads
+        );
+    }
+    s.push('\n');
+    let t = &last.totals;
+    let parts = [
+        ("density + h", t.density_s),
+        ("exact lists", t.lists_s),
+        ("force", t.force_s),
+        ("drag pairs", t.drag_pairs_s),
+        ("drag", last.drag_s),
+        ("drift", t.drift_s),
+        ("tree", last.tree_s),
+    ];
+    let known: f64 = parts.iter().map(|p| p.1).sum();
+    s += &format!("  per pass at {} threads (wall):", last.threads);
+    for (name, v) in parts {
+        s += &format!(" {name} {:.2} s ({:.0}%),", v, 100.0 * v / last.wall_s);
+    }
+    let other = last.wall_s - known;
+    s += &format!(
+        " other {:.2} s ({:.0}%: kicks, limiter, accretion, bookkeeping)\n",
+        other,
+        100.0 * other / last.wall_s
+    );
+    s
+}
+
+/// Radial bins of [`report_updates`], AU.
+const UPDATE_BINS_AU: [f64; 8] = [0.0, 5.0, 10.0, 20.0, 40.0, 100.0, 200.0, f64::INFINITY];
+
+/// Where the updates of a tallied run went: per phase and radial bin (about
+/// the star, at the end of the span), the particles, their updates (share
+/// of all), updates per particle, the criterion that set the steps
+/// (Courant, force, none: point grains, whose bin the limiter and the
+/// cycle set) and the share of steps the limiter cut short.
+pub fn report_updates(sim: &Simulation) -> String {
+    let Some(t) = &sim.tally else {
+        return String::new();
+    };
+    let get = |v: &Vec<u32>, id: u64| v.get(id as usize).copied().unwrap_or(0) as u64;
+    let p = &sim.particles;
+    let c = sim.star.map(|s| s.pos).unwrap_or_default();
+    let au = 100.0; // code length unit = 100 AU
+    let total: u64 = [&t.courant, &t.force, &t.none]
+        .iter()
+        .map(|v| v.iter().map(|&x| x as u64).sum::<u64>())
+        .sum();
+    let mut counted = 0u64;
+    let mut s = String::from(
+        "  where the updates go (R about the star at the end of the span):\n    phase  R [AU]     particles  updates (share)   per particle  Courant  force   none    cut by limiter\n",
+    );
+    for phase in [Phase::Gas, Phase::Dust] {
+        for w in UPDATE_BINS_AU.windows(2) {
+            let (mut n, mut cour, mut force, mut none, mut woken) = (0u64, 0u64, 0u64, 0u64, 0u64);
+            for i in 0..p.len() {
+                if p.phase[i] != phase {
+                    continue;
+                }
+                let r = au * ((p.pos[i][0] - c[0]).powi(2) + (p.pos[i][1] - c[1]).powi(2)).sqrt();
+                if !(w[0]..w[1]).contains(&r) {
+                    continue;
+                }
+                let id = p.id[i];
+                n += 1;
+                cour += get(&t.courant, id);
+                force += get(&t.force, id);
+                none += get(&t.none, id);
+                woken += get(&t.woken, id);
+            }
+            if n == 0 {
+                continue;
+            }
+            let u = cour + force + none;
+            counted += u;
+            let pct = |x: u64| 100.0 * x as f64 / u.max(1) as f64;
+            s += &format!(
+                "    {:<5}  {:>5.0}-{:<5.0} {:>9}  {:>9} ({:>4.1}%)  {:>10.0}  {:>6.1}%  {:>5.1}%  {:>5.1}%  {:>6.1}%\n",
+                if phase == Phase::Gas { "gas" } else { "dust" },
+                w[0],
+                w[1],
+                n,
+                u,
+                100.0 * u as f64 / total.max(1) as f64,
+                u as f64 / n as f64,
+                pct(cour),
+                pct(force),
+                pct(none),
+                pct(woken)
+            );
+        }
+    }
+    s += &format!(
+        "    accreted during the span: {} updates ({:.1}%)\n",
+        total - counted,
+        100.0 * (total - counted) as f64 / total.max(1) as f64
     );
     s
 }

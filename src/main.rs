@@ -163,12 +163,35 @@ enum Command {
         /// HDF5 snapshot.
         snapshot: PathBuf,
     },
-    /// Benchmark the paper's disk with dust: cost per particle update,
-    /// neighbour counts, steps per orbit, projected wall time of the paper's
-    /// runs (see the `bench` module).
+    /// Benchmark the paper's runs where they spend their time: the
+    /// low-resolution relaxation and 1 mm dust phase stepped from the relaxed
+    /// disk of the run cache, on 1 and 2 threads (thread time per update,
+    /// speed-up, wall time per pass, updates by radius and criterion); with
+    /// --sizes, also the disk at t = 0 and projections (see the `bench`
+    /// module).
     Bench {
-        /// Gas particle counts (one dust particle is added per gas particle).
-        #[arg(long, value_delimiter = ',', default_value = "25000,160000")]
+        /// The study whose relaxed disk (profile paper) is stepped.
+        #[arg(long, default_value = "experiments/paper/lowres.yaml")]
+        study: PathBuf,
+        /// Run cache holding the study's relaxation (default $DUSTSPH_RUNS,
+        /// else ./runs).
+        #[arg(long)]
+        runs: Option<PathBuf>,
+        /// The matrix point of the dust phase.
+        #[arg(long, default_value = "grain_size = 1 mm")]
+        point: String,
+        /// Simulated years stepped per phase from the relaxed disk.
+        #[arg(long, default_value_t = 100.0)]
+        span_yr: f64,
+        /// Timed repeats per phase and thread count (the median is shown).
+        #[arg(long, default_value_t = 3)]
+        repeats: usize,
+        /// Thread counts to time (the speed-up is the last against the first).
+        #[arg(long, value_delimiter = ',', default_value = "1,2")]
+        threads: Vec<usize>,
+        /// Gas particle counts of the t = 0 benchmark (one dust particle
+        /// per gas particle); none by default.
+        #[arg(long, value_delimiter = ',')]
         sizes: Vec<usize>,
         /// Full evaluations timed per size.
         #[arg(long, default_value_t = 3)]
@@ -491,12 +514,48 @@ fn main() -> ExitCode {
             .and_then(|exp| dustsph::verification::report(&exp).map(|s| println!("{s}"))),
         Command::Inspect { snapshot } => snapshot::inspect(&snapshot).map(|s| print!("{s}")),
         Command::Bench {
+            study,
+            runs,
+            point,
+            span_yr,
+            repeats,
+            threads,
             sizes,
             evaluations,
             sim_time,
             experiment,
         } => (|| -> Result<(), String> {
             use dustsph::bench;
+            let runs = dustsph::pipeline::cache::runs_dir(runs.as_deref());
+            let span = span_yr * std::f64::consts::TAU / 1000.0;
+            let (gas, dusty) = bench::relaxed_phases(&study, &runs, &point, span)?;
+            println!(
+                "paper runs from the relaxed disk of {} (run cache {}), {} repeats per thread count; machine: {} logical CPUs",
+                study.display(),
+                runs.display(),
+                repeats,
+                std::thread::available_parallelism().map_or(0, |n| n.get())
+            );
+            for (label, exp) in [("relaxation", &gas), ("dust phase", &dusty)] {
+                let mut by_threads = Vec::new();
+                let mut tallied = None;
+                for &k in &threads {
+                    let mut v = Vec::new();
+                    for r in 0..repeats.max(1) {
+                        let last = k == *threads.last().unwrap_or(&k) && r == 0;
+                        let (b, sim) = bench::relaxed_phase(exp, &runs, k, last)?;
+                        v.push(b);
+                        if sim.is_some() {
+                            tallied = sim;
+                        }
+                    }
+                    by_threads.push(v);
+                }
+                print!("{}", bench::report_phase(label, &by_threads));
+                if let Some(sim) = &tallied {
+                    print!("{}", bench::report_updates(sim));
+                }
+            }
             let mut low = None;
             let mut high = None;
             for n in sizes {
@@ -522,10 +581,15 @@ fn main() -> ExitCode {
                     high = Some((sg, sd));
                 }
             }
-            print!(
-                "{}",
-                bench::report_matrix(low.as_ref().map(|(a, b)| (a, b)), high.as_ref().map(|(a, b)| (a, b)))
-            );
+            if low.is_some() || high.is_some() {
+                print!(
+                    "{}",
+                    bench::report_matrix(
+                        low.as_ref().map(|(a, b)| (a, b)),
+                        high.as_ref().map(|(a, b)| (a, b))
+                    )
+                );
+            }
             Ok(())
         })(),
     };

@@ -6,6 +6,7 @@
 //! [`crate::units`]): mass in Msun, length in 100 AU, G = 1.
 
 use nalgebra::Vector3;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// 3-vector of f64 in code units.
@@ -114,7 +115,7 @@ macro_rules! retain_fields {
 
 macro_rules! permute_fields {
     ($s:ident, $order:ident; $($f:ident),*) => {
-        $( $s.$f = $order.iter().map(|&i| $s.$f[i as usize].clone()).collect(); )*
+        $( $s.$f = $order.par_iter().with_min_len(4096).map(|&i| $s.$f[i as usize].clone()).collect(); )*
     };
 }
 

@@ -9,6 +9,12 @@ use crate::particles::Vec3;
 
 /// Maximum number of particles in a leaf.
 pub const LEAF_SIZE: usize = 12;
+/// Depth above which the build splits its two halves across threads (at
+/// most 2^PAR_DEPTH parallel subtrees); fixed, so the tree does not depend
+/// on the thread count.
+const PAR_DEPTH: u32 = 4;
+/// Smallest node the build splits across threads.
+const PAR_MIN: usize = 4096;
 
 #[derive(Debug, Clone, Copy)]
 struct Node {
@@ -65,10 +71,11 @@ impl KdTree {
         let n = pos.len();
         assert!(n < u32::MAX as usize, "too many particles for u32 indices");
         let mut order: Vec<u32> = (0..n as u32).collect();
-        let mut nodes = Vec::with_capacity(2 * n / LEAF_SIZE + 2);
-        if n > 0 {
-            Self::build_rec(pos, &mut order, 0, &mut nodes);
-        }
+        let nodes = if n > 0 {
+            Self::build_split(pos, &mut order, 0, 0)
+        } else {
+            Vec::new()
+        };
         let pts = order.iter().map(|&i| pos[i as usize].into()).collect();
         let hs = order.iter().map(|&i| h[i as usize]).collect();
         let mut t = KdTree {
@@ -80,6 +87,69 @@ impl KdTree {
         };
         t.refresh_bounds();
         t
+    }
+
+    /// The subtree over `order` (particles `offset..` in tree order) as its
+    /// own node vector, root first, numbered depth first (the numbering of
+    /// [`Self::build_rec`]). Above [`PAR_DEPTH`] the two halves are built
+    /// in parallel and spliced (left after the root, right after the left),
+    /// so the tree is the same whatever the thread count.
+    fn build_split(pos: &[Vec3], order: &mut [u32], offset: usize, depth: u32) -> Vec<Node> {
+        if depth >= PAR_DEPTH || order.len() <= PAR_MIN {
+            let mut nodes = Vec::with_capacity(2 * order.len() / LEAF_SIZE + 2);
+            Self::build_rec(pos, order, offset, &mut nodes);
+            return nodes;
+        }
+        let (_, mid) = Self::split(pos, order);
+        let (l, r) = order.split_at_mut(mid);
+        let (left, right) = rayon::join(
+            || Self::build_split(pos, l, offset, depth + 1),
+            || Self::build_split(pos, r, offset + mid, depth + 1),
+        );
+        let mut nodes = Vec::with_capacity(1 + left.len() + right.len());
+        nodes.push(Node {
+            lo: [0.0; 3],
+            hi: [0.0; 3],
+            hmax: 0.0,
+            start: offset as u32,
+            end: (offset + order.len()) as u32,
+            left: 1,
+            right: 1 + left.len() as u32,
+        });
+        for (base, part) in [(1u32, left), (nodes[0].right, right)] {
+            nodes.extend(part.into_iter().map(|mut nd| {
+                if nd.left != 0 {
+                    nd.left += base;
+                    nd.right += base;
+                }
+                nd
+            }));
+        }
+        nodes
+    }
+
+    /// Split `order` at its median along the box's longest axis (ties by
+    /// index): (axis, mid), `order` partitioned in place.
+    fn split(pos: &[Vec3], order: &mut [u32]) -> (usize, usize) {
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for &i in order.iter() {
+            let p = pos[i as usize];
+            for d in 0..3 {
+                lo[d] = lo[d].min(p[d]);
+                hi[d] = hi[d].max(p[d]);
+            }
+        }
+        let axis = (0..3)
+            .max_by(|&a, &b| (hi[a] - lo[a]).total_cmp(&(hi[b] - lo[b])))
+            .unwrap_or(0);
+        let mid = order.len() / 2;
+        order.select_nth_unstable_by(mid, |&a, &b| {
+            pos[a as usize][axis]
+                .total_cmp(&pos[b as usize][axis])
+                .then(a.cmp(&b))
+        });
+        (axis, mid)
     }
 
     fn build_rec(pos: &[Vec3], order: &mut [u32], offset: usize, nodes: &mut Vec<Node>) -> u32 {
@@ -94,24 +164,7 @@ impl KdTree {
             right: 0,
         });
         if order.len() > LEAF_SIZE {
-            let mut lo = [f64::INFINITY; 3];
-            let mut hi = [f64::NEG_INFINITY; 3];
-            for &i in order.iter() {
-                let p = pos[i as usize];
-                for d in 0..3 {
-                    lo[d] = lo[d].min(p[d]);
-                    hi[d] = hi[d].max(p[d]);
-                }
-            }
-            let axis = (0..3)
-                .max_by(|&a, &b| (hi[a] - lo[a]).total_cmp(&(hi[b] - lo[b])))
-                .unwrap_or(0);
-            let mid = order.len() / 2;
-            order.select_nth_unstable_by(mid, |&a, &b| {
-                pos[a as usize][axis]
-                    .total_cmp(&pos[b as usize][axis])
-                    .then(a.cmp(&b))
-            });
+            let (_, mid) = Self::split(pos, order);
             let (l, r) = order.split_at_mut(mid);
             let left = Self::build_rec(pos, l, offset, nodes);
             let right = Self::build_rec(pos, r, offset + mid, nodes);

@@ -361,7 +361,9 @@ impl Simulation {
         let n = c.n_open as usize;
         let mut baseline = c.baseline;
         let t_next = self.block.end.iter().copied().min().unwrap_or(total);
+        let t_drift = std::time::Instant::now();
         let inside = self.drift_block((t_next - c.tick) as f64 * tick_dt);
+        self.stats.totals.drift_s += t_drift.elapsed().as_secs_f64();
         let t = t_next;
         self.stats.ticks += 1;
         let ticks_done = c.ticks_done + 1;
@@ -723,6 +725,11 @@ impl Simulation {
             }
         }
         self.stats.woken += woken.len() as u64;
+        if let Some(t) = &mut self.tally {
+            for &j in &woken {
+                super::UpdateTally::add(&mut t.woken, self.particles.id[j]);
+            }
+        }
         // the pairs the woken particles had opened with inactive neighbours
         self.wake_pairs(&woken, &end_before, active, tick_dt);
     }

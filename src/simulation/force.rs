@@ -8,7 +8,7 @@
 //! ([`super::pair_kicks`]) evaluate again for single pairs: both use the
 //! same arithmetic, so `m_i a_ij = -m_j a_ji` to round-off, pair by pair.
 
-use super::{block, Simulation, K};
+use super::{block, Simulation, UpdateTally, K};
 use crate::domain::Domain;
 use crate::eos::Eos;
 use crate::integrator::timestep;
@@ -219,10 +219,11 @@ impl Simulation {
         let p = &self.particles;
         let lists = &self.lists;
         debug_assert!(lists.exact, "the force pass needs exact lists");
-        let force_on = |i: usize| -> (Vec3, f64) {
+        // the criterion that set the step: 0 Courant, 1 force, 2 none
+        let force_on = |i: usize| -> (Vec3, f64, u8) {
             let Some(a) = pf.particle(i) else {
                 // point grains: no pressure, no mixed pressure
-                return (Vec3::zeros(), f64::INFINITY);
+                return (Vec3::zeros(), f64::INFINITY, 2);
             };
             let mut acc = [0.0f64; 3];
             let mut mu_max: f64 = 0.0;
@@ -236,31 +237,42 @@ impl Simulation {
                 acc[2] += f * dx[2];
             }
             let acc = Vec3::new(acc[0], acc[1], acc[2]);
-            let dt = if a.gas {
+            let dt_force = timestep::force_dt(ff, a.h, acc.norm());
+            if a.gas {
                 let vsig = viscosity::signal_speed(&visc, a.c, mu_max);
-                timestep::courant_dt(courant, a.h, vsig).min(timestep::force_dt(
-                    ff,
-                    a.h,
-                    acc.norm(),
-                ))
+                let dt_courant = timestep::courant_dt(courant, a.h, vsig);
+                if dt_courant <= dt_force {
+                    (acc, dt_courant, 0)
+                } else {
+                    (acc, dt_force, 1)
+                }
             } else {
-                timestep::force_dt(ff, a.h, acc.norm())
-            };
-            (acc, dt)
+                (acc, dt_force, if dt_force.is_finite() { 1 } else { 2 })
+            }
         };
-        let res: Vec<(usize, Vec3, f64)> = (0..p.len())
+        let res: Vec<(usize, Vec3, f64, u8)> = (0..p.len())
             .into_par_iter()
             .with_min_len(256)
             .filter(|&i| is_active(i))
             .map(|i| {
-                let (a, dt) = force_on(i);
-                (i, a, dt)
+                let (a, dt, crit) = force_on(i);
+                (i, a, dt, crit)
             })
             .collect();
         let p = &mut self.particles;
-        for (i, a, dt) in res {
+        for &(i, a, dt, _) in &res {
             p.acc_hydro[i] = a;
             p.dt_wanted[i] = dt;
+        }
+        if let Some(t) = &mut self.tally {
+            for &(i, _, _, crit) in &res {
+                let which = match crit {
+                    0 => &mut t.courant,
+                    1 => &mut t.force,
+                    _ => &mut t.none,
+                };
+                UpdateTally::add(which, p.id[i]);
+            }
         }
         if active.is_none() {
             self.dt_next = match self.params.block {

@@ -252,9 +252,53 @@ pub struct PassStats {
     /// Tree candidates per neighbour-list entry in the last density pass
     /// (grows as a refitted tree degrades).
     pub candidates_per_entry: f64,
+    /// Wall seconds per pass, summed over the run so far.
+    pub totals: PassTotals,
     /// Momentum the disk damping has moved from the star to the gas so far
     /// (the gas's change; the star received the opposite).
     pub damping_momentum: Vec3,
+}
+
+/// Wall seconds per pass, summed (see [`PassStats::totals`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct PassTotals {
+    /// Density passes (candidate walks, h solves).
+    pub density_s: f64,
+    /// The exact symmetric lists after the h solve (compaction or walks).
+    pub lists_s: f64,
+    /// Force passes.
+    pub force_s: f64,
+    /// Drag-pair lists (the drag law per pair).
+    pub drag_pairs_s: f64,
+    /// Block drifts (every particle, its star sub-cycles).
+    pub drift_s: f64,
+}
+
+/// Per-particle tallies of the updates, by particle id, kept when
+/// [`Simulation::tally`] is `Some`: diagnostics of where the updates go
+/// (`dustsph bench`), not state (checkpoints do not carry them).
+#[derive(Debug, Clone, Default)]
+pub struct UpdateTally {
+    /// Updates whose wanted step the Courant condition set.
+    pub courant: Vec<u32>,
+    /// Updates whose wanted step the force condition set.
+    pub force: Vec<u32>,
+    /// Updates without a hydrodynamic criterion (point grains: the
+    /// limiter against their gas neighbours and the cycle set their bin).
+    pub none: Vec<u32>,
+    /// Steps cut short by the limiter (woken).
+    pub woken: Vec<u32>,
+}
+
+impl UpdateTally {
+    /// Count one in `which` for particle `id`.
+    pub fn add(which: &mut Vec<u32>, id: u64) {
+        let k = id as usize;
+        if which.len() <= k {
+            which.resize(k + 1, 0);
+        }
+        which[k] += 1;
+    }
 }
 
 /// A running simulation.
@@ -283,6 +327,8 @@ pub struct Simulation {
     pub(crate) drag_pairs: DragPairs,
     /// Neighbour lists of the last density pass.
     lists: NeighbourLists,
+    /// Per-particle update tallies, when enabled (`Some`).
+    pub tally: Option<UpdateTally>,
     /// The tree of the last pass (refitted between rebuilds).
     tree: Option<KdTree>,
     /// Per-particle block-timestep state (empty with a global timestep).
@@ -410,6 +456,7 @@ impl Simulation {
             vel_pred: vec![Vec3::zeros(); n],
             drag_pairs: DragPairs::default(),
             lists: NeighbourLists::default(),
+            tally: None,
             tree: None,
             block: BlockState::default(),
             force_prep: ForcePrep::default(),
@@ -506,6 +553,10 @@ impl Simulation {
         self.force_pass(active);
         self.stats.density_s = t1;
         self.stats.force_s = t0.elapsed().as_secs_f64() - t2;
+        self.stats.totals.density_s += t1;
+        self.stats.totals.lists_s += t2 - t1;
+        self.stats.totals.force_s += self.stats.force_s;
+        let t3 = std::time::Instant::now();
         if let Some(dp) = self.params.drag {
             let ctx = BuildContext {
                 domain: self.domain,
@@ -515,6 +566,7 @@ impl Simulation {
             };
             self.drag_pairs = DragPairs::build(&mut self.particles, &ctx, &dp);
         }
+        self.stats.totals.drag_pairs_s += t3.elapsed().as_secs_f64();
         self.tree = Some(tree);
         Ok(())
     }
