@@ -33,8 +33,13 @@ use std::path::{Path, PathBuf};
 /// - 1: the first cache (issue 13);
 /// - 2: block steps stop a particle at the accretion sphere inside its
 ///   star sub-cycles, whose length follows the current radius (small
-///   grains plunging from the inner disk were ejected).
-pub const RESULTS_VERSION: u32 = 3;
+///   grains plunging from the inner disk were ejected);
+/// - 3: the integrated drag coupling, the default without back-reaction
+///   (issue 19);
+/// - 4: neighbour lists patched where a few h outgrew them, and the
+///   symmetric lists walked per leaf (issue 20): the same neighbours in
+///   another order, so sums differ at round-off.
+pub const RESULTS_VERSION: u32 = 4;
 
 fn d_seed() -> u64 {
     1
