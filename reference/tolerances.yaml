@@ -328,3 +328,12 @@ disk_drift_fraction_min:
   value: 0.3
   source: "tests/suite/dust_drift.rs: 10 um and 100 um grains with tracer twins 1000x smaller on the smoke profile's relaxed disk (1000 gas, 2000 yr), the dust stage's physics, 200 yr; median radial displacement relative to the tracers in 40-80 and 80-150 AU over the terminal drift -2 eta v_K St, eta the median of (1 - (v_phi/v_K)^2)/2 of the gas particles the grains were laid on; measured 0.43-0.59 (Monaghan 1997; 0.41-0.59 with the exponential scheme, measured with the grains and tracers interleaved rather than laid by runner::add_dust)"
   reason: "a lower bound, not a tolerance about 1: the smoke gas is held up by its velocity noise (its pressure acceleration at the grains points inwards, eta_P ~ -0.007, while its rotation gives eta 0.034-0.041), and grains that follow the kernel-weighted gas inherit part of that noise and of its support; what fraction is the SPH disk's property, not the drag's. The bound catches a drift lost or reversed (no drag, a flipped sign); the upper bound 1 (the full support) a drift too fast"
+
+passive_gas_vs_roundoff:
+  value: 10.0
+  source: "issue 20 (passive dust): the smoke disk relaxed 100 yr, then 200 yr of the dust stage with 1 mm passive dust (dust_mode: passive, h_from: own_phase) against the same 200 yr without dust; median over the gas beyond 40 AU of |x - x_dust-free| / h, as a multiple of the same median for the dust-free gas with every position nudged by 1e-15 (tests/suite/passive_dust.rs). Measured 2.5e-6 h against 1.0e-6 h for the nudge (ratio 2.5); the paper's reading (h from gas and dust, dust in the gas's bins, the star pulled by the dust) 7.5e-2 h (ratio 7e4)"
+  reason: "the dust enters the gas only through the order of its neighbour sums (the dust sits in the same tree) and through the tree rebuilds its accretion triggers: round-off, which the disk's chaos amplifies as it does any 1e-15 nudge. A factor 10 over the nudge separates that from any real coupling, which the paper's reading shows at 4 decades above"
+passive_gas_star_momentum:
+  value: 1.0e-12
+  source: "tests/suite/passive_dust.rs: |P_gas + P_star (after) - (before)| / sum m|v| over the 200 yr with passive dust (the star's momentum includes the gas it accreted). Measured 3.6e-16 (4.1e-16 without dust)"
+  reason: "round-off: with the dust as test particles the gas and the star are a closed system. Mutation: the star taking the grains' impulses in the block drift gives 1.2e-3; the gas's bins limited and woken by the dust moves the gas by 2.9e-3 h (the shift bound above fails)"

@@ -46,6 +46,7 @@ pub fn params_of(exp: &Experiment) -> Params {
         dt_max: i.dt_max.unwrap_or(f64::INFINITY),
         drag: p.drag.map(|d| drag_params_of(&d)),
         h_from: p.h_from,
+        dust_mode: p.dust_mode,
         h_floor_scale_height: p.h_floor_scale_height,
         vertical_gravity_omega: settling_column_of(exp).map(|c| c.omega),
         gas_damping_time: None,
@@ -357,6 +358,7 @@ pub fn build_in(exp: &Experiment, runs: Option<&Path>) -> Result<Simulation, Run
         accretion_radius: s.accretion_radius,
         fixed: s.fixed,
         accreted: AccretionAccount::default(),
+        test_accreted: AccretionAccount::default(),
     });
     let (mut ic, star, time) = match &exp.setup {
         SetupConfig::Snapshot { path } => {

@@ -753,6 +753,11 @@ pub struct PhysicsConfig {
     /// Which neighbours set h (default all_phases, the paper).
     #[serde(default = "d_h_from")]
     pub h_from: HFrom,
+    /// What the dust does to the gas and the star without back-reaction:
+    /// `paper` (default: a particle set like the gas) or `passive` (test
+    /// particles; needs `h_from: own_phase` and `back_reaction: false`).
+    #[serde(default)]
+    pub dust_mode: crate::simulation::DustMode,
     /// A uniform acceleration on one phase (default none).
     #[serde(default)]
     pub uniform_field: Option<UniformFieldConfig>,
@@ -1237,6 +1242,14 @@ impl Experiment {
                 }
             }
             c.range("physics.drag.regulariser", d.regulariser, 0.0, 1.0, false)?;
+            if d.back_reaction && self.physics.dust_mode == crate::simulation::DustMode::Passive {
+                return Err(c.fail(
+                    "physics.drag.back_reaction",
+                    "true".into(),
+                    "false with dust_mode: passive (test particles exert no drag; \
+                     give dust_mode: paper for back-reaction)",
+                ));
+            }
             if d.back_reaction && d.coupling == Some(crate::drag_step::DragCoupling::Integrated) {
                 return Err(c.fail(
                     "physics.drag.coupling",
@@ -1280,6 +1293,13 @@ impl Experiment {
                 "physics.h_floor_scale_height",
                 "true without physics.star".into(),
                 "true only with a star (H = c_s / Omega_K)",
+            ));
+        }
+        if p.dust_mode == crate::simulation::DustMode::Passive && p.h_from != HFrom::OwnPhase {
+            return Err(c.fail(
+                "physics.h_from",
+                "all_phases with dust_mode: passive".into(),
+                "own_phase with dust_mode: passive (the gas's h from the gas alone)",
             ));
         }
         if let Some(o) = p.disk_damping_orbits {

@@ -78,7 +78,7 @@ const F64_FIELDS: &[(&str, FGet, FSet)] = &[
 ];
 
 /// The format this version writes (and the newest it reads).
-const FORMAT_VERSION: u32 = 3;
+const FORMAT_VERSION: u32 = 4;
 
 /// Entries of `scalars` between cycles, and inside one (the cycle's length
 /// and degradation baseline appended).
@@ -176,10 +176,17 @@ fn write_file(path: &Path, sim: &Simulation, exp: &Experiment) -> hdf5::Result<(
             st.accreted.spin[0],
             st.accreted.spin[1],
             st.accreted.spin[2],
+            st.test_accreted.mass,
+            st.test_accreted.momentum[0],
+            st.test_accreted.momentum[1],
+            st.test_accreted.momentum[2],
+            st.test_accreted.spin[0],
+            st.test_accreted.spin[1],
+            st.test_accreted.spin[2],
         ];
         g.new_dataset_builder().with_data(&v).create("star")?;
         g.new_dataset_builder()
-            .with_data(&[st.accreted.count])
+            .with_data(&[st.accreted.count, st.test_accreted.count])
             .create("star_accreted_count")?;
     }
     let cfg: VarLenUnicode = exp
@@ -415,6 +422,17 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
                 mass: v[9],
                 momentum: Vec3::new(v[10], v[11], v[12]),
                 spin: Vec3::new(v[13], v[14], v[15]),
+            },
+            // format 4 adds what passive dust carried to the star
+            test_accreted: if v.len() >= 23 && count.len() >= 2 {
+                AccretionAccount {
+                    count: count[1],
+                    mass: v[16],
+                    momentum: Vec3::new(v[17], v[18], v[19]),
+                    spin: Vec3::new(v[20], v[21], v[22]),
+                }
+            } else {
+                AccretionAccount::default()
             },
         });
     }

@@ -180,6 +180,14 @@ fn write_file(
             .write_scalar(&s.accreted.count)?;
         attr_arr(&g, "AccretedMomentum", s.accreted.momentum.as_slice())?;
         attr_arr(&g, "AccretedSpin", s.accreted.spin.as_slice())?;
+        // passive dust (test particles): what reached the accretion radius,
+        // recorded and not added to the star
+        let t = &s.test_accreted;
+        attr_f64(&g, "TestParticlesAccretedMass", t.mass)?;
+        g.new_attr::<u64>()
+            .create("TestParticlesAccretedCount")?
+            .write_scalar(&t.count)?;
+        attr_arr(&g, "TestParticlesAccretedMomentum", t.momentum.as_slice())?;
     }
 
     let pg = f.create_group("Provenance")?;
@@ -358,6 +366,19 @@ pub fn read(path: &Path) -> Result<Loaded, String> {
                         mass: st.attr("AccretedMass")?.read_scalar()?,
                         momentum: v3("AccretedMomentum")?,
                         spin: v3("AccretedSpin")?,
+                    },
+                    // absent before passive dust existed
+                    test_accreted: crate::simulation::AccretionAccount {
+                        count: st
+                            .attr("TestParticlesAccretedCount")
+                            .and_then(|a| a.read_scalar())
+                            .unwrap_or(0),
+                        mass: st
+                            .attr("TestParticlesAccretedMass")
+                            .and_then(|a| a.read_scalar())
+                            .unwrap_or(0.0),
+                        momentum: v3("TestParticlesAccretedMomentum").unwrap_or_default(),
+                        spin: Vec3::zeros(),
                     },
                 })
             }

@@ -413,6 +413,8 @@ impl Simulation {
     fn limit_bins(&self, bins: &[u8], only: Option<&[bool]>, bp: BlockParams) -> Vec<u8> {
         let p = &self.particles;
         let lists = &self.lists;
+        // passive dust: the gas's bins do not see it
+        let passive = self.params.dust_mode == super::DustMode::Passive;
         (0..bins.len())
             .into_par_iter()
             .with_min_len(1024)
@@ -425,9 +427,11 @@ impl Simulation {
                 } else {
                     bp.limiter_bins
                 };
+                let blind = passive && p.phase[i] == Phase::Gas;
                 let need = lists
                     .of(i)
                     .iter()
+                    .filter(|&&j| !(blind && p.phase[j as usize] == Phase::Dust))
                     .map(|&j| bins[j as usize].saturating_sub(slack))
                     .max()
                     .unwrap_or(0);
@@ -477,6 +481,8 @@ impl Simulation {
         let factor = self.params.star_dt_factor;
         let domain = self.domain;
         let periodic = domain.any_periodic();
+        // passive dust: test particles, whose impulses the star does not take
+        let passive = self.params.dust_mode == super::DustMode::Passive;
         let p = &mut self.particles;
         let parts: Vec<(Vec3, Vec3)> = p
             .pos
@@ -542,8 +548,10 @@ impl Simulation {
                             break;
                         }
                     }
-                    mj += j * m;
-                    mk += k * m;
+                    if !(passive && ph == Phase::Dust) {
+                        mj += j * m;
+                        mk += k * m;
+                    }
                 }
                 (mj, mk)
             })
@@ -695,10 +703,13 @@ impl Simulation {
         }
         // wake inactive neighbours whose step is too long for the new bins
         let mut need = vec![0u8; n];
+        let passive = self.params.dust_mode == super::DustMode::Passive;
         for &i in idx {
+            let dust_i = self.particles.phase[i] == Phase::Dust;
             for &j in self.lists.of(i) {
                 let j = j as usize;
-                if active[j] {
+                // passive dust wakes no gas
+                if active[j] || (passive && dust_i && self.particles.phase[j] == Phase::Gas) {
                     continue;
                 }
                 let slack = if self.particles.phase[j] == Phase::Dust {

@@ -58,6 +58,8 @@ pub struct Params {
     pub drag: Option<DragParams>,
     /// Which neighbours set h.
     pub h_from: HFrom,
+    /// Whether the dust acts on the gas and the star ([`DustMode`]).
+    pub dust_mode: DustMode,
     /// A uniform acceleration on one phase (test problems; not with a star).
     pub uniform_field: Option<(Phase, Vec3)>,
     /// The paper's h_code = max(H, h) with H = c_s / Omega_K (needs a star).
@@ -73,6 +75,24 @@ pub struct Params {
     pub disk_damping_orbits: Option<f64>,
     /// Hierarchical block timesteps (`None`: one global timestep).
     pub block: Option<BlockParams>,
+}
+
+/// What the dust does to the rest of the system (without back-reaction).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DustMode {
+    /// The paper's reading: the dust is a particle set like the gas (its
+    /// number density may enter the gas's h, it limits and wakes the gas's
+    /// timestep bins, the live star is pulled by it and accretes it, and
+    /// its volume fraction enters the gas's pressure).
+    #[default]
+    Paper,
+    /// Test particles: the gas's h, bins and pressure never see the dust,
+    /// the dust's pull on the star and the mass it would bring are recorded
+    /// ([`Star::test_accreted`]), not applied; needs `h_from: own_phase`
+    /// and no back-reaction. The gas of a passive run is the dust-free gas
+    /// (up to the order of its neighbour sums).
+    Passive,
 }
 
 /// Which neighbours set h.
@@ -101,6 +121,7 @@ impl Default for Params {
             dt_max: f64::INFINITY,
             drag: None,
             h_from: HFrom::AllPhases,
+            dust_mode: DustMode::Paper,
             uniform_field: None,
             h_floor_scale_height: false,
             vertical_gravity_omega: None,
@@ -140,6 +161,10 @@ pub struct Star {
     pub fixed: bool,
     /// Accreted mass, momentum and spin.
     pub accreted: AccretionAccount,
+    /// What the test particles of passive dust ([`DustMode::Passive`])
+    /// that reached the accretion radius carried: recorded, not added to
+    /// the star (`spin`: their angular momentum about the origin).
+    pub test_accreted: AccretionAccount,
 }
 
 /// Why a run stopped early.
@@ -797,6 +822,7 @@ impl Simulation {
         let out = per_leaf.into_iter().flatten();
         let mut nsum = 0u64;
         let mut n_active = 0u64;
+        let passive = self.params.dust_mode == DustMode::Passive;
         for (i, r) in out.enumerate() {
             let Some(r) = r else { continue };
             n_active += 1;
@@ -806,9 +832,12 @@ impl Simulation {
                     pt.h[i] = h;
                     pt.rho[i] = s.rho;
                     pt.rho_other[i] = s.rho_other;
-                    pt.volume_fraction[i] = match pt.phase[i] {
-                        Phase::Gas => 1.0 - s.dust_volume,
-                        Phase::Dust => s.rho / pt.grain_density[i],
+                    pt.volume_fraction[i] = match (pt.phase[i], passive) {
+                        // test particles: point grains the gas does not see
+                        (Phase::Gas, true) => 1.0,
+                        (Phase::Dust, true) => 0.0,
+                        (Phase::Gas, false) => 1.0 - s.dust_volume,
+                        (Phase::Dust, false) => s.rho / pt.grain_density[i],
                     };
                     self.particles.number_density[i] = s.number_density;
                     self.particles.omega[i] = omega;
@@ -861,7 +890,15 @@ impl Simulation {
             return Vec3::zeros();
         };
         let p = &self.particles;
-        -det_sum_vec3(p.len(), |i| p.acc_ext[i] * p.mass[i]) / star.mass
+        // passive dust: test particles, whose pull the star does not feel
+        let passive = self.params.dust_mode == DustMode::Passive;
+        -det_sum_vec3(p.len(), |i| {
+            if passive && p.phase[i] == Phase::Dust {
+                Vec3::zeros()
+            } else {
+                p.acc_ext[i] * p.mass[i]
+            }
+        }) / star.mass
     }
 
     fn star_subcycle_dt(&self, dt: f64) -> (u64, f64) {
@@ -923,8 +960,18 @@ impl Simulation {
         if keep.iter().all(|&k| k) {
             return;
         }
+        let passive = self.params.dust_mode == DustMode::Passive;
         for i in (0..p.len()).filter(|&i| !keep[i]) {
             let (m, x, v) = (p.mass[i], p.pos[i], p.vel[i]);
+            if passive && p.phase[i] == Phase::Dust {
+                // a test particle: what it carried is recorded only
+                let t = &mut star.test_accreted;
+                t.count += 1;
+                t.mass += m;
+                t.momentum += v * m;
+                t.spin += x.cross(&v) * m;
+                continue;
+            }
             let l_before = star.pos.cross(&star.vel) * star.mass + x.cross(&v) * m;
             let mt = star.mass + m;
             let new_pos = (star.pos * star.mass + x * m) / mt;

@@ -40,6 +40,7 @@ fn live_star(xs: Vec3, vs: Vec3, gm: f64) -> Star {
         accretion_radius: 0.004,
         fixed: false,
         accreted: AccretionAccount::default(),
+        test_accreted: AccretionAccount::default(),
     }
 }
 

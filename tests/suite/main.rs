@@ -24,6 +24,7 @@ mod force_direct;
 mod kernel;
 mod neighbours;
 mod orbit;
+mod passive_dust;
 mod pipeline;
 mod restart;
 mod robustness;

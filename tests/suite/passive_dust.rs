@@ -1,0 +1,209 @@
+//! Passive dust (`physics.dust_mode: passive`): test particles the gas and
+//! the star never see. On a short relaxation of the smoke disk, the gas of
+//! a run with 1 mm passive dust is the dust-free gas up to the round-off of
+//! its neighbour sums' order, where the paper's reading (h from gas and
+//! dust, dust in the gas's bins, the star pulled by the dust) moves it at
+//! order one; and gas + star keep their momentum to round-off.
+use crate::common::tol;
+use dustsph::config::study::Study;
+use dustsph::config::Experiment;
+use dustsph::particles::{Phase, Vec3};
+use dustsph::runner;
+use dustsph::simulation::{DustMode, HFrom, Simulation};
+use std::collections::HashMap;
+
+/// The smoke study's relaxation (100 yr) and its dust stage.
+fn stages() -> (Experiment, Experiment) {
+    let s = Study::load(
+        &crate::common::root().join("experiments/paper/lowres.yaml"),
+        Some("smoke"),
+    )
+    .unwrap();
+    let mut relax = s
+        .runs
+        .iter()
+        .find(|r| r.stage == "relax")
+        .unwrap()
+        .experiment
+        .clone();
+    relax.integrator.t_end = dustsph::units::years_to_code(100.0);
+    let dust = s
+        .runs
+        .iter()
+        .find(|r| r.stage == "dust" && r.experiment.add_dust.is_some())
+        .unwrap()
+        .experiment
+        .clone();
+    (relax, dust)
+}
+
+/// The relaxed gas, then 200 yr of the dust stage's settings with `mode`
+/// (passive: h from each phase alone), with or without the dust.
+fn run(gas: &Simulation, dust: &Experiment, mode: DustMode, with_dust: bool) -> Simulation {
+    let mut e = dust.clone();
+    e.physics.dust_mode = mode;
+    if mode == DustMode::Passive {
+        e.physics.h_from = HFrom::OwnPhase;
+    }
+    let mut p = gas.particles.clone();
+    if with_dust {
+        runner::add_dust(&mut p, e.add_dust.as_ref().unwrap());
+    }
+    let mut sim = Simulation::new(
+        p,
+        gas.domain,
+        runner::eos_of(&e.physics.eos),
+        runner::params_of(&e),
+        gas.star,
+    );
+    sim.time = gas.time;
+    sim.initialise().unwrap();
+    sim.run_until(sim.time + dustsph::units::years_to_code(200.0), &mut [])
+        .unwrap();
+    sim
+}
+
+/// Gas position (by id) and h.
+fn gas_of(sim: &Simulation) -> HashMap<u64, (Vec3, f64)> {
+    let p = &sim.particles;
+    (0..p.len())
+        .filter(|&i| p.phase[i] == Phase::Gas)
+        .map(|i| (p.id[i], (p.pos[i], p.h[i])))
+        .collect()
+}
+
+/// Median over the gas beyond `r_min` (code units, about the origin) of
+/// |x - x_ref| / h_ref, against the dust-free run.
+fn median_shift(sim: &Simulation, reference: &Simulation, r_min: f64) -> f64 {
+    let a = gas_of(sim);
+    let mut d: Vec<f64> = gas_of(reference)
+        .iter()
+        .filter(|(_, (x, _))| (x[0] * x[0] + x[1] * x[1]).sqrt() >= r_min)
+        .filter_map(|(id, (x, h))| a.get(id).map(|(y, _)| (y - x).norm() / h))
+        .collect();
+    assert!(d.len() > 100, "too few gas particles compared: {}", d.len());
+    d.sort_by(f64::total_cmp);
+    d[d.len() / 2]
+}
+
+/// Gas + star momentum (the star's includes what it accreted).
+fn gas_star_momentum(sim: &Simulation) -> (Vec3, f64) {
+    let p = &sim.particles;
+    let (mut s, mut scale) = (Vec3::zeros(), 0.0);
+    for i in (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas) {
+        s += p.vel[i] * p.mass[i];
+        scale += p.vel[i].norm() * p.mass[i];
+    }
+    let st = sim.star.unwrap();
+    (s + st.vel * st.mass, scale)
+}
+
+#[test]
+fn passive_dust_leaves_the_gas_and_the_star_as_without_dust() {
+    let (relax, dust) = stages();
+    let mut gas = runner::build(&relax).unwrap();
+    gas.run_until(relax.integrator.t_end, &mut []).unwrap();
+    let alone = run(&gas, &dust, DustMode::Passive, false);
+    let passive = run(&gas, &dust, DustMode::Passive, true);
+    // the gas's own sensitivity to round-off: every gas position moved by
+    // one part in 1e15
+    let mut nudged = gas.clone();
+    for x in nudged.particles.pos.iter_mut() {
+        *x *= 1.0 + 1e-15;
+    }
+    let roundoff = median_shift(&run(&nudged, &dust, DustMode::Passive, false), &alone, 0.4);
+    let paper = run(&gas, &dust, DustMode::Paper, true);
+    // beyond 40 AU, the trusted zone at low resolution
+    let r_min = 0.4;
+    let (s_passive, s_paper) = (
+        median_shift(&passive, &alone, r_min),
+        median_shift(&paper, &alone, r_min),
+    );
+    let n_dust = passive
+        .particles
+        .phase
+        .iter()
+        .filter(|&&p| p == Phase::Dust)
+        .count();
+    let st = passive.star.unwrap();
+    eprintln!(
+        "gas beyond 40 AU after 200 yr, median |x - x_dust-free| / h: passive {s_passive:.3e}, paper reading {s_paper:.3e}, the dust-free gas nudged by 1e-15 {roundoff:.3e}; {n_dust} grains left, {} reached the star (recorded: {:.3e} Msun)",
+        st.test_accreted.count, st.test_accreted.mass
+    );
+    let bound = tol("passive_gas_vs_roundoff") * roundoff;
+    assert!(
+        s_passive < bound,
+        "passive dust moved the gas by {s_passive:.3e} h, more than {bound:.3e} h ({} x a 1e-15 nudge)",
+        tol("passive_gas_vs_roundoff")
+    );
+    assert!(
+        s_paper > bound,
+        "the paper's reading ({s_paper:.3e} h) must fail the same bound: else this test sees nothing"
+    );
+    // the star took none of the test particles' mass
+    let accreted_gas = st.accreted.mass;
+    assert!(
+        st.test_accreted.count > 0,
+        "the test must accrete some grains"
+    );
+    assert!(
+        (st.mass - gas.star.unwrap().mass - (accreted_gas - gas.star.unwrap().accreted.mass)).abs()
+            < 1e-15 * st.mass,
+        "the star's mass grew by more than the gas it accreted"
+    );
+    let (p0, _) = gas_star_momentum(&alone);
+    let (p1, scale) = gas_star_momentum(&passive);
+    let (q0, _) = {
+        let g = &gas;
+        let (mut s, mut sc) = (Vec3::zeros(), 0.0);
+        for i in 0..g.particles.len() {
+            s += g.particles.vel[i] * g.particles.mass[i];
+            sc += g.particles.vel[i].norm() * g.particles.mass[i];
+        }
+        let st = g.star.unwrap();
+        (s + st.vel * st.mass, sc)
+    };
+    let drift = (p1 - q0).norm() / scale;
+    eprintln!(
+        "gas + star momentum change over 200 yr / sum m|v|: passive {drift:.3e}, dust-free {:.3e}",
+        (p0 - q0).norm() / scale
+    );
+    assert!(
+        drift < tol("passive_gas_star_momentum"),
+        "gas + star momentum moved by {drift:.3e} of sum m|v|"
+    );
+}
+
+/// Passive dust with h from all phases, or with back-reaction, is refused,
+/// naming the key, the value and what is allowed.
+#[test]
+fn passive_dust_refuses_h_from_all_phases_and_back_reaction() {
+    let base =
+        std::fs::read_to_string(crate::common::root().join("experiments/paper/bench_disk.yaml"))
+            .unwrap();
+    let with = |extra: &str| {
+        base.replace(
+            "  h_floor_scale_height: false",
+            &format!("  h_floor_scale_height: false\n{extra}"),
+        )
+    };
+    let path = std::path::Path::new("passive.yaml");
+    let err = Experiment::from_yaml(&with("  dust_mode: passive"), path)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("physics.h_from") && err.contains("own_phase"),
+        "{err}"
+    );
+    let ok = Experiment::from_yaml(&with("  dust_mode: passive\n  h_from: own_phase"), path);
+    assert!(ok.is_ok(), "{:?}", ok.err());
+    let br = with("  dust_mode: passive\n  h_from: own_phase").replace(
+        "drag: { law: { kind: physical }, subcycles: { kind: paper } }",
+        "drag: { law: { kind: physical }, subcycles: { kind: paper }, back_reaction: true, coupling: operator_split }",
+    );
+    let err = Experiment::from_yaml(&br, path).unwrap_err().to_string();
+    assert!(
+        err.contains("physics.drag.back_reaction") && err.contains("passive"),
+        "{err}"
+    );
+}
