@@ -180,6 +180,10 @@ enum Command {
         /// The matrix point of the dust phase.
         #[arg(long, default_value = "grain_size = 1 mm")]
         point: String,
+        /// Step the dust phase with passive dust (dust_mode: passive, h_from:
+        /// own_phase) instead of the study's reading.
+        #[arg(long)]
+        passive: bool,
         /// Simulated years stepped per phase from the relaxed disk.
         #[arg(long, default_value_t = 100.0)]
         span_yr: f64,
@@ -517,6 +521,7 @@ fn main() -> ExitCode {
             study,
             runs,
             point,
+            passive,
             span_yr,
             repeats,
             threads,
@@ -528,7 +533,11 @@ fn main() -> ExitCode {
             use dustsph::bench;
             let runs = dustsph::pipeline::cache::runs_dir(runs.as_deref());
             let span = span_yr * std::f64::consts::TAU / 1000.0;
-            let (gas, dusty) = bench::relaxed_phases(&study, &runs, &point, span)?;
+            let (gas, mut dusty) = bench::relaxed_phases(&study, &runs, &point, span)?;
+            if passive {
+                dusty.physics.dust_mode = dustsph::simulation::DustMode::Passive;
+                dusty.physics.h_from = dustsph::simulation::HFrom::OwnPhase;
+            }
             println!(
                 "paper runs from the relaxed disk of {} (run cache {}), {} repeats per thread count; machine: {} logical CPUs",
                 study.display(),

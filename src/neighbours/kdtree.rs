@@ -249,8 +249,9 @@ impl KdTree {
         // children split their parent's range
         let mut parents = vec![0u32; nodes.len()];
         for (k, &[start, end, left, right]) in nodes.iter().enumerate() {
-            if start >= end || end as usize > n {
-                return bad("an empty or out-of-range node");
+            // a leaf emptied by accretion inside a cycle is kept
+            if start > end || end as usize > n {
+                return bad("an out-of-range node");
             }
             if left == 0 && right == 0 {
                 continue;
@@ -314,6 +315,45 @@ impl KdTree {
             self.hs[s] = h[i as usize];
         }
         self.refresh_bounds();
+    }
+
+    /// Drop the particles with `keep[i] == false` (indices before the
+    /// removal) and renumber the rest as the caller's arrays are after
+    /// `retain`: the structure stays, nodes keep the slots that remain (a
+    /// leaf may become empty, its box then reaches nothing). The particles
+    /// accreted in a block tick leave without a rebuild; call
+    /// [`KdTree::refit`] before the next query.
+    pub fn remove(&mut self, keep: &[bool]) {
+        let mut new_index = vec![u32::MAX; keep.len()];
+        let mut k = 0u32;
+        for (i, &kp) in keep.iter().enumerate() {
+            if kp {
+                new_index[i] = k;
+                k += 1;
+            }
+        }
+        // kept slots before each slot boundary
+        let mut before = Vec::with_capacity(self.order.len() + 1);
+        before.push(0u32);
+        for &i in &self.order {
+            let b = *before.last().expect("non-empty");
+            before.push(b + keep[i as usize] as u32);
+        }
+        for nd in &mut self.nodes {
+            nd.start = before[nd.start as usize];
+            nd.end = before[nd.end as usize];
+        }
+        let slot_kept: Vec<bool> = self.order.iter().map(|&i| keep[i as usize]).collect();
+        let mut it = slot_kept.iter();
+        self.pts.retain(|_| *it.next().expect("slots"));
+        let mut it = slot_kept.iter();
+        self.hs.retain(|_| *it.next().expect("slots"));
+        self.order = self
+            .order
+            .iter()
+            .filter(|&&i| keep[i as usize])
+            .map(|&i| new_index[i as usize])
+            .collect();
     }
 
     /// Replace the smoothing lengths (same particles, same positions) and

@@ -374,8 +374,10 @@ impl Simulation {
         // carries over a cycle boundary (a checkpoint between cycles holds
         // none; one inside a cycle holds its structure)
         let first = ticks_done == 1;
-        let rebuild = first || t == total || inside || 2 * n_active >= n || degraded;
-        if rebuild {
+        // a particle inside the accretion radius leaves the tree without a
+        // rebuild (KdTree::remove)
+        let rebuild = first || t == total || 2 * n_active >= n || degraded;
+        if rebuild || inside {
             self.accrete();
             self.check_finite()?;
         }

@@ -993,7 +993,15 @@ impl Simulation {
         let mut k = keep.iter();
         self.vel_pred.retain(|_| *k.next().expect("mask"));
         self.block.retain(&keep);
-        self.tree = None;
+        // the tree keeps its structure without them (refitted before its
+        // next use), so an accretion costs no rebuild
+        if let Some(t) = &mut self.tree {
+            if t.len() == keep.len() {
+                t.remove(&keep);
+            } else {
+                self.tree = None;
+            }
+        }
     }
 
     /// Integrate the dust-gas drag over `dt` at the current positions, with

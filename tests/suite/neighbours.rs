@@ -203,3 +203,53 @@ fn patched_lists_are_the_exact_symmetric_sets_after_a_few_h_outgrew_them() {
         );
     }
 }
+
+/// A tree with particles removed (accretion inside a block cycle: no
+/// rebuild) and refitted to the rest answers as the brute force over the
+/// rest, in a tree whose order is not the index order and with leaves
+/// emptied outright.
+#[test]
+fn tree_after_removing_particles_matches_brute_force_over_the_rest() {
+    for domain in [Domain::open(), Domain::periodic_box([0.0; 3], [1.0; 3])] {
+        let (pos, h) = particles(1500, 9);
+        let mut tree = KdTree::build(&pos, &h, domain);
+        // every 7th particle, and a whole leaf
+        let (_, s0, e0) = tree.leaves()[3];
+        let leaf: Vec<u32> = tree.order()[s0..e0].to_vec();
+        let keep: Vec<bool> = (0..pos.len())
+            .map(|i| i % 7 != 3 && !leaf.contains(&(i as u32)))
+            .collect();
+        tree.remove(&keep);
+        let rest = |v: &[f64]| -> Vec<f64> {
+            v.iter().zip(&keep).filter(|p| *p.1).map(|p| *p.0).collect()
+        };
+        let pos2: Vec<Vec3> = pos
+            .iter()
+            .zip(&keep)
+            .filter(|p| *p.1)
+            .map(|p| *p.0)
+            .collect();
+        let h2 = rest(&h);
+        tree.refit(&pos2, &h2);
+        assert_eq!(tree.len(), pos2.len());
+        assert!(
+            tree.leaves().iter().any(|&(_, s, e)| s == e),
+            "a leaf must be empty"
+        );
+        for i in 0..pos2.len() {
+            assert_eq!(
+                tree.symmetric(pos2[i], h2[i], 2.0),
+                brute::symmetric(&pos2, &h2, &domain, i, 2.0),
+                "particle {i}"
+            );
+        }
+        let lists = NeighbourLists::symmetric_of(&tree, &pos2, &h2, 2.0, None);
+        for i in 0..pos2.len() {
+            assert_eq!(
+                sorted(&lists, i),
+                others(&pos2, &h2, &domain, i),
+                "leaf walk, particle {i}"
+            );
+        }
+    }
+}
