@@ -306,6 +306,18 @@ impl DragPairs {
         }
     }
 
+    /// Sub-steps of grain i's own integrated drag over `dt`: the paper's
+    /// count for its own size (so that species sharing one gas each take
+    /// their own), otherwise as [`Self::substeps`].
+    pub fn substeps_of(&self, p: &Particles, i: usize, dt: f64, dp: &DragParams) -> u32 {
+        match dp.subcycles {
+            Subcycles::Paper if p.grain_size[i] > 0.0 => {
+                paper_subcycles(p.grain_size[i] * crate::units::LENGTH_CM)
+            }
+            _ => self.substeps(dt, dp),
+        }
+    }
+
     /// Integrate the drag over `dt` in `substeps(dt)` sub-steps, updating
     /// the velocities in place. Returns the number of sub-steps.
     pub fn apply(&self, vel: &mut [Vec3], mass: &[f64], dt: f64, dp: &DragParams) -> u32 {
@@ -518,7 +530,7 @@ impl DragPairs {
                 Some(match dp.scheme {
                     DragScheme::Exponential => (i, slip::exact(&c, v, dt[i]), 1),
                     DragScheme::Monaghan1997 => {
-                        let n = self.substeps(dt[i], dp);
+                        let n = self.substeps_of(p, i, dt[i], dp);
                         (i, slip::backward_euler(&c, v, dt[i], n), n)
                     }
                 })

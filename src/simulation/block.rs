@@ -429,7 +429,9 @@ impl Simulation {
                 } else {
                     bp.limiter_bins
                 };
-                let blind = passive && p.phase[i] == Phase::Gas;
+                // passive: the gas does not see the dust, and a grain's bin
+                // follows its gas neighbours only
+                let blind = passive;
                 let need = lists
                     .of(i)
                     .iter()
@@ -710,8 +712,8 @@ impl Simulation {
             let dust_i = self.particles.phase[i] == Phase::Dust;
             for &j in self.lists.of(i) {
                 let j = j as usize;
-                // passive dust wakes no gas
-                if active[j] || (passive && dust_i && self.particles.phase[j] == Phase::Gas) {
+                // passive dust wakes nothing (a grain's bin follows its gas)
+                if active[j] || (passive && dust_i) {
                     continue;
                 }
                 let slack = if self.particles.phase[j] == Phase::Dust {

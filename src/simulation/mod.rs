@@ -611,6 +611,7 @@ impl Simulation {
         let sq = K::SUPPORT_Q;
         let xi = p.pos[i];
         let phase_i = p.phase[i];
+        let species_i = self.species_of(i);
         let mut h = p.h[i];
         let (mut lo, mut hi) = (0.0f64, f64::INFINITY);
         for _ in 0..200 {
@@ -623,7 +624,7 @@ impl Simulation {
             let hinv = 1.0 / h;
             // no test on the support: beyond it the kernel adds exact zeros
             for &(j, r) in cand.iter() {
-                self.add_neighbour(&mut s, phase_i, j as usize, r, hinv, all_phases);
+                self.add_neighbour(&mut s, phase_i, species_i, j as usize, r, hinv, all_phases);
             }
             // keep a bracket of the root: g < 0 below it, g > 0 above
             if s.number_density < density::target_number_density(eta, h) {
@@ -667,28 +668,44 @@ impl Simulation {
         let p = &self.particles;
         let all_phases = self.params.h_from == HFrom::AllPhases;
         let phase_i = p.phase[i];
+        let species_i = self.species_of(i);
         let mut s = density::DensitySums::default();
         let hinv = 1.0 / h;
         if K::SUPPORT_Q * h <= radius {
             for &(j, r) in cand {
-                self.add_neighbour(&mut s, phase_i, j as usize, r, hinv, all_phases);
+                self.add_neighbour(&mut s, phase_i, species_i, j as usize, r, hinv, all_phases);
             }
         } else {
             tree.for_each_within(p.pos[i], K::SUPPORT_Q * h, |j, _, r2| {
-                self.add_neighbour(&mut s, phase_i, j, r2.sqrt(), hinv, all_phases);
+                self.add_neighbour(&mut s, phase_i, species_i, j, r2.sqrt(), hinv, all_phases);
             });
         }
         (h, s, 1.0)
+    }
+
+    /// The species key of particle i in its density sums: with passive
+    /// dust a grain counts only the grains of its own size (so that species
+    /// sharing one gas do not set each other's h); 0 otherwise (the phase).
+    #[inline]
+    fn species_of(&self, i: usize) -> f64 {
+        let p = &self.particles;
+        if self.params.dust_mode == DustMode::Passive && p.phase[i] == Phase::Dust {
+            p.grain_size[i]
+        } else {
+            0.0
+        }
     }
 
     /// Add neighbour j at distance r to the density sums (smoothing length
     /// `1/hinv`) of a particle of phase `phase_i`. Beyond the support every
     /// term is zero and the neighbour is not counted.
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // the hot loop's state, unpacked
     fn add_neighbour(
         &self,
         s: &mut density::DensitySums,
         phase_i: Phase,
+        species_i: f64,
         j: usize,
         r: f64,
         hinv: f64,
@@ -696,7 +713,8 @@ impl Simulation {
     ) {
         let p = &self.particles;
         let w = K::w_hinv(r, hinv);
-        let same = p.phase[j] == phase_i;
+        // passive dust: a grain's own phase is its species (grain size)
+        let same = p.phase[j] == phase_i && (species_i == 0.0 || p.grain_size[j] == species_i);
         if all_phases || same {
             s.number_density += w;
             s.dn_dh += K::dw_dh_hinv(r, hinv);

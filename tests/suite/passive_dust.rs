@@ -207,3 +207,91 @@ fn passive_dust_refuses_h_from_all_phases_and_back_reaction() {
         "{err}"
     );
 }
+
+/// The relaxed gas plus one passive species per grain size (cm) in
+/// `sizes_cm`, 200 yr of the dust stage; returns the simulation and, per
+/// species, the ids of its grains in the order they were laid (one per gas
+/// particle).
+fn fused(gas: &Simulation, dust: &Experiment, sizes_cm: &[f64]) -> (Simulation, Vec<Vec<u64>>) {
+    let mut e = dust.clone();
+    e.physics.dust_mode = DustMode::Passive;
+    e.physics.h_from = HFrom::OwnPhase;
+    let mut p = gas.particles.clone();
+    let mut ids = Vec::new();
+    for &a in sizes_cm {
+        let mut ad = e.add_dust.unwrap();
+        ad.grains.size = a / dustsph::units::LENGTH_CM;
+        let before = p.len();
+        runner::add_dust(&mut p, &ad);
+        ids.push(p.id[before..].to_vec());
+    }
+    let mut sim = Simulation::new(
+        p,
+        gas.domain,
+        runner::eos_of(&e.physics.eos),
+        runner::params_of(&e),
+        gas.star,
+    );
+    sim.time = gas.time;
+    sim.initialise().unwrap();
+    sim.run_until(sim.time + dustsph::units::years_to_code(200.0), &mut [])
+        .unwrap();
+    (sim, ids)
+}
+
+/// Median over one species' grains beyond 40 AU in `b` of |x_a - x_b| / h_b,
+/// grains matched by the order they were laid in.
+fn species_shift(a: &Simulation, ids_a: &[u64], b: &Simulation, ids_b: &[u64]) -> f64 {
+    let at = |s: &Simulation| -> HashMap<u64, (Vec3, f64)> {
+        let p = &s.particles;
+        (0..p.len())
+            .map(|i| (p.id[i], (p.pos[i], p.h[i])))
+            .collect()
+    };
+    let (ma, mb) = (at(a), at(b));
+    let mut d: Vec<f64> = ids_a
+        .iter()
+        .zip(ids_b)
+        .filter_map(|(ia, ib)| match (ma.get(ia), mb.get(ib)) {
+            (Some((xa, _)), Some((xb, hb))) if (xb[0] * xb[0] + xb[1] * xb[1]).sqrt() >= 0.4 => {
+                Some((xa - xb).norm() / hb)
+            }
+            _ => None,
+        })
+        .collect();
+    assert!(d.len() > 100, "too few grains compared: {}", d.len());
+    d.sort_by(f64::total_cmp);
+    d[d.len() / 2]
+}
+
+/// Two passive species sharing one gas (1 mm and 1 um, the paper's two
+/// extremes of drag) each move as they do alone on that gas: the fused
+/// run's grains are the solo runs' up to the round-off of the neighbour
+/// sums, as a 1e-15 nudge of the gas moves them.
+#[test]
+fn passive_species_sharing_one_gas_move_as_they_do_alone() {
+    let (relax, dust) = stages();
+    let mut gas = runner::build(&relax).unwrap();
+    gas.run_until(relax.integrator.t_end, &mut []).unwrap();
+    let (both, ids) = fused(&gas, &dust, &[0.1, 1e-4]);
+    let mut worst: f64 = 0.0;
+    for (k, &a) in [0.1, 1e-4].iter().enumerate() {
+        let (solo, solo_ids) = fused(&gas, &dust, &[a]);
+        let mut nudged_gas = gas.clone();
+        for x in nudged_gas.particles.pos.iter_mut() {
+            *x *= 1.0 + 1e-15;
+        }
+        let (nudged, nudged_ids) = fused(&nudged_gas, &dust, &[a]);
+        let s_fused = species_shift(&both, &ids[k], &solo, &solo_ids[0]);
+        let s_nudge = species_shift(&nudged, &nudged_ids[0], &solo, &solo_ids[0]);
+        eprintln!(
+            "{a} cm grains beyond 40 AU after 200 yr, median |x_fused - x_solo| / h: {s_fused:.3e}; a 1e-15 nudge of the gas: {s_nudge:.3e}"
+        );
+        worst = worst.max(s_fused / s_nudge);
+        assert!(
+            s_fused < tol("passive_gas_vs_roundoff") * s_nudge,
+            "{a} cm: the fused species moved by {s_fused:.3e} h against its solo run"
+        );
+    }
+    eprintln!("largest fused / nudge ratio {worst:.2}");
+}
