@@ -328,6 +328,83 @@ pub fn relaxed_phases(
     Ok((gas, dusty))
 }
 
+/// The dust phase of every matrix point after the study's relaxation,
+/// fused: one simulation with one passive species per point (grain sizes
+/// of `study`'s runs from the relaxed disk), stepped over `span`. The
+/// engine's fusion (`tests/suite/passive_dust.rs`: each species moves as
+/// alone on the gas); the runner does not fuse a matrix yet.
+pub fn fused_phase(
+    study: &Path,
+    runs: &Path,
+    span: f64,
+) -> Result<(Experiment, Vec<crate::config::AddDustConfig>), String> {
+    let st = Study::load(study, Some("paper")).map_err(|e| e.to_string())?;
+    let relax = st
+        .runs
+        .iter()
+        .find(|r| r.upstream.is_none())
+        .ok_or_else(|| format!("{}: no stage without upstream", study.display()))?;
+    let points: Vec<&crate::config::study::RunSpec> = st
+        .runs
+        .iter()
+        .filter(|r| {
+            r.upstream.as_deref() == Some(relax.id.as_str()) && r.experiment.add_dust.is_some()
+        })
+        .collect();
+    let first = points
+        .first()
+        .ok_or_else(|| format!("{}: no dust stage after {}", study.display(), relax.stage))?;
+    if !RunDir::new(runs, &relax.id).is_done() {
+        return Err(format!(
+            "the relaxed disk is not in the run cache {}: run `dustsph run {} --profile paper --only stage={}` first",
+            runs.display(),
+            study.display(),
+            relax.stage
+        ));
+    }
+    let mut e = first.experiment.clone();
+    e.integrator.t_end = relax.experiment.integrator.t_end + span;
+    e.physics.dust_mode = crate::simulation::DustMode::Passive;
+    e.physics.h_from = crate::simulation::HFrom::OwnPhase;
+    let species = points
+        .iter()
+        .map(|r| r.experiment.add_dust.expect("filtered"))
+        .collect();
+    e.add_dust = None;
+    Ok((e, species))
+}
+
+/// [`relaxed_phase`] of a fused dust phase: `exp` (no dust of its own)
+/// with every species of `species` laid on its gas.
+pub fn relaxed_fused_phase(
+    exp: &Experiment,
+    species: &[crate::config::AddDustConfig],
+    runs: &Path,
+    threads: usize,
+    tally: bool,
+) -> Result<(PhaseBench, Option<Simulation>), String> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| e.to_string())?;
+    let gas = pool
+        .install(|| runner::build_in(exp, Some(runs)))
+        .map_err(|e| e.to_string())?;
+    let mut p = gas.particles.clone();
+    for a in species {
+        runner::add_dust(&mut p, a);
+    }
+    let mut sim = Simulation::new(
+        p,
+        gas.domain,
+        runner::eos_of(&exp.physics.eos),
+        runner::params_of(exp),
+        gas.star,
+    );
+    sim.time = gas.time;
+    step_timed(sim, exp.integrator.t_end, &pool, threads, tally)
+}
+
 /// A timed stretch of block steps from a relaxed state.
 #[derive(Debug, Clone)]
 pub struct PhaseBench {
@@ -375,14 +452,29 @@ pub fn relaxed_phase(
         .num_threads(threads)
         .build()
         .map_err(|e| e.to_string())?;
+    let sim = pool
+        .install(|| runner::build_in(exp, Some(runs)))
+        .map_err(|e| e.to_string())?;
+    step_timed(sim, exp.integrator.t_end, &pool, threads, tally)
+}
+
+/// Initialise `sim` (untimed), then step it to `t_end` on `pool`, timed.
+fn step_timed(
+    mut sim: Simulation,
+    t_end: f64,
+    pool: &rayon::ThreadPool,
+    threads: usize,
+    tally: bool,
+) -> Result<(PhaseBench, Option<Simulation>), String> {
     pool.install(|| {
-        let mut sim = runner::build_in(exp, Some(runs)).map_err(|e| e.to_string())?;
+        if sim.dt_next == 0.0 {
+            sim.initialise().map_err(|e| e.to_string())?;
+        }
         if tally {
             sim.tally = Some(UpdateTally::default());
         }
         let s0 = sim.stats;
         let t_start = sim.time;
-        let t_end = exp.integrator.t_end;
         let t0 = Instant::now();
         while sim.time < t_end * (1.0 - 1e-14) {
             let dt = sim.dt_next.min(t_end - sim.time);

@@ -184,6 +184,10 @@ enum Command {
         /// own_phase) instead of the study's reading.
         #[arg(long)]
         passive: bool,
+        /// Also time the fused dust phase: every matrix point as one passive
+        /// species on the one relaxed gas.
+        #[arg(long)]
+        fused: bool,
         /// Simulated years stepped per phase from the relaxed disk.
         #[arg(long, default_value_t = 100.0)]
         span_yr: f64,
@@ -522,6 +526,7 @@ fn main() -> ExitCode {
             runs,
             point,
             passive,
+            fused,
             span_yr,
             repeats,
             threads,
@@ -561,6 +566,28 @@ fn main() -> ExitCode {
                     by_threads.push(v);
                 }
                 print!("{}", bench::report_phase(label, &by_threads));
+                if let Some(sim) = &tallied {
+                    print!("{}", bench::report_updates(sim));
+                }
+            }
+            if fused {
+                let (exp, species) = bench::fused_phase(&study, &runs, span)?;
+                let mut by_threads = Vec::new();
+                let mut tallied = None;
+                for &k in &threads {
+                    let mut v = Vec::new();
+                    for r in 0..repeats.max(1) {
+                        let last = k == *threads.last().unwrap_or(&k) && r == 0;
+                        let (b, sim) = bench::relaxed_fused_phase(&exp, &species, &runs, k, last)?;
+                        v.push(b);
+                        if sim.is_some() {
+                            tallied = sim;
+                        }
+                    }
+                    by_threads.push(v);
+                }
+                let label = format!("fused dust phase ({} passive species)", species.len());
+                print!("{}", bench::report_phase(&label, &by_threads));
                 if let Some(sim) = &tallied {
                     print!("{}", bench::report_updates(sim));
                 }

@@ -236,6 +236,32 @@ impl NeighbourLists {
         out
     }
 
+    /// The lists with only the entries j of particle i for which
+    /// `keep(i, j)`, in the same order (passive dust: the pairs that do
+    /// nothing are dropped). A gather per particle.
+    pub fn retain_pairs(&self, keep: impl Fn(usize, usize) -> bool + Sync) -> Self {
+        const CHUNK: usize = 1024;
+        let n = self.len();
+        let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|c| {
+                let (a, b) = (c * CHUNK, ((c + 1) * CHUNK).min(n));
+                let mut counts = Vec::with_capacity(b - a);
+                let mut flat = Vec::with_capacity(self.start[b] - self.start[a]);
+                for i in a..b {
+                    let before = flat.len();
+                    flat.extend(self.of(i).iter().filter(|&&j| keep(i, j as usize)));
+                    counts.push((flat.len() - before) as u32);
+                }
+                (counts, flat)
+            })
+            .collect();
+        let mut out = Self::from_chunks(parts.iter().map(|(c, f)| (c.as_slice(), f.as_slice())));
+        out.max_growth = self.max_growth;
+        out.exact = self.exact;
+        out
+    }
+
     /// The exact symmetric neighbour sets of every particle from a tree
     /// over the current positions and h (each list in the tree's visit
     /// order).

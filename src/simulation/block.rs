@@ -278,6 +278,7 @@ impl Simulation {
                 &self.particles.h,
                 crate::kernel::CubicSpline::SUPPORT_Q,
             );
+            self.passive_lists();
         }
         // the pair terms of the last force evaluation (same inputs, same bits)
         self.force_prep = super::force::ForcePrep::of(&self.particles);

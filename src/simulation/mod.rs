@@ -573,6 +573,7 @@ impl Simulation {
                 )
             }
         };
+        self.passive_lists();
         self.stats.mean_list = self.lists.entries() as f64 / n_active.max(1) as f64;
         let t2 = t0.elapsed().as_secs_f64();
         self.force_pass(active);
@@ -681,6 +682,27 @@ impl Simulation {
             });
         }
         (h, s, 1.0)
+    }
+
+    /// True when the pair (i, j) acts on i: always, except with passive
+    /// dust, where the gas sees no dust and a grain only its gas and its
+    /// own species (the number density of its h).
+    #[inline]
+    pub(crate) fn pair_acts(&self, i: usize, j: usize) -> bool {
+        let p = &self.particles;
+        self.params.dust_mode != DustMode::Passive
+            || p.phase[j] == Phase::Gas
+            || (p.phase[i] == Phase::Dust && p.grain_size[j] == p.grain_size[i])
+    }
+
+    /// With passive dust, drop from the lists the pairs that do nothing
+    /// ([`Self::pair_acts`]): species sharing one gas would otherwise make
+    /// every list as long as all the species together.
+    pub(crate) fn passive_lists(&mut self) {
+        if self.params.dust_mode == DustMode::Passive {
+            let lists = self.lists.retain_pairs(|i, j| self.pair_acts(i, j));
+            self.lists = lists;
+        }
     }
 
     /// The species key of particle i in its density sums: with passive
@@ -792,7 +814,9 @@ impl Simulation {
                         for gas_pass in [true, false] {
                             for &(k, r2) in &lc.selected {
                                 let j = leaf_cand[k as usize];
-                                if (p.phase[j as usize] == Phase::Gas) == gas_pass {
+                                if (p.phase[j as usize] == Phase::Gas) == gas_pass
+                                    && (gas_pass || self.pair_acts(i, j as usize))
+                                {
                                     cand.push((j, r2.sqrt()));
                                 }
                             }
