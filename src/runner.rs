@@ -56,9 +56,11 @@ pub fn params_of(exp: &Experiment) -> Params {
             TimestepsConfig::Block {
                 limiter_bins,
                 max_levels,
+                dust_limiter_bins,
             } => Some(BlockParams {
                 limiter_bins,
                 max_levels,
+                dust_limiter_bins,
                 ..BlockParams::default()
             }),
         },

@@ -827,7 +827,16 @@ pub enum TimestepsConfig {
         /// Most bins below the longest step (default 30).
         #[serde(default = "d_max_levels")]
         max_levels: u8,
+        /// A dust particle's step may be at most 2^dust_limiter_bins times
+        /// any neighbour's (default 0: no coarser than any; written only
+        /// when set, so the default leaves run ids as they were).
+        #[serde(default, skip_serializing_if = "is_zero_u8")]
+        dust_limiter_bins: u8,
     },
+}
+
+fn is_zero_u8(v: &u8) -> bool {
+    *v == 0
 }
 
 fn d_limiter_bins() -> u8 {
@@ -1396,11 +1405,18 @@ impl Experiment {
         if let TimestepsConfig::Block {
             limiter_bins,
             max_levels,
+            dust_limiter_bins,
         } = i.timesteps
         {
             c.count(
                 "integrator.timesteps.limiter_bins",
                 limiter_bins as usize,
+                0,
+                8,
+            )?;
+            c.count(
+                "integrator.timesteps.dust_limiter_bins",
+                dust_limiter_bins as usize,
                 0,
                 8,
             )?;

@@ -79,6 +79,8 @@ pub struct BlockParams {
     /// A gas particle's bin may be at most this many bins coarser than any
     /// neighbour's (2: steps within a factor of 4).
     pub limiter_bins: u8,
+    /// The same for a dust particle (0: no coarser than any neighbour).
+    pub dust_limiter_bins: u8,
     /// Rebuild the tree when the tree candidates per neighbour-list entry
     /// exceed this factor times their value after the last rebuild.
     pub rebuild_degradation: f64,
@@ -89,6 +91,7 @@ impl Default for BlockParams {
         BlockParams {
             max_levels: 30,
             limiter_bins: 2,
+            dust_limiter_bins: 0,
             rebuild_degradation: 1.5,
         }
     }
@@ -411,7 +414,7 @@ impl Simulation {
 
     /// Bins after one limiter pass: each particle (or, with `only`, each
     /// particle marked there) at least `bin_j - slack` for every neighbour
-    /// j (slack: `limiter_bins` for gas, 0 for dust). A gather over the
+    /// j (slack: `limiter_bins` for gas, `dust_limiter_bins` for dust). A gather over the
     /// neighbour lists.
     fn limit_bins(&self, bins: &[u8], only: Option<&[bool]>, bp: BlockParams) -> Vec<u8> {
         let p = &self.particles;
@@ -426,7 +429,7 @@ impl Simulation {
                     return bins[i];
                 }
                 let slack = if p.phase[i] == Phase::Dust {
-                    0
+                    bp.dust_limiter_bins
                 } else {
                     bp.limiter_bins
                 };
@@ -718,7 +721,7 @@ impl Simulation {
                     continue;
                 }
                 let slack = if self.particles.phase[j] == Phase::Dust {
-                    0
+                    bp.dust_limiter_bins
                 } else {
                     bp.limiter_bins
                 };

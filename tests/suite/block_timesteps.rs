@@ -15,6 +15,7 @@ fn block(e: &mut Experiment, limiter_bins: u8) {
     e.integrator.timesteps = TimestepsConfig::Block {
         limiter_bins,
         max_levels: 30,
+        dust_limiter_bins: 0,
     };
 }
 

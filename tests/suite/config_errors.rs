@@ -294,3 +294,22 @@ fn changing_one_size_changes_one_run_id_and_changing_the_relaxation_changes_all(
     ));
     assert_eq!(base, cosmetic);
 }
+
+#[test]
+fn dust_limiter_bins_is_checked_and_its_default_leaves_the_config_as_it_was() {
+    let block = GOOD.replace(
+        "integrator: { t_end: 0.1 code }",
+        "integrator: { t_end: 0.1 code, timesteps: { kind: block } }",
+    );
+    let e = Experiment::from_yaml(&block, Path::new("good.yaml")).unwrap();
+    assert!(
+        !e.to_yaml().contains("dust_limiter_bins"),
+        "{}",
+        e.to_yaml()
+    );
+    let m = err(&block.replace("kind: block }", "kind: block, dust_limiter_bins: 9 }"));
+    assert!(
+        m.contains("integrator.timesteps.dust_limiter_bins") && m.contains('9'),
+        "{m}"
+    );
+}

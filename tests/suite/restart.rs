@@ -355,6 +355,7 @@ fn block_timesteps(e: &mut Experiment) {
     e.integrator.timesteps = TimestepsConfig::Block {
         limiter_bins: 2,
         max_levels: 30,
+        dust_limiter_bins: 0,
     };
 }
 
