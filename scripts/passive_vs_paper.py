@@ -3,6 +3,7 @@
 between two seeds (issue 20).
 
     python3 scripts/passive_vs_paper.py PAPER.h5 PASSIVE.h5 PAPER_OTHER_SEED.h5
+    python3 scripts/passive_vs_paper.py PAPER.h5 PASSIVE.h5      (no seed scatter)
 
 Each argument is a dust-phase snapshot at the same time (e.g. the 400 yr
 output or the final one). Per radial bin about the star beyond 40 AU it
@@ -41,9 +42,11 @@ def load(path):
 
 
 def main():
-    if len(sys.argv) != 4:
+    if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
-    paper, passive, other = (load(p) for p in sys.argv[1:])
+    paper, passive = load(sys.argv[1]), load(sys.argv[2])
+    # without a second seed the "other seed" columns repeat the paper run
+    other = load(sys.argv[3]) if len(sys.argv) == 4 else paper
     names = ["grains", "z_rms,d / R", "<v_R,d> / v_K"]
     print("R [AU]    quantity          paper        passive      other seed   |pas-pap|    |seed|       ratio")
     worst = 0.0
