@@ -218,3 +218,25 @@ fn disk_damping_conserves_momentum_and_accounts_its_transfer() {
     assert!(dp < tol("block_disk_linear_momentum"), "{dp:e}");
     assert!(calm < noisy, "damping did not calm the disk");
 }
+
+/// The per-particle update tallies (`dustsph bench`'s updates by radius)
+/// account for every update the engine counts, and tallying changes no bit.
+#[test]
+fn update_tallies_sum_to_the_updates_and_change_nothing() {
+    let mut e = experiment("experiments/verification/orbit.yaml");
+    block(&mut e, 2);
+    let plain = run(&e, 1.0);
+    let mut sim = runner::build(&e).unwrap();
+    sim.tally = Some(dustsph::simulation::UpdateTally::default());
+    let u0 = sim.stats.updates;
+    sim.run_until(1.0, &mut []).unwrap();
+    let t = sim.tally.as_ref().unwrap();
+    let sum = |v: &Vec<u32>| v.iter().map(|&x| x as u64).sum::<u64>();
+    let tallied = sum(&t.courant) + sum(&t.force) + sum(&t.none);
+    assert_eq!(tallied, sim.stats.updates - u0, "tallied updates");
+    assert!(sim.stats.updates - u0 > 100);
+    assert!(
+        state_bits(&sim) == state_bits(&plain),
+        "tallying changed the run"
+    );
+}
