@@ -153,16 +153,8 @@ fn passive_dust_leaves_the_gas_and_the_star_as_without_dust() {
     );
     let (p0, _) = gas_star_momentum(&alone);
     let (p1, scale) = gas_star_momentum(&passive);
-    let (q0, _) = {
-        let g = &gas;
-        let (mut s, mut sc) = (Vec3::zeros(), 0.0);
-        for i in 0..g.particles.len() {
-            s += g.particles.vel[i] * g.particles.mass[i];
-            sc += g.particles.vel[i].norm() * g.particles.mass[i];
-        }
-        let st = g.star.unwrap();
-        (s + st.vel * st.mass, sc)
-    };
+    // the relaxed gas has no dust: its gas + star momentum is the total
+    let (q0, _) = gas_star_momentum(&gas);
     let drift = (p1 - q0).norm() / scale;
     eprintln!(
         "gas + star momentum change over 200 yr / sum m|v|: passive {drift:.3e}, dust-free {:.3e}",
