@@ -100,7 +100,7 @@ impl KdTree {
             Self::build_rec(pos, order, offset, &mut nodes);
             return nodes;
         }
-        let (_, mid) = Self::split(pos, order);
+        let mid = Self::split(pos, order);
         let (l, r) = order.split_at_mut(mid);
         let (left, right) = rayon::join(
             || Self::build_split(pos, l, offset, depth + 1),
@@ -129,8 +129,8 @@ impl KdTree {
     }
 
     /// Split `order` at its median along the box's longest axis (ties by
-    /// index): (axis, mid), `order` partitioned in place.
-    fn split(pos: &[Vec3], order: &mut [u32]) -> (usize, usize) {
+    /// index), in place; returns the median's position.
+    fn split(pos: &[Vec3], order: &mut [u32]) -> usize {
         let mut lo = [f64::INFINITY; 3];
         let mut hi = [f64::NEG_INFINITY; 3];
         for &i in order.iter() {
@@ -149,7 +149,7 @@ impl KdTree {
                 .total_cmp(&pos[b as usize][axis])
                 .then(a.cmp(&b))
         });
-        (axis, mid)
+        mid
     }
 
     fn build_rec(pos: &[Vec3], order: &mut [u32], offset: usize, nodes: &mut Vec<Node>) -> u32 {
@@ -164,7 +164,7 @@ impl KdTree {
             right: 0,
         });
         if order.len() > LEAF_SIZE {
-            let (_, mid) = Self::split(pos, order);
+            let mid = Self::split(pos, order);
             let (l, r) = order.split_at_mut(mid);
             let left = Self::build_rec(pos, l, offset, nodes);
             let right = Self::build_rec(pos, r, offset + mid, nodes);

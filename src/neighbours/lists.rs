@@ -50,6 +50,32 @@ impl NeighbourLists {
         out
     }
 
+    /// Lists built per particle in fixed chunks, in parallel: `fill(i, out)`
+    /// appends particle i's list to `out`; `capacity(a, b)` sizes the
+    /// chunk of particles a..b. A gather: independent of the threads.
+    fn gather(
+        n: usize,
+        capacity: impl Fn(usize, usize) -> usize + Sync,
+        fill: impl Fn(usize, &mut Vec<u32>) + Sync,
+    ) -> Self {
+        const CHUNK: usize = 1024;
+        let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|c| {
+                let (a, b) = (c * CHUNK, ((c + 1) * CHUNK).min(n));
+                let mut counts = Vec::with_capacity(b - a);
+                let mut flat = Vec::with_capacity(capacity(a, b));
+                for i in a..b {
+                    let before = flat.len();
+                    fill(i, &mut flat);
+                    counts.push((flat.len() - before) as u32);
+                }
+                (counts, flat)
+            })
+            .collect();
+        Self::from_chunks(parts.iter().map(|(c, f)| (c.as_slice(), f.as_slice())))
+    }
+
     /// Number of particles with a list.
     pub fn len(&self) -> usize {
         self.start.len().saturating_sub(1)
@@ -81,36 +107,18 @@ impl NeighbourLists {
     /// `|r_ij| < support max(h_i, h_j)`, in the same order. Only valid when
     /// [`Self::covers`]; a gather per particle, so independent of the threads.
     pub fn compact(&self, pos: &[Vec3], h: &[f64], support: f64, domain: &Domain) -> Self {
-        const CHUNK: usize = 1024;
-        let n = self.len();
-        let periodic = domain.any_periodic();
-        let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(CHUNK))
-            .into_par_iter()
-            .map(|c| {
-                let (a, b) = (c * CHUNK, ((c + 1) * CHUNK).min(n));
-                let mut counts = Vec::with_capacity(b - a);
-                let mut flat = Vec::with_capacity(self.start[b] - self.start[a]);
-                for i in a..b {
-                    let before = flat.len();
-                    let (xi, hi) = (pos[i], h[i]);
-                    for &j in self.of(i) {
-                        let ju = j as usize;
-                        let mut d = xi - pos[ju];
-                        if periodic {
-                            d = domain.min_image(d);
-                        }
-                        let r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-                        let rs = support * hi.max(h[ju]);
-                        if r2 < rs * rs && ju != i {
-                            flat.push(j);
-                        }
-                    }
-                    counts.push((flat.len() - before) as u32);
-                }
-                (counts, flat)
-            })
-            .collect();
-        let mut out = Self::from_chunks(parts.iter().map(|(c, f)| (c.as_slice(), f.as_slice())));
+        let periodic = domain.any_periodic().then_some(domain);
+        let mut out = Self::gather(
+            self.len(),
+            |a, b| self.start[b] - self.start[a],
+            |i, flat| {
+                flat.extend(
+                    self.of(i)
+                        .iter()
+                        .filter(|&&j| within(pos, h, support, periodic, i, j as usize)),
+                )
+            },
+        );
         out.max_growth = 1.0;
         out.exact = true;
         out
@@ -140,9 +148,8 @@ impl NeighbourLists {
         active: Option<&[bool]>,
         grown: &[usize],
     ) -> Self {
-        const CHUNK: usize = 1024;
         let n = self.len();
-        let periodic = domain.any_periodic();
+        let periodic = domain.any_periodic().then_some(domain);
         let listed = |i: usize| active.is_none_or(|o| o[i]);
         let mut is_grown = vec![false; n];
         for &g in grown {
@@ -191,46 +198,23 @@ impl NeighbourLists {
             }
             w
         };
-        let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(CHUNK))
-            .into_par_iter()
-            .map(|c| {
-                let (a, b) = (c * CHUNK, ((c + 1) * CHUNK).min(n));
-                let mut counts = Vec::with_capacity(b - a);
-                let mut flat = Vec::with_capacity(self.start[b] - self.start[a]);
-                for i in a..b {
-                    let before = flat.len();
-                    if !listed(i) {
-                        counts.push(0);
-                        continue;
-                    }
-                    if is_grown[i] {
-                        flat.extend_from_slice(&walks[walk_of[i]]);
-                        counts.push((flat.len() - before) as u32);
-                        continue;
-                    }
-                    let (xi, hi) = (pos[i], h[i]);
-                    for &j in self.of(i) {
-                        let ju = j as usize;
-                        if is_grown[ju] {
-                            continue;
-                        }
-                        let mut d = xi - pos[ju];
-                        if periodic {
-                            d = domain.min_image(d);
-                        }
-                        let r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-                        let rs = support * hi.max(h[ju]);
-                        if r2 < rs * rs && ju != i {
-                            flat.push(j);
-                        }
-                    }
-                    flat.extend_from_slice(&extra[extra_start[i]..extra_start[i + 1]]);
-                    counts.push((flat.len() - before) as u32);
+        let mut out = Self::gather(
+            n,
+            |a, b| self.start[b] - self.start[a],
+            |i, flat| {
+                if !listed(i) {
+                    return;
                 }
-                (counts, flat)
-            })
-            .collect();
-        let mut out = Self::from_chunks(parts.iter().map(|(c, f)| (c.as_slice(), f.as_slice())));
+                if is_grown[i] {
+                    flat.extend_from_slice(&walks[walk_of[i]]);
+                    return;
+                }
+                flat.extend(self.of(i).iter().filter(|&&j| {
+                    !is_grown[j as usize] && within(pos, h, support, periodic, i, j as usize)
+                }));
+                flat.extend_from_slice(&extra[extra_start[i]..extra_start[i + 1]]);
+            },
+        );
         out.max_growth = 1.0;
         out.exact = true;
         out
@@ -240,23 +224,11 @@ impl NeighbourLists {
     /// `keep(i, j)`, in the same order (passive dust: the pairs that do
     /// nothing are dropped). A gather per particle.
     pub fn retain_pairs(&self, keep: impl Fn(usize, usize) -> bool + Sync) -> Self {
-        const CHUNK: usize = 1024;
-        let n = self.len();
-        let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(CHUNK))
-            .into_par_iter()
-            .map(|c| {
-                let (a, b) = (c * CHUNK, ((c + 1) * CHUNK).min(n));
-                let mut counts = Vec::with_capacity(b - a);
-                let mut flat = Vec::with_capacity(self.start[b] - self.start[a]);
-                for i in a..b {
-                    let before = flat.len();
-                    flat.extend(self.of(i).iter().filter(|&&j| keep(i, j as usize)));
-                    counts.push((flat.len() - before) as u32);
-                }
-                (counts, flat)
-            })
-            .collect();
-        let mut out = Self::from_chunks(parts.iter().map(|(c, f)| (c.as_slice(), f.as_slice())));
+        let mut out = Self::gather(
+            self.len(),
+            |a, b| self.start[b] - self.start[a],
+            |i, flat| flat.extend(self.of(i).iter().filter(|&&j| keep(i, j as usize))),
+        );
         out.max_growth = self.max_growth;
         out.exact = self.exact;
         out
@@ -322,4 +294,24 @@ impl NeighbourLists {
         out.exact = true;
         out
     }
+}
+
+/// The symmetric pair condition `|r_ij| < support max(h_i, h_j)`, j != i
+/// (minimum image in `domain`, given only when periodic).
+#[inline]
+fn within(
+    pos: &[Vec3],
+    h: &[f64],
+    support: f64,
+    domain: Option<&Domain>,
+    i: usize,
+    j: usize,
+) -> bool {
+    let mut d = pos[i] - pos[j];
+    if let Some(dom) = domain {
+        d = dom.min_image(d);
+    }
+    let r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    let rs = support * h[i].max(h[j]);
+    r2 < rs * rs && j != i
 }
