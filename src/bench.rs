@@ -279,6 +279,28 @@ pub fn report_matrix(
     s
 }
 
+/// The study under the paper profile and its relaxation, which must be
+/// done in the run cache `runs` (the bench steps from its final snapshot).
+fn relaxed_study(study: &Path, runs: &Path) -> Result<(Study, usize), String> {
+    let st = Study::load(study, Some("paper")).map_err(|e| e.to_string())?;
+    let k = st
+        .runs
+        .iter()
+        .position(|r| r.upstream.is_none())
+        .ok_or_else(|| format!("{}: no stage without upstream", study.display()))?;
+    let relax = &st.runs[k];
+    if !RunDir::new(runs, &relax.id).is_done() {
+        return Err(format!(
+            "the relaxed disk is not in the run cache {}: run `dustsph run {} --profile paper --only stage={} --runs {}` first (the bench steps from its final snapshot)",
+            runs.display(),
+            study.display(),
+            relax.stage,
+            runs.display()
+        ));
+    }
+    Ok((st, k))
+}
+
 /// The two phases of the paper's runs as the study resolves them, started
 /// from the relaxed gas of the run cache and stepped over `span` (code
 /// units): the relaxation (gas alone, the relax stage's settings) and the
@@ -289,12 +311,8 @@ pub fn relaxed_phases(
     point: &str,
     span: f64,
 ) -> Result<(Experiment, Experiment), String> {
-    let st = Study::load(study, Some("paper")).map_err(|e| e.to_string())?;
-    let relax = st
-        .runs
-        .iter()
-        .find(|r| r.upstream.is_none())
-        .ok_or_else(|| format!("{}: no stage without upstream", study.display()))?;
+    let (st, k) = relaxed_study(study, runs)?;
+    let relax = &st.runs[k];
     let dust = st
         .runs
         .iter()
@@ -308,15 +326,6 @@ pub fn relaxed_phases(
                 relax.stage
             )
         })?;
-    if !RunDir::new(runs, &relax.id).is_done() {
-        return Err(format!(
-            "the relaxed disk is not in the run cache {}: run `dustsph run {} --profile paper --only stage={} --runs {}` first (the bench steps from its final snapshot)",
-            runs.display(),
-            study.display(),
-            relax.stage,
-            runs.display()
-        ));
-    }
     let t0 = relax.experiment.integrator.t_end;
     let mut gas = relax.experiment.clone();
     gas.setup = SetupConfig::Snapshot {
@@ -338,12 +347,8 @@ pub fn fused_phase(
     runs: &Path,
     span: f64,
 ) -> Result<(Experiment, Vec<crate::config::AddDustConfig>), String> {
-    let st = Study::load(study, Some("paper")).map_err(|e| e.to_string())?;
-    let relax = st
-        .runs
-        .iter()
-        .find(|r| r.upstream.is_none())
-        .ok_or_else(|| format!("{}: no stage without upstream", study.display()))?;
+    let (st, k) = relaxed_study(study, runs)?;
+    let relax = &st.runs[k];
     let points: Vec<&crate::config::study::RunSpec> = st
         .runs
         .iter()
@@ -354,14 +359,6 @@ pub fn fused_phase(
     let first = points
         .first()
         .ok_or_else(|| format!("{}: no dust stage after {}", study.display(), relax.stage))?;
-    if !RunDir::new(runs, &relax.id).is_done() {
-        return Err(format!(
-            "the relaxed disk is not in the run cache {}: run `dustsph run {} --profile paper --only stage={}` first",
-            runs.display(),
-            study.display(),
-            relax.stage
-        ));
-    }
     let mut e = first.experiment.clone();
     e.integrator.t_end = relax.experiment.integrator.t_end + span;
     e.physics.dust_mode = crate::simulation::DustMode::Passive;

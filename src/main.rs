@@ -550,14 +550,21 @@ fn main() -> ExitCode {
                 repeats,
                 std::thread::available_parallelism().map_or(0, |n| n.get())
             );
-            for (label, exp) in [("relaxation", &gas), ("dust phase", &dusty)] {
+            // each phase on every thread count, `repeats` times; the first
+            // run at the most threads keeps its update tallies
+            let measure = |label: &str,
+                           one: &dyn Fn(usize, bool) -> Result<
+                (bench::PhaseBench, Option<dustsph::simulation::Simulation>),
+                String,
+            >|
+             -> Result<(), String> {
                 let mut by_threads = Vec::new();
                 let mut tallied = None;
                 for &k in &threads {
                     let mut v = Vec::new();
                     for r in 0..repeats.max(1) {
                         let last = k == *threads.last().unwrap_or(&k) && r == 0;
-                        let (b, sim) = bench::relaxed_phase(exp, &runs, k, last)?;
+                        let (b, sim) = one(k, last)?;
                         v.push(b);
                         if sim.is_some() {
                             tallied = sim;
@@ -569,28 +576,17 @@ fn main() -> ExitCode {
                 if let Some(sim) = &tallied {
                     print!("{}", bench::report_updates(sim));
                 }
+                Ok(())
+            };
+            for (label, exp) in [("relaxation", &gas), ("dust phase", &dusty)] {
+                measure(label, &|k, tally| bench::relaxed_phase(exp, &runs, k, tally))?;
             }
             if fused {
                 let (exp, species) = bench::fused_phase(&study, &runs, span)?;
-                let mut by_threads = Vec::new();
-                let mut tallied = None;
-                for &k in &threads {
-                    let mut v = Vec::new();
-                    for r in 0..repeats.max(1) {
-                        let last = k == *threads.last().unwrap_or(&k) && r == 0;
-                        let (b, sim) = bench::relaxed_fused_phase(&exp, &species, &runs, k, last)?;
-                        v.push(b);
-                        if sim.is_some() {
-                            tallied = sim;
-                        }
-                    }
-                    by_threads.push(v);
-                }
                 let label = format!("fused dust phase ({} passive species)", species.len());
-                print!("{}", bench::report_phase(&label, &by_threads));
-                if let Some(sim) = &tallied {
-                    print!("{}", bench::report_updates(sim));
-                }
+                measure(&label, &|k, tally| {
+                    bench::relaxed_fused_phase(&exp, &species, &runs, k, tally)
+                })?;
             }
             let mut low = None;
             let mut high = None;
