@@ -38,29 +38,11 @@ fn stages() -> (Experiment, Experiment) {
 }
 
 /// The relaxed gas, then 200 yr of the dust stage's settings with `mode`
-/// (passive: h from each phase alone), with or without the dust.
+/// (passive: h from each phase alone), with or without the stage's dust.
 fn run(gas: &Simulation, dust: &Experiment, mode: DustMode, with_dust: bool) -> Simulation {
-    let mut e = dust.clone();
-    e.physics.dust_mode = mode;
-    if mode == DustMode::Passive {
-        e.physics.h_from = HFrom::OwnPhase;
-    }
-    let mut p = gas.particles.clone();
-    if with_dust {
-        runner::add_dust(&mut p, e.add_dust.as_ref().unwrap());
-    }
-    let mut sim = Simulation::new(
-        p,
-        gas.domain,
-        runner::eos_of(&e.physics.eos),
-        runner::params_of(&e),
-        gas.star,
-    );
-    sim.time = gas.time;
-    sim.initialise().unwrap();
-    sim.run_until(sim.time + dustsph::units::years_to_code(200.0), &mut [])
-        .unwrap();
-    sim
+    let size = dust.add_dust.unwrap().grains.size * dustsph::units::LENGTH_CM;
+    let sizes: &[f64] = if with_dust { &[size] } else { &[] };
+    species_run(gas, dust, mode, sizes).0
 }
 
 /// Gas position (by id) and h.
@@ -200,14 +182,21 @@ fn passive_dust_refuses_h_from_all_phases_and_back_reaction() {
     );
 }
 
-/// The relaxed gas plus one passive species per grain size (cm) in
-/// `sizes_cm`, 200 yr of the dust stage; returns the simulation and, per
-/// species, the ids of its grains in the order they were laid (one per gas
-/// particle).
-fn fused(gas: &Simulation, dust: &Experiment, sizes_cm: &[f64]) -> (Simulation, Vec<Vec<u64>>) {
+/// The relaxed gas plus one species per grain size (cm) in `sizes_cm`,
+/// 200 yr of the dust stage with `mode` (passive: h from each phase alone);
+/// returns the simulation and, per species, the ids of its grains in the
+/// order they were laid (one per gas particle).
+fn species_run(
+    gas: &Simulation,
+    dust: &Experiment,
+    mode: DustMode,
+    sizes_cm: &[f64],
+) -> (Simulation, Vec<Vec<u64>>) {
     let mut e = dust.clone();
-    e.physics.dust_mode = DustMode::Passive;
-    e.physics.h_from = HFrom::OwnPhase;
+    e.physics.dust_mode = mode;
+    if mode == DustMode::Passive {
+        e.physics.h_from = HFrom::OwnPhase;
+    }
     let mut p = gas.particles.clone();
     let mut ids = Vec::new();
     for &a in sizes_cm {
@@ -229,6 +218,11 @@ fn fused(gas: &Simulation, dust: &Experiment, sizes_cm: &[f64]) -> (Simulation, 
     sim.run_until(sim.time + dustsph::units::years_to_code(200.0), &mut [])
         .unwrap();
     (sim, ids)
+}
+
+/// Passive species on the relaxed gas (see [`species_run`]).
+fn fused(gas: &Simulation, dust: &Experiment, sizes_cm: &[f64]) -> (Simulation, Vec<Vec<u64>>) {
+    species_run(gas, dust, DustMode::Passive, sizes_cm)
 }
 
 /// Median over one species' grains beyond 40 AU in `b` of |x_a - x_b| / h_b,
