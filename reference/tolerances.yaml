@@ -225,16 +225,6 @@ audit_ode_residual:
   source: "the closed-form damped oscillation (mu = 0.5) put back into z'' + z'/t_s + Omega^2 z with central differences of step 1e-4"
   reason: "the difference error is ~dt^2 = 1e-8 times the 4th derivative (~1); 1e-6 fails any wrong frequency or damping rate"
 
-audit_ts_in_disk:
-  value: 0.15
-  source: "the drag law's t_s (snapshot StoppingTime, from the code's gas density at the grain) against eq. 19 (Stokes above 9 lambda/4) evaluated with an independent SPH scatter sum of the gas density at the grain and the EOS c_s(r), median over the grains in 50-200 AU right after the dust is added"
-  reason: "the two densities are different SPH estimates at one point (the code's gather at the drag kernel's h, the audit's scatter with each gas particle's own h): they differ by O(10%) where h varies across the kernel; a wrong factor in eq. 19 (the paper's sqrt(8/pi) or a squared c_s) moves the ratio by > 25%"
-
-audit_garaud_slope:
-  value: 0.35
-  source: "Garaud et al. 2004 / paper eq. 22: the terminal slip v_z = -z Omega^2 t_s; regression through the origin of the measured slip (dust minus SPH gas velocity at the grain) on the prediction, grains with Omega t_s < 0.5 in 50-200 AU, ~400 yr after the dust is added"
-  reason: "issue 14 measured that a dust particle on its gas twin (the paper's placement, where the eq. 16 pair term vanishes) couples at 0.714 of the continuum rate in a DUSTYBOX, i.e. a t_s up to 1.4x too long; plus the SPH velocity noise of the relaxed gas. |ratio - 1| < 0.35 admits that bias and fails a drag law off by 2x or a wrong sign"
-
 audit_claim20_significance:
   value: 1.0
   source: "claim 20 (Fig. 6): v_z ∝ -z; slope of v_z on z and its 95% confidence half-width (Student t)"
@@ -270,15 +260,10 @@ audit_claim7_fraction:
   source: "paper Fig. 3, claim 7: mu = 1 contours exist for 100 um, 1 mm and 1 cm; 10 cm never reaches mu = 1"
   reason: "a mu > 1 zone exists when more than 1% of the grains inside 200 AU have mu > 1 (a few grains are noise)"
 
-audit_drift_decades:
-  value: 1.0
-  source: "Weidenschilling 1977 / Nakagawa et al. 1986: drift fastest at St = 1; paper claim 18: peak at 1 cm"
-  reason: "the matrix samples sizes one decade apart, so the measured fastest size can only be located to a decade"
-
 audit_drift_rate_factor:
-  value: 3.0
-  source: "Nakagawa et al. 1986 v_r = -2 eta v_K / (St + 1/St) with the disk model's eta and St at the band's centre"
-  reason: "the band spans a factor 2-3 in radius (St and eta vary over it), the gas is not the model's power law after relaxation and the dust starts at zero slip: a factor 3"
+  value: 2.0
+  source: "Nakagawa et al. 1986 v_r = -2 eta v_K / (St + 1/St), minus the St^2/(1+St^2) part of the gas's radial velocity a grain does not follow (Takeuchi & Lin 2002), median over the grains of a band with each grain's St (eq. 19 at the audit's SPH gas density) and eta from the rotation of the gas interpolated at the grains (against the circular speed at their height); measured: the dust's median radial velocity minus the gas's, mean over the outputs after the transient (issue 21)"
+  reason: "assessed only where the expected drift exceeds 5 standard errors of the measurement, so a missing drift fails; the measured/expected ratio of the unmutated mutation-profile runs is 0.74 (1 mm, 80-150 AU), and the median over grains of a nonlinear function of St is not the function of the median: a factor 2 (it was 3 against the model's eta at the band's centre, which a drift against the wrong eta passed)"
 
 audit_claim10_increase:
   value: 1.5
@@ -289,21 +274,6 @@ audit_claim14_depletion:
   value: 0.5
   source: "paper Figs. 1-2, claim 14: the outer disk is depleted of 1 mm dust"
   reason: "depleted: less than half the initial dust mass left in 150-300 AU at 8000 yr"
-
-audit_claim15_l1:
-  value: 0.05
-  source: "paper Figs. 1-2, claim 15: 1 um indistinguishable from its initial distribution"
-  reason: "its radial mass-fraction distribution changes (L1) no more than the gas's own plus 0.05"
-
-audit_claim17_ratio:
-  value: 0.5
-  source: "paper Fig. 4, claim 17: the dust/gas volume density ratio rises from 1e-2 to ~10 (or 1; OCR) at some radius"
-  reason: "the OCR leaves 1 or 10; a rise to at least 0.5 (50x the initial 0.01) counts as the claimed rise"
-
-audit_drift_significance:
-  value: 3.0
-  source: "the mean radial displacement rate of the dust relative to the gas per size and band, with its standard error (particles tracked by id from the dust's addition)"
-  reason: "the fastest-drifting size is only located when its inward drift is at least 3 standard errors from zero; below that the comparison reads noise"
 
 shear_stiff_dust_velocity:
   value: 5.0e-2
@@ -337,3 +307,27 @@ passive_gas_star_momentum:
   value: 1.0e-12
   source: "tests/suite/passive_dust.rs: |P_gas + P_star (after) - (before)| / sum m|v| over the 200 yr with passive dust (the star's momentum includes the gas it accreted). Measured 3.6e-16 (4.1e-16 without dust)"
   reason: "round-off: with the dust as test particles the gas and the star are a closed system. Mutation: the star taking the grains' impulses in the block drift gives 1.2e-3; the gas's bins limited and woken by the dust moves the gas by 2.9e-3 h (the shift bound above fails)"
+audit_coupling_rate:
+  value: 0.2
+  source: "the realised drag rate (the snapshot's DragAcceleration, the velocity change the drag operator made over the grain's last drag step / that step) over eq. 19's at the audit's own SPH gas density at the grain, LAD slope of -a_drag on slip / t_s over the three components of every grain with t_s > 30 drag steps in 20-300 AU, ~400 yr after the dust is added, bootstrap 95% interval; unmutated mutation profile (1000 gas): 0.91-1.02 for 1 mm-10 m, intervals within [0.81, 1.08] (issue 21)"
+  reason: "the whole interval must lie in 1 +- 0.2. The audit's slip is measured with its own gas velocity at the grain's position at the snapshot, the engine's drag used the gas velocity at the step's start over the drag kernel's neighbours: the errors in the slip attenuate the slope by 3-10% (measured), and the interval widens where the bin mixes radii. A drag law off by sqrt(8/pi) = 1.6, by 2 or without drag fails"
+audit_settling_slope:
+  value: 0.25
+  source: "the terminal vertical slip (dust - the gas velocity the audit interpolates at the grain) against -t_s a_z, a_z the gas's hydrodynamic acceleration interpolated at the grain and t_s from eq. 19 at the audit's SPH gas density, grains with Omega t_s < 0.5 in 50-200 AU ~400 yr after the dust is added, LAD slope, bootstrap 95% interval (issue 21)"
+  reason: "the whole interval must lie in 1 +- 0.25: the settling column's settling-speed error against its exact solution is 0.19 at Omega t_s = 0.21 and 0.06 at 2e-3 (reports/verification.txt, the terminal-velocity limit of the full equation, which the slope assumes), so 0.25 admits the terminal approximation at Omega t_s < 0.5 and fails a drag law off by 1.6 or 2. Assessed only where the slip the gas's support predicts exceeds the gas's vertical velocity noise enough for an interval narrower than 0.25 (not at 1000-4000 gas, where sigma_vz ~ 190 m/s against a few m/s of predicted slip)"
+audit_drift_peak_decades:
+  value: 0.5
+  source: "the Stokes number of the fastest drift over the matrix sizes (a parabola in log St through the fastest size and its two neighbours) against Nakagawa's peak at St = 1; claim 18's peak size against 1 cm by the same parabola in log size"
+  reason: "sizes a decade apart: the parabola locates the peak to a fraction of a decade where the three drifts are significant; 0.5 decade (a factor 3 in St) is the half-spacing of the matrix, so a peak at the wrong matrix size fails (it was one decade, which 3 of the 8 sizes passed)"
+audit_claim15_scatter:
+  value: 3.0
+  source: "paper Figs. 1-2, claim 15: 1 um indistinguishable from its initial distribution. The L1 change of its radial mass fractions (10 log bins over the trusted disk) against the gas's own change plus k times the scatter between two samplings of the same distribution with as many grains (the median L1 of 41 bootstrap resamples of the initial dust to it: a second seed's initial disk)"
+  reason: "k = 3: indistinguishable means within the sampling noise of a second seed beyond what the gas itself did; a fixed 0.05 (before) was 0.0034 from failing at one profile and meant nothing at another"
+audit_claim17_factor:
+  value: 3.0
+  source: "paper Fig. 4, claim 17: the midplane dust/gas volume density ratio rises from 1e-2 to ~10 (reading.md section 7; the OCR may say 1) at some radius; the audit's own SPH dust and gas densities at the grains within 0.2 H of the midplane, max over log-R bins, at the end of the 8000-yr dust phase at the paper's high resolution"
+  reason: "within a factor 3 of the paper's ~10 as read (the reading with 1 is reported beside in the expected column); assessed only at the paper's particle count, since the midplane density of a settled layer thinner than h is not resolved below it (it was >= 0.5, 20x below the paper's value)"
+audit_star_mass:
+  value: 5.0e-3
+  source: "the star's mass the drag-free grains (t_s > 1000 x the dust phase, outside 20 AU) orbit, relative to the disk model's: LAD slope of each grain's change of E = v^2/2 - G M / r about the model's star (with what it accreted) between the dust's addition and the end, on -G M (1/r_1 - 1/r_0), bootstrap interval; unmutated mutation profile: 1.6e-3 [5e-4, 2.1e-3] (10 m, 269 grains), 2.2e-3 [-2.3e-3, 5.1e-3] (1 m)"
+  reason: "the star takes the gas's impulses, so the star-centred frame is not inertial at ~1e-3 (the measured offset); 5e-3 admits it and fails a star 1% heavier inside the engine's gravity (the mutation matrix's star_mass_x1p01)"

@@ -39,7 +39,7 @@ macro_rules! for_each_field {
         $m!($($arg)*; pos, vel, acc_hydro, acc_ext, mass, h, rho, rho_other,
             number_density, omega, sound_speed, volume_fraction, dt_wanted,
             grain_size, grain_density, stopping_time, reynolds, drag_regime,
-            garaud_mu, drag_close, phase, id);
+            garaud_mu, drag_close, acc_drag, drag_dt, phase, id);
     };
 }
 
@@ -99,6 +99,14 @@ pub struct Particles {
     /// current step closes (`end - mean` of [`crate::physics::drag::slip`];
     /// zero for gas, between steps, and with the operator-split drag).
     pub drag_close: Vec<Vec3>,
+    /// Mean drag acceleration over the particle's last drag step, the
+    /// velocity change the drag operator made divided by that step's
+    /// length (dust; zero for gas and before the first drag step): the
+    /// coupling as the integrator realised it, which the audit divides by
+    /// the slip it measures (`reference/paper.yaml`, issue 21).
+    pub acc_drag: Vec<Vec3>,
+    /// Length of the particle's last drag step (dust; 0 before the first).
+    pub drag_dt: Vec<f64>,
     /// Phase of each particle.
     pub phase: Vec<Phase>,
     /// Persistent particle identifiers (unchanged by accretion or reordering).
@@ -161,8 +169,22 @@ impl Particles {
         self.drag_regime.push(NO_REGIME);
         self.garaud_mu.push(0.0);
         self.drag_close.push(Vec3::zeros());
+        self.acc_drag.push(Vec3::zeros());
+        self.drag_dt.push(0.0);
         self.phase.push(phase);
         self.id.push(id);
+    }
+
+    /// Record the realised drag of the dust particles that a drag operator
+    /// of lengths `dt` (0: not stepped) just moved from the velocities
+    /// `before` ([`Particles::acc_drag`], [`Particles::drag_dt`]).
+    pub fn record_drag(&mut self, before: &[Vec3], dt: &[f64]) {
+        for i in 0..self.len() {
+            if self.phase[i] == Phase::Dust && dt[i] > 0.0 {
+                self.acc_drag[i] = (self.vel[i] - before[i]) / dt[i];
+                self.drag_dt[i] = dt[i];
+            }
+        }
     }
 
     /// Set the grain radius and intrinsic density of the last pushed

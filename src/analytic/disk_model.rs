@@ -113,6 +113,21 @@ pub fn t_stop(s: f64, rho_s: f64, rho: f64, c_s: f64, lambda: f64) -> (f64, bool
     }
 }
 
+/// The stopping time of a grain moving at `dv` through the gas, s, with
+/// the Stokes drag coefficient of the Reynolds number `Re = 2 s dv / nu`,
+/// `nu = lambda c_s / 2` (Weidenschilling 1977; paper eq. 20):
+/// `C_D = 24 / Re` (Re < 1), `24 Re^-0.6` (Re < 800), `0.44` above, and
+/// `t_s = 8 rho_s s / (3 rho C_D dv)`; Epstein for `s < 9 lambda / 4`.
+/// Returns t_s and Re.
+pub fn t_stop_moving(s: f64, rho_s: f64, rho: f64, c_s: f64, lambda: f64, dv: f64) -> (f64, f64) {
+    let re = 4.0 * s * dv / (lambda * c_s);
+    if s < 2.25 * lambda || re < 1.0 {
+        return (t_stop(s, rho_s, rho, c_s, lambda).0, re);
+    }
+    let cd = if re < 800.0 { 24.0 * re.powf(-0.6) } else { 0.44 };
+    (8.0 * rho_s * s / (3.0 * rho * cd * dv), re)
+}
+
 /// Mean molecular weight of the paper's gas (H2) and the config's default.
 pub const MU_H2: f64 = 2.0;
 /// H2 collision cross-section, cm^2 (physics.md; the config's default).

@@ -37,6 +37,14 @@ pub struct PhaseData {
     pub reynolds: Vec<f64>,
     /// mu = 1 / (Omega t_s) (dust).
     pub mu: Vec<f64>,
+    /// Hydrodynamic acceleration (pressure, viscosity) of the last force
+    /// pass, cm/s^2 (empty in snapshots older than results version 5).
+    pub acc_hydro: Vec<[f64; 3]>,
+    /// Mean drag acceleration over the last drag step, cm/s^2 (dust; empty
+    /// in snapshots older than results version 5).
+    pub acc_drag: Vec<[f64; 3]>,
+    /// Length of the last drag step, s (dust).
+    pub drag_dt: Vec<f64>,
 }
 
 impl PhaseData {
@@ -131,6 +139,17 @@ fn read_phase(f: &hdf5::File, group: &str, star: ([f64; 3], [f64; 3])) -> hdf5::
         regime: s("DragRegime", 1.0)?,
         reynolds: s("ReynoldsNumber", 1.0)?,
         mu: s("GaraudMu", 1.0)?,
+        acc_hydro: if g.dataset("HydroAcceleration").is_ok() {
+            vec3("HydroAcceleration", v / t, [0.0; 3])?
+        } else {
+            Vec::new()
+        },
+        acc_drag: if g.dataset("DragAcceleration").is_ok() {
+            vec3("DragAcceleration", v / t, [0.0; 3])?
+        } else {
+            Vec::new()
+        },
+        drag_dt: s("DragStep", t)?,
     })
 }
 
@@ -156,6 +175,24 @@ pub fn read(path: &Path) -> Result<SnapshotData, String> {
         })
     };
     go().map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The gas at one point, interpolated from its particles (cgs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GasSample {
+    /// Density `sum_j m_j W(|x - x_j|, h_j)`.
+    pub rho: f64,
+    /// Velocity, normalised: `sum_j V_j v_j W / sum_j V_j W`, `V_j = m_j / rho_j`.
+    pub vel: [f64; 3],
+    /// Velocity, mass-weighted: `sum_j m_j v_j W / sum_j m_j W`.
+    pub vel_mass_weighted: [f64; 3],
+    /// The gas particles' hydrodynamic acceleration (pressure and
+    /// viscosity, as the engine's force pass gave them), normalised like
+    /// `vel`: the support the gas has and a grain lacks (NaN when the
+    /// snapshot has none).
+    pub acc_hydro: [f64; 3],
+    /// Kernel-weighted mean smoothing length of the gas there.
+    pub h: f64,
 }
 
 /// SPH interpolation of the gas at points: density and velocity.
@@ -201,5 +238,58 @@ impl<'a> GasField<'a> {
             }
         }
         (rho, v)
+    }
+
+    /// Density, velocity, hydrodynamic acceleration and h of the gas at
+    /// `x` (the neighbours summed in particle order: independent of the
+    /// tree's walk).
+    pub fn sample(&self, x: [f64; 3]) -> GasSample {
+        let g = self.gas;
+        let mut near: Vec<(usize, f64)> = Vec::new();
+        self.tree.for_each_symmetric(
+            Vec3::new(x[0], x[1], x[2]),
+            0.0,
+            CubicSpline::SUPPORT_Q,
+            |j, _dx, r2| near.push((j, r2.sqrt())),
+        );
+        near.sort_unstable_by_key(|n| n.0);
+        let with_acc = g.acc_hydro.len() == g.len();
+        let (mut rho, mut norm, mut h_bar) = (0.0, 0.0, 0.0);
+        let (mut vel, mut vel_m, mut acc) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+        for &(j, r) in &near {
+            let w = CubicSpline::w(r, g.h[j]);
+            rho += g.mass[j] * w;
+            let vol = g.mass[j] / g.rho[j].max(1e-300);
+            norm += vol * w;
+            h_bar += vol * w * g.h[j];
+            for c in 0..3 {
+                vel[c] += vol * w * g.vel[j][c];
+                vel_m[c] += g.mass[j] * w * g.vel[j][c];
+                if with_acc {
+                    acc[c] += vol * w * g.acc_hydro[j][c];
+                }
+            }
+        }
+        if norm <= 0.0 || rho <= 0.0 {
+            return GasSample {
+                rho,
+                vel,
+                vel_mass_weighted: vel_m,
+                acc_hydro: [f64::NAN; 3],
+                h: f64::NAN,
+            };
+        }
+        for c in 0..3 {
+            vel[c] /= norm;
+            vel_m[c] /= rho;
+            acc[c] = if with_acc { acc[c] / norm } else { f64::NAN };
+        }
+        GasSample {
+            rho,
+            vel,
+            vel_mass_weighted: vel_m,
+            acc_hydro: acc,
+            h: h_bar / norm,
+        }
     }
 }

@@ -38,8 +38,10 @@ use std::path::{Path, PathBuf};
 ///   (issue 19);
 /// - 4: neighbour lists patched where a few h outgrew them, and the
 ///   symmetric lists walked per leaf (issue 20): the same neighbours in
-///   another order, so sums differ at round-off.
-pub const RESULTS_VERSION: u32 = 4;
+///   another order, so sums differ at round-off;
+/// - 5: snapshots carry the realised drag (`DragAcceleration`,
+///   `DragStep`), which the audit's coupling check reads (issue 21).
+pub const RESULTS_VERSION: u32 = 5;
 
 fn d_seed() -> u64 {
     1

@@ -42,6 +42,7 @@ const VEC3_FIELDS: &[(&str, V3Get, V3Set)] = &[
     ("acc_hydro", |p| &p.acc_hydro, |p| &mut p.acc_hydro),
     ("acc_ext", |p| &p.acc_ext, |p| &mut p.acc_ext),
     ("drag_close", |p| &p.drag_close, |p| &mut p.drag_close),
+    ("acc_drag", |p| &p.acc_drag, |p| &mut p.acc_drag),
 ];
 
 const F64_FIELDS: &[(&str, FGet, FSet)] = &[
@@ -62,6 +63,7 @@ const F64_FIELDS: &[(&str, FGet, FSet)] = &[
         |p| &mut p.volume_fraction,
     ),
     ("dt_wanted", |p| &p.dt_wanted, |p| &mut p.dt_wanted),
+    ("drag_dt", |p| &p.drag_dt, |p| &mut p.drag_dt),
     ("grain_size", |p| &p.grain_size, |p| &mut p.grain_size),
     (
         "grain_density",
@@ -77,8 +79,9 @@ const F64_FIELDS: &[(&str, FGet, FSet)] = &[
     ("garaud_mu", |p| &p.garaud_mu, |p| &mut p.garaud_mu),
 ];
 
-/// The format this version writes (and the newest it reads).
-const FORMAT_VERSION: u32 = 4;
+/// The format this version writes (and the newest it reads). Format 5
+/// adds the realised drag (`acc_drag`, `drag_dt`).
+const FORMAT_VERSION: u32 = 5;
 
 /// Entries of `scalars` between cycles, and inside one (the cycle's length
 /// and degradation baseline appended).
@@ -318,13 +321,24 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
             // format 2 had only the operator-split drag: nothing was due
             continue;
         }
+        if *name == "acc_drag" && version < 5 {
+            // before format 5 the realised drag was not kept
+            continue;
+        }
         let v: Vec<f64> = g.dataset(name).and_then(|d| d.read_raw()).map_err(h)?;
         *set(&mut p) = unflat(&v);
     }
     if version < 3 {
         p.drag_close = vec![Vec3::zeros(); p.pos.len()];
     }
+    if version < 5 {
+        p.acc_drag = vec![Vec3::zeros(); p.pos.len()];
+    }
     for (name, _, set) in F64_FIELDS {
+        if *name == "drag_dt" && version < 5 {
+            p.drag_dt = vec![0.0; p.pos.len()];
+            continue;
+        }
         *set(&mut p) = g.dataset(name).and_then(|d| d.read_raw()).map_err(h)?;
     }
     p.drag_regime = g

@@ -122,6 +122,27 @@ pub const SCHEMA: &[Field] = &[
         extract: |p, ix| Column::F64(ix.iter().map(|&i| p.stopping_time[i]).collect()),
     },
     Field {
+        name: "HydroAcceleration",
+        unit: "100 AU / (1000/(2 pi) yr)^2",
+        cgs: || units::velocity_cm_s() / units::time_s(),
+        description: "Hydrodynamic acceleration of the particle's last force pass: pressure and viscosity (gas), the mixed pressure (dust); no gravity, no drag",
+        extract: |p, ix| Column::Vec3(ix.iter().map(|&i| p.acc_hydro[i].into()).collect()),
+    },
+    Field {
+        name: "DragAcceleration",
+        unit: "100 AU / (1000/(2 pi) yr)^2",
+        cgs: || units::velocity_cm_s() / units::time_s(),
+        description: "Mean drag acceleration over the particle's last drag step: the velocity change the drag operator made / DragStep (dust; 0 before the first)",
+        extract: |p, ix| Column::Vec3(ix.iter().map(|&i| p.acc_drag[i].into()).collect()),
+    },
+    Field {
+        name: "DragStep",
+        unit: "1000/(2 pi) yr",
+        cgs: units::time_s,
+        description: "Length of the particle's last drag step (dust; 0 before the first)",
+        extract: |p, ix| Column::F64(ix.iter().map(|&i| p.drag_dt[i]).collect()),
+    },
+    Field {
         name: "DragRegime",
         unit: "dimensionless",
         cgs: one,

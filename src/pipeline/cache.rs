@@ -111,6 +111,12 @@ pub struct Manifest {
     pub progress: Option<ProgressRecord>,
     /// The error of a failed run.
     pub error: Option<String>,
+    /// SHA-256 of `reference/tolerances.yaml` as compiled into the binary
+    /// that ran it (pre-registration: the report flags an audit whose
+    /// tolerances changed after the runs it judges). Absent in manifests
+    /// written before issue 21.
+    #[serde(default)]
+    pub tolerances_sha256: Option<String>,
 }
 
 /// The cache directory: `--runs DIR`, else `$DUSTSPH_RUNS`, else `runs`.
@@ -235,6 +241,7 @@ pub fn new_manifest(study: &str, run: &RunSpec) -> Manifest {
         outputs: Vec::new(),
         progress: None,
         error: None,
+        tolerances_sha256: Some(crate::audit::tolerances_sha256()),
     }
 }
 

@@ -774,7 +774,7 @@ fn fig7_draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, bands: &[Panel])
         chart
             .draw_series(meas.iter().map(|&p| Circle::new(p, 5, BLUE.filled())))
             .map_err(err)?
-            .label("measured (particles tracked from injection)")
+            .label("measured: median v_R, dust - gas, after the transient")
             .legend(|(x, y)| Circle::new((x + 10, y), 4, BLUE.filled()));
         legend!(chart);
     }
@@ -782,15 +782,17 @@ fn fig7_draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, bands: &[Panel])
 }
 
 /// Migration rate against grain size in two radius bands, with the
-/// analytic drift curve (a figure the paper lacks; claim 18).
-pub fn fig7(dir: &Path, model: &PowerLawDisk, runs: &[&RunData]) -> Result<Vec<PathBuf>, String> {
+/// analytic drift curve (a figure the paper lacks; claim 18): the audit's
+/// drift table ([`crate::audit::drift`]).
+pub fn fig7(dir: &Path, model: &PowerLawDisk, rows: &[crate::audit::drift::DriftRow]) -> Result<Vec<PathBuf>, String> {
     let mut bands = Vec::new();
     let akyr = AU / (1000.0 * crate::units::YEAR_S);
     for &(lo, hi) in &crate::audit::DRIFT_BANDS {
-        let mut meas = Vec::new();
-        for r in runs {
-            meas.push((r.size_cm, r.drift_slip(lo, hi).0 / akyr));
-        }
+        let meas: Vec<(f64, f64)> = rows
+            .iter()
+            .filter(|r| r.band_au == (lo, hi) && r.measured.is_finite())
+            .map(|r| (r.size_cm, r.measured / akyr))
+            .collect();
         let rc = (lo * hi).sqrt() * AU;
         let rho = model.rho(rc, 0.0);
         let an: Vec<(f64, f64)> = (0..=140)

@@ -147,7 +147,14 @@ pub fn write(
         Figure {
             title: "Migration rate against grain size (not in the paper)",
             paper: "Claim 18: the radial migration rate peaks at 1 cm (Weidenschilling 1977: 1 m) and drops quickly either side; no figure in the paper.",
-            files: figures::fig7(out, &model, &l)?,
+            files: figures::fig7(
+                out,
+                &model,
+                audits
+                    .iter()
+                    .find(|a| a.file == low.file.display().to_string())
+                    .map_or(&[][..], |a| &a.drift[..]),
+            )?,
             checks: &["drift_", "claim18"],
         },
         Figure {

@@ -318,9 +318,11 @@ impl Simulation {
         } else if let Some(dp) = self.params.drag {
             let t_drag = std::time::Instant::now();
             let p = &mut self.particles;
+            let before = p.vel.clone();
             self.stats.drag_substeps =
                 self.drag_pairs
                     .apply_per_dust(&mut p.vel, &p.mass, &self.block.drag_open, &dp);
+            p.record_drag(&before, &self.block.drag_open);
             self.stats.drag_s += t_drag.elapsed().as_secs_f64();
         }
         {
@@ -664,9 +666,11 @@ impl Simulation {
                 dt[i] = closing + opening;
             }
             let p = &mut self.particles;
+            let before = p.vel.clone();
             self.stats.drag_substeps = self
                 .drag_pairs
                 .apply_per_dust(&mut p.vel, &p.mass, &dt, &dp);
+            p.record_drag(&before, &dt);
         }
         if !last {
             self.open_and_wake(t, levels, tick_dt, bp, &idx, &active, &new_bin);

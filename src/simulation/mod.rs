@@ -1051,7 +1051,10 @@ impl Simulation {
     pub fn apply_drag(&mut self, dt: f64) {
         if let Some(dp) = self.params.drag {
             let p = &mut self.particles;
+            let before = p.vel.clone();
             self.stats.drag_substeps = self.drag_pairs.apply(&mut p.vel, &p.mass, dt, &dp);
+            let len = vec![dt; p.len()];
+            p.record_drag(&before, &len);
         }
     }
 
@@ -1100,6 +1103,8 @@ impl Simulation {
         self.stats.drag_substeps = most;
         let p = &mut self.particles;
         for (i, st) in steps {
+            p.acc_drag[i] = (st.end - p.vel[i]) / dt[i];
+            p.drag_dt[i] = dt[i];
             p.vel[i] = st.mean;
             p.drag_close[i] = st.end - st.mean;
         }

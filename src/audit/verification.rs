@@ -1,0 +1,116 @@
+//! The analytic references themselves, against hand calculations and
+//! their own equations: a wrong constant in `crate::analytic` fails here
+//! before it can make every other check agree with a wrong reference.
+//! And the engine's gravity and orbit integration on the grains that the
+//! drag leaves alone: their orbital energy about the model's star.
+
+use super::{check, not_assessable, tol, Check, Context, AU, YR};
+use crate::config::study::grain_label;
+use std::collections::BTreeMap;
+use crate::analytic::disk_model as dm;
+use crate::analytic::{drift, settling};
+
+/// The reference checks.
+pub fn checks(cx: &Context) -> Vec<Check> {
+    let model = cx.model;
+    let mut checks = Vec::new();
+    let r = 100.0 * AU;
+    let ts = dm::t_epstein(0.1, 1.0, model.rho(r, 0.0), model.sound_speed(r));
+    // hand calculation in cgs: tests/suite/analytic_disk.rs
+    let hand = if (model.p - 1.5).abs() < 1e-12 && (model.q - 0.375).abs() < 1e-12 {
+        Some(2.958_254_736e9)
+    } else {
+        None
+    };
+    checks.push(match hand {
+        Some(h) => check(
+            "analytic.t_s_epstein[1 mm, 100 AU]".into(),
+            "eq. 19 at the disk model's midplane vs a hand calculation in cgs",
+            ts / h,
+            "1 (2.958e9 s)".into(),
+            "analytic_hand_calculation",
+            (ts / h - 1.0).abs() < tol("analytic_hand_calculation"),
+        ),
+        None => not_assessable(
+            "analytic.t_s_epstein[1 mm, 100 AU]".into(),
+            "eq. 19 vs a hand calculation",
+            "the hand value is for the paper's disk",
+        ),
+    });
+    // settling: the closed form against its own ODE (central difference)
+    let (om, tsn) = (1.0, 2.0); // mu = 0.5, the 1-10 cm regime
+    let dt = 1e-4;
+    let z = |t: f64| settling::height(t, 1.0, om, tsn);
+    let t = 2.3;
+    let resid = (z(t + dt) - 2.0 * z(t) + z(t - dt)) / (dt * dt)
+        + (z(t + dt) - z(t - dt)) / (2.0 * dt) / tsn
+        + om * om * z(t);
+    checks.push(check(
+        "analytic.settling_ode_residual[mu 0.5]".into(),
+        "damped vertical oscillation solves z'' + z'/t_s + Omega^2 z = 0",
+        resid.abs(),
+        "0".into(),
+        "audit_ode_residual",
+        resid.abs() < tol("audit_ode_residual"),
+    ));
+    let eta = model.eta(r);
+    let vk = model.v_kepler(r);
+    let peak = drift::v_drift(1.0, eta, vk) / (-eta * vk);
+    checks.push(check(
+        "analytic.drift_peak[St 1]".into(),
+        "Nakagawa/Weidenschilling drift at St = 1 is -eta v_K",
+        peak,
+        "1".into(),
+        "analytic_hand_calculation",
+        (peak - 1.0).abs() < tol("analytic_hand_calculation"),
+    ));
+    // the star's mass that the drag-free grains orbit: about a star of the
+    // model's mass M (plus what it accreted) a grain's energy E = v^2/2 -
+    // G M / r is conserved; about M (1 + eps) the E computed with M changes
+    // by -eps G M (1/r_1 - 1/r_0) between two snapshots. The LAD slope of
+    // the change on that over the grains measures eps: the engine's gravity,
+    // its star and its orbit integration judged against the disk model
+    for d in cx.dust {
+        let label = grain_label(d.size_cm / crate::units::LENGTH_CM);
+        let span = (d.last.time_yr - d.first.time_yr) * YR;
+        let m0 = model.star_mass + d.first.accreted_g;
+        let m1 = model.star_mass + d.last.accreted_g;
+        let at_end: BTreeMap<u64, usize> = (0..d.last.dust.len()).map(|i| (d.last.dust.id[i], i)).collect();
+        let first_gas = super::gas_at_grains(model, &d.first);
+        let (mut x, mut y) = (Vec::new(), Vec::new());
+        for i in 0..d.first.dust.len() {
+            if !(first_gas[i].t_s > DRAG_FREE_TS_OVER_SPAN * span && d.first.dust.r(i) > 20.0 * AU) {
+                continue;
+            }
+            let Some(&j) = at_end.get(&d.first.dust.id[i]) else {
+                continue;
+            };
+            let r = |p: &super::snapshot_data::PhaseData, k: usize| {
+                let [a, b, c] = p.pos[k];
+                (a * a + b * b + c * c).sqrt()
+            };
+            let e0 = d.first.dust.specific_energy(i, m0);
+            let e1 = d.last.dust.specific_energy(j, m1);
+            x.push(-crate::units::G_CGS * model.star_mass * (1.0 / r(&d.last.dust, j) - 1.0 / r(&d.first.dust, i)));
+            y.push(e1 - e0);
+        }
+        if x.len() < 30 || span <= 0.0 {
+            continue;
+        }
+        let (eps, lo, hi) = super::stats::lad_slope_interval(&x, &y, 200, super::stats::seed_for(11, d.size_cm));
+        let t = tol("audit_star_mass");
+        checks.push(check(
+            format!("star_mass[{label}, drag-free]"),
+            "the star's mass the drag-free grains orbit (t_s > 1000 x the dust phase), relative to the model's, minus 1: LAD slope of each grain's change of E = v^2/2 - G M / r on -G M (1/r_1 - 1/r_0), dust added to end",
+            eps,
+            format!("0 +- {t} (95% interval [{lo:.1e}, {hi:.1e}], {} grains)", x.len()),
+            "audit_star_mass",
+            eps.abs() < t,
+        ));
+    }
+    checks
+}
+
+/// The grains whose orbits the energy check judges: t_s over the dust
+/// phase at least this.
+pub const DRAG_FREE_TS_OVER_SPAN: f64 = 1000.0;
