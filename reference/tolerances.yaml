@@ -331,3 +331,7 @@ audit_star_mass:
   value: 5.0e-3
   source: "the star's mass the drag-free grains (t_s > 1000 x the dust phase, outside 20 AU) orbit, relative to the disk model's: LAD slope of each grain's change of E = v^2/2 - G M / r about the model's star (with what it accreted) between the dust's addition and the end, on -G M (1/r_1 - 1/r_0), bootstrap interval; unmutated mutation profile: 1.6e-3 [5e-4, 2.1e-3] (10 m, 269 grains), 2.2e-3 [-2.3e-3, 5.1e-3] (1 m)"
   reason: "the star takes the gas's impulses, so the star-centred frame is not inertial at ~1e-3 (the measured offset); 5e-3 admits it and fails a star 1% heavier inside the engine's gravity (the mutation matrix's star_mass_x1p01)"
+audit_eos_sound_speed:
+  value: 1.0e-6
+  source: "the relaxed gas's SoundSpeed (the engine's locally isothermal EOS at each particle) against the disk model's c_s(r) = c0 (r/r0)^-q at the particle's cylindrical radius about the star (src/analytic/disk_model.rs), about the coordinate origin where the engine's EOS is centred (as Phantom's ieos = 3); measured 2.2e-16 on the mutation profile's relaxed disk (about the star, which moved 0.04 AU in the relaxation: 8.3e-3 at 0.8 AU)"
+  reason: "the same formula evaluated twice: round-off, with six decades of room; an exponent q off by 10% moves it by > 0.1 over the disk"

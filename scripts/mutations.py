@@ -4,8 +4,8 @@ run both paper matrices at the `mutation` profile (the smoke disk with the
 paper's full 8000-yr dust phase) on a fresh cache, audit them with the
 unmutated binary, and tabulate which checks each mutant fails.
 
-    python3 scripts/mutations.py            # build, run, audit, write the table
-    python3 scripts/mutations.py --table    # re-audit the existing caches, write the table
+    python3 scripts/mutations.py            # build what is missing, run, audit, write the table
+    python3 scripts/mutations.py --rebuild  # every mutant's binary and runs afresh
     python3 scripts/mutations.py --only drag_x2,no_drag
 
 Each mutant is a one-site source edit, undone with `git checkout` of the
@@ -31,7 +31,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 WORK = Path(os.environ.get("DUSTSPH_MUTATIONS", "/tmp/dustsph_mutations"))
-STUDIES = ["experiments/paper/lowres.yaml", "experiments/paper/highres.yaml"]
+STUDIES = ["experiments/paper/lowres.yaml", "experiments/paper/highres.yaml", "experiments/paper/drift_peak.yaml"]
 PROFILE = "mutation"
 
 # name: (file, text, replacement, what it breaks)
@@ -80,6 +80,10 @@ MUTANTS = {
                         "    -dx * (gm / (r2 * r))",
                         "    -dx * (1.01 * gm / (r2 * r))",
                         "the star's mass x 1.01 inside the engine's gravity"),
+    "eos_q_x1p1": ("src/eos.rs",
+                   "                c0 * (r2 / (r0 * r0)).powf(-0.5 * q)",
+                   "                c0 * (r2 / (r0 * r0)).powf(-0.55 * q)",
+                   "the EOS's temperature index q x 1.1 inside the engine"),
     "pair_kick_sign": ("src/simulation/pair_kicks.rs",
                        "                            s += a * (c as f64 * half_dt);",
                        "                            s -= a * (c as f64 * half_dt);",
@@ -120,9 +124,13 @@ def make_binary(name, spec):
         sh(f"git checkout -q -- {f}")
 
 
-def run_matrices(name, exe):
+def run_matrices(name, exe, fresh):
+    """Every study with the mutant's binary; the cache computes what is
+    missing (all of it when `fresh`)."""
     runs = WORK / name / "runs"
-    shutil.rmtree(runs, ignore_errors=True)
+    if fresh:
+        (WORK / name / "verify.txt").unlink(missing_ok=True)
+        shutil.rmtree(runs, ignore_errors=True)
     for s in STUDIES:
         sh(f"{exe} run {s} --profile {PROFILE} --runs {runs} --quiet > {WORK / name / 'run.log'} 2>&1")
 
@@ -142,6 +150,55 @@ def audit(name):
         out[Path(s).stem] = {c["name"]: (c["status"] if isinstance(c["status"], str) else "n/a", c["measured"])
                              for c in a["checks"]}
     return out
+
+
+# the verification experiments each mutant also runs (`dustsph verify`):
+# (experiment, check name, regex on its line, tolerance name, how the value
+# is formed from the regex groups)
+VERIFY = [
+    ("dustybox", "verify.dustybox_velocity", r"max \|v - v_exact\|/\|dv0\| (\S+),", "dustybox_velocity_vs_exact",
+     lambda g: float(g[0])),
+    ("dustywave", "verify.dustywave_damping", r"damping error (\S+) ", "dustywave_damping_intermediate",
+     lambda g: float(g[0])),
+    ("dustywave", "verify.dustywave_speed", r"phase-speed error (\S+) ", "dustywave_speed",
+     lambda g: float(g[0])),
+    ("settling_small", "verify.settling_small_vs_terminal",
+     r"settled fraction relative to tracers / terminal at the end (\S+) / (\S+),",
+     "settling_small_grains_vs_terminal", lambda g: abs(float(g[0]) / float(g[1]) - 1.0)),
+    ("orbit", "verify.orbit_angular_momentum", r"\|dL\|/\|L\| (\S+),", "orbit_angular_momentum",
+     lambda g: float(g[0])),
+]
+
+
+def tolerance(name):
+    import re
+    text = (ROOT / "reference" / "tolerances.yaml").read_text()
+    m = re.search(rf"(?m)^{name}:\n  value: (\S+)", text)
+    return float(m.group(1))
+
+
+def verify(name):
+    """Run the verification experiments with the mutant's binary (once) and
+    judge each against its tolerance."""
+    import re
+    exe = WORK / name / "dustsph"
+    log = WORK / name / "verify.txt"
+    if not log.exists():
+        out = []
+        for e in sorted({v[0] for v in VERIFY}):
+            r = sh(f"{exe} verify experiments/verification/{e}.yaml", capture_output=True, text=True)
+            out.append(f"{e}: " + (r.stdout + r.stderr).strip().replace("\n", " ")[-3000:])
+        log.write_text("\n".join(out) + "\n")
+    lines = {l.split(":", 1)[0]: l for l in log.read_text().splitlines()}
+    res = {}
+    for e, check, rx, tol, f in VERIFY:
+        m = re.search(rx, lines.get(e, ""))
+        if not m:
+            res[check] = ("fail", None)
+            continue
+        v = f(m.groups())
+        res[check] = ("pass" if v < tolerance(tol) else "fail", v)
+    return res
 
 
 def fingerprint(name):
@@ -175,14 +232,17 @@ def table(results):
         if "build_error" in r:
             lines.append(f"| `{n}` | {MUTANTS[n][3]} | `{MUTANTS[n][0]}` | build failed | - |")
             continue
-        failed = sum(1 for st in ("lowres", "highres") for c, (s, _) in r["audit"].get(st, {}).items()
+        failed = sum(1 for st in ("lowres", "highres", "drift_peak", "verification") for c, (s, _) in r["audit"].get(st, {}).items()
                      if isinstance(s, str) and s == "fail" and base["audit"][st].get(c, ("", 0))[0] == "pass")
         eq = "yes" if r["fingerprint"] == base["fingerprint"] else "no"
         lines.append(f"| `{n}` | {MUTANTS[n][3]} | `{MUTANTS[n][0]}` | {failed} | {eq} |")
     lines += ["", "## Checks", ""]
-    for st in ("lowres", "highres"):
+    titles = {"lowres": "experiments/paper/lowres.yaml", "highres": "experiments/paper/highres.yaml",
+              "drift_peak": "experiments/paper/drift_peak.yaml",
+              "verification": "the verification experiments (`dustsph verify`, each against its exact answer)"}
+    for st in ("lowres", "highres", "drift_peak", "verification"):
         checks = [c for c, (s, _) in base["audit"][st].items() if s in ("pass", "fail")]
-        lines += [f"### {st}.yaml", "", "| check | unmutated | " + " | ".join(f"`{n}`" for n in names) + " | killed by |",
+        lines += [f"### {titles[st]}", "", "| check | unmutated | " + " | ".join(f"`{n}`" for n in names) + " | killed by |",
                   "| --- | --- | " + " | ".join("---" for _ in names) + " | --- |"]
         for c in checks:
             row, kills = [], []
@@ -195,6 +255,8 @@ def table(results):
                 row.append(cell)
             b = base["audit"][st][c][0]
             lines.append(f"| `{c}` | {b} | " + " | ".join(row) + f" | {len(kills)} |")
+        unkilled = [c for c in checks if not any(results[n].get("audit", {}).get(st, {}).get(c, ("",))[0] == "fail" for n in names)]
+        lines += ["", f"Checks no mutant fails: {len(unkilled)}" + (": " + ", ".join(f"`{c}`" for c in unkilled) if unkilled else "") + "."]
         na = [c for c, (s, _) in base["audit"][st].items() if s not in ("pass", "fail")]
         lines += ["", f"Not assessable at this profile ({len(na)} checks, each with its reason in the audit JSON): "
                   + ", ".join(f"`{c}`" for c in na), ""]
@@ -203,7 +265,7 @@ def table(results):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--table", action="store_true", help="re-audit the existing caches only")
+    ap.add_argument("--rebuild", action="store_true", help="every binary and run afresh")
     ap.add_argument("--only", default="", help="comma-separated mutants")
     args = ap.parse_args()
     WORK.mkdir(parents=True, exist_ok=True)
@@ -211,24 +273,27 @@ def main():
     ok, log = build()
     if not ok:
         sys.exit(log)
-    if not args.table:
-        exe = WORK / "unmutated" / "dustsph"
+    exe = WORK / "unmutated" / "dustsph"
+    fresh = args.rebuild or not exe.exists()
+    if fresh:
         exe.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(binary(), exe)
-        if not (WORK / "unmutated" / "runs").exists() or not args.only:
-            run_matrices("unmutated", exe)
-        for n in todo:
+    run_matrices("unmutated", exe, fresh)
+    for n in todo:
+        exe = WORK / n / "dustsph"
+        fresh = args.rebuild or not exe.exists()
+        if fresh:
             print(f"mutant {n}: build", flush=True)
             exe, log = make_binary(n, MUTANTS[n])
             if exe is None:
                 (WORK / n).mkdir(parents=True, exist_ok=True)
                 (WORK / n / "build_error").write_text(log)
                 continue
-            print(f"mutant {n}: run", flush=True)
-            run_matrices(n, exe)
-        ok, log = build()  # the unmutated binary again
-        if not ok:
-            sys.exit(log)
+        print(f"mutant {n}: run", flush=True)
+        run_matrices(n, exe, fresh)
+    ok, log = build()  # the unmutated binary again
+    if not ok:
+        sys.exit(log)
     results = {}
     for n in ["unmutated"] + list(MUTANTS):
         d = WORK / n
@@ -238,7 +303,9 @@ def main():
         if not (d / "runs").exists():
             continue
         print(f"audit {n}", flush=True)
-        results[n] = {"audit": audit(n), "fingerprint": fingerprint(n)}
+        a = audit(n)
+        a["verification"] = verify(n)
+        results[n] = {"audit": a, "fingerprint": fingerprint(n)}
     (ROOT / "reports" / "mutations.json").write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")
     (ROOT / "reports" / "mutations.md").write_text(table(results))
     print("wrote reports/mutations.md")

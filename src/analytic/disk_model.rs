@@ -124,7 +124,11 @@ pub fn t_stop_moving(s: f64, rho_s: f64, rho: f64, c_s: f64, lambda: f64, dv: f6
     if s < 2.25 * lambda || re < 1.0 {
         return (t_stop(s, rho_s, rho, c_s, lambda).0, re);
     }
-    let cd = if re < 800.0 { 24.0 * re.powf(-0.6) } else { 0.44 };
+    let cd = if re < 800.0 {
+        24.0 * re.powf(-0.6)
+    } else {
+        0.44
+    };
     (8.0 * rho_s * s / (3.0 * rho * cd * dv), re)
 }
 

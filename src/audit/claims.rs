@@ -52,7 +52,7 @@ pub fn checks(cx: &Context) -> Vec<Check> {
     let (mut ep, mut all) = (0usize, 0usize);
     for (k, d) in dust.iter().enumerate() {
         for g in cx.last[k].iter() {
-            if !(g.rho > 0.0) {
+            if g.rho.is_nan() || g.rho <= 0.0 {
                 continue;
             }
             let re = g.reynolds;
@@ -280,7 +280,10 @@ pub fn checks(cx: &Context) -> Vec<Check> {
             let mut sc: Vec<f64> = (0..41)
                 .map(|_| {
                     let pick: Vec<usize> = (0..n).map(|_| rng.random_range(0..n)).collect();
-                    l1(&radial_fractions(&d.first.dust, r0, r1, |k| pick[k]), &first)
+                    l1(
+                        &radial_fractions(&d.first.dust, r0, r1, |k| pick[k]),
+                        &first,
+                    )
                 })
                 .collect();
             sc.sort_by(f64::total_cmp);
@@ -290,9 +293,7 @@ pub fn checks(cx: &Context) -> Vec<Check> {
             let what = "claim 15: 1 um indistinguishable from its initial distribution (L1 of the radial mass fractions vs t = 0, trusted disk, beyond the gas's own change)";
             checks.push(if full {
                 Check {
-                    expected: format!(
-                        "<= gas's {lg:.4} + {k} x the sampling scatter {scatter:.4}"
-                    ),
+                    expected: format!("<= gas's {lg:.4} + {k} x the sampling scatter {scatter:.4}"),
                     ..check(
                         name,
                         what,
@@ -333,9 +334,19 @@ pub fn checks(cx: &Context) -> Vec<Check> {
     let full = dust.iter().all(|d| d.dust_yr >= PAPER_DUST_YR * 0.999);
     let what17 = "claim 17: the midplane dust/gas volume density ratio rises from 1e-2 to ~10 at some radius (the audit's SPH dust and gas densities at the grains within 0.2 H of the midplane, max over log-R bins)";
     checks.push(if !cx.high {
-        reported("claim17.dust_to_gas_max".into(), what17, "a claim on the high-resolution runs (Fig. 4)", ratio_max)
+        reported(
+            "claim17.dust_to_gas_max".into(),
+            what17,
+            "a claim on the high-resolution runs (Fig. 4)",
+            ratio_max,
+        )
     } else if !full {
-        reported("claim17.dust_to_gas_max".into(), what17, final_state, ratio_max)
+        reported(
+            "claim17.dust_to_gas_max".into(),
+            what17,
+            final_state,
+            ratio_max,
+        )
     } else if !cx.paper_n {
         reported(
             "claim17.dust_to_gas_max".into(),

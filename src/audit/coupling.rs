@@ -195,13 +195,20 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<CouplingRow>) {
                 let bin: Vec<&Sample> = samples
                     .iter()
                     .filter(|p| {
-                        p.r >= rb[0] * AU && p.r < rb[1] * AU && p.z_over_h >= zb[0] && p.z_over_h < zb[1]
+                        p.r >= rb[0] * AU
+                            && p.r < rb[1] * AU
+                            && p.z_over_h >= zb[0]
+                            && p.z_over_h < zb[1]
                     })
                     .collect();
                 if bin.len() < 10 {
                     continue;
                 }
-                let (b, lo, hi) = slope_interval(&bin, &[0, 1, 2], seed_for(23, d.size_cm + rb[0] + 1e3 * zb[0]));
+                let (b, lo, hi) = slope_interval(
+                    &bin,
+                    &[0, 1, 2],
+                    seed_for(23, d.size_cm + rb[0] + 1e3 * zb[0]),
+                );
                 let ts = median(bin.iter().map(|p| p.t_s).collect());
                 let r_med = median(bin.iter().map(|p| p.r).collect());
                 let z_med = median(bin.iter().map(|p| p.z.abs()).collect());

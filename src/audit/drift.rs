@@ -19,7 +19,9 @@
 
 use super::snapshot_data::{PhaseData, SnapshotData};
 use super::stats::{median, median_with_error};
-use super::{check, eta_of_rotation, not_assessable, reported, tol, Check, Context, DRIFT_BANDS, AU};
+use super::{
+    check, eta_of_rotation, not_assessable, reported, tol, Check, Context, AU, DRIFT_BANDS,
+};
 use crate::analytic::drift;
 use crate::config::study::grain_label;
 use crate::units;
@@ -93,7 +95,11 @@ pub fn phase_drift(snaps: &[&SnapshotData], lo: f64, hi: f64) -> (f64, f64) {
 /// The peak of `(log10 St, drift)` points by a parabola through the
 /// fastest (most negative) and its two neighbours in St; None at an end.
 pub fn peak_st(points: &[(f64, f64)]) -> Option<f64> {
-    let mut p: Vec<(f64, f64)> = points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+    let mut p: Vec<(f64, f64)> = points
+        .iter()
+        .copied()
+        .filter(|p| p.0.is_finite() && p.1.is_finite())
+        .collect();
     p.sort_by(|a, b| a.0.total_cmp(&b.0));
     let k = (0..p.len()).min_by(|&a, &b| p[a].1.total_cmp(&p[b].1))?;
     if k == 0 || k + 1 >= p.len() {
@@ -124,7 +130,13 @@ struct Sampled {
 
 /// The drift and Nakagawa's expectation for the grains of `snap` in
 /// [lo, hi) AU, with `gas` the gas the audit samples at each grain.
-fn sample(model: &crate::analytic::disk_model::PowerLawDisk, snap: &SnapshotData, gas: &[super::GasAtGrain], lo: f64, hi: f64) -> Sampled {
+fn sample(
+    model: &crate::analytic::disk_model::PowerLawDisk,
+    snap: &SnapshotData,
+    gas: &[super::GasAtGrain],
+    lo: f64,
+    hi: f64,
+) -> Sampled {
     let (measured, error, v_gas) = snapshot_drift(snap, lo, hi);
     let inside: Vec<usize> = (0..snap.dust.len())
         .filter(|&i| gas[i].r >= lo * AU && gas[i].r < hi * AU)
@@ -207,7 +219,11 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<DriftRow>) {
             let label = grain_label(d.size_cm / units::LENGTH_CM);
             // the outputs with at least 30 grains in the band (the fast
             // drifters empty the inner band)
-            let v: Vec<Sampled> = per_run[k][b].iter().filter(|x| x.n >= 30).map(|x| Sampled { ..*x }).collect();
+            let v: Vec<Sampled> = per_run[k][b]
+                .iter()
+                .filter(|x| x.n >= 30)
+                .map(|x| Sampled { ..*x })
+                .collect();
             let v = &v[..];
             let n_out = v.iter().filter(|x| x.error.is_finite()).count().max(1) as f64;
             let row = DriftRow {
@@ -216,7 +232,13 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<DriftRow>) {
                 band_au: (lo, hi),
                 n: v.iter().map(|x| x.n).min().unwrap_or(0),
                 measured: mean(v, &|x| x.measured),
-                error: v.iter().map(|x| x.error * x.error).filter(|e| e.is_finite()).sum::<f64>().sqrt() / n_out,
+                error: v
+                    .iter()
+                    .map(|x| x.error * x.error)
+                    .filter(|e| e.is_finite())
+                    .sum::<f64>()
+                    .sqrt()
+                    / n_out,
                 expected: mean(v, &|x| x.expected),
                 expected_model_eta: mean(v, &|x| x.expected_model_eta),
                 st: mean(v, &|x| x.st),
@@ -227,7 +249,11 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<DriftRow>) {
             let ratio = row.measured / row.expected;
             let sig = row.expected.abs() / row.error;
             if v.len() < 2 || !row.error.is_finite() {
-                checks.push(not_assessable(name, what, "fewer than 2 outputs after the transient with at least 30 grains in the band"));
+                checks.push(not_assessable(
+                    name,
+                    what,
+                    "fewer than 2 outputs after the transient with at least 30 grains in the band",
+                ));
             } else if sig > EXPECTED_SIGMAS {
                 checks.push(check(
                     name,
@@ -255,7 +281,10 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<DriftRow>) {
             band_rows.push(row);
         }
         // the peak over the sizes
-        let pts: Vec<(f64, f64)> = band_rows.iter().map(|r| (r.st.log10(), r.measured)).collect();
+        let pts: Vec<(f64, f64)> = band_rows
+            .iter()
+            .map(|r| (r.st.log10(), r.measured))
+            .collect();
         let fastest = band_rows
             .iter()
             .filter(|r| r.error.is_finite())

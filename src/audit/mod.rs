@@ -40,9 +40,9 @@ use crate::pipeline::cache::RunDir;
 use crate::units;
 use serde::{Deserialize, Serialize};
 use snapshot_data::{GasField, GasSample, SnapshotData};
+pub use stats::{median, slope_through_origin};
 use std::collections::BTreeMap;
 use std::path::Path;
-pub use stats::{median, slope_through_origin};
 
 /// The tolerances file, compiled in.
 pub const TOLERANCES: &str = include_str!("../../reference/tolerances.yaml");
@@ -336,7 +336,12 @@ pub struct GasAtGrain {
 
 /// [`GasAtGrain`] of grain `i` of `snap`, with `field` over its gas (the
 /// mean free path of H2, eq. 18, at the gas density there).
-pub fn gas_at_grain(model: &PowerLawDisk, snap: &SnapshotData, field: &GasField, i: usize) -> GasAtGrain {
+pub fn gas_at_grain(
+    model: &PowerLawDisk,
+    snap: &SnapshotData,
+    field: &GasField,
+    i: usize,
+) -> GasAtGrain {
     let r = snap.dust.r(i);
     let GasSample {
         rho,
@@ -502,6 +507,67 @@ impl Audit {
         s
     }
 
+    /// The measurement tables behind the coupling, settling and drift
+    /// checks, as Markdown.
+    pub fn tables_markdown(&self) -> String {
+        let f = |x: f64| {
+            if x.is_finite() {
+                format!("{x:.3}")
+            } else {
+                "-".into()
+            }
+        };
+        let mut s = format!(
+            "### {} (profile {})\n\n",
+            self.file,
+            self.profile.as_deref().unwrap_or("none")
+        );
+        s.push_str("**The coupling as realised** (realised drag rate / eq. 19's at the audit's SPH gas density; t_s in yr):\n\n| size | R [AU] | \\|z\\|/H | grains | rate ratio | 95% interval | t_s eq. 19, SPH density | t_s measured | t_s eq. 19, model density |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+        for r in &self.coupling {
+            s.push_str(&format!(
+                "| {} | {:.0}-{:.0} | {:.0}-{:.0} | {} | {} | [{}, {}] | {:.3e} | {:.3e} | {:.3e} |\n",
+                r.size, r.r_au.0, r.r_au.1, r.z_over_h.0, r.z_over_h.1, r.n,
+                f(r.rate_ratio), f(r.rate_ratio_lo), f(r.rate_ratio_hi),
+                r.t_s_sph_yr, r.t_s_measured_yr, r.t_s_model_yr
+            ));
+        }
+        s.push_str("\n**Settling** (LAD slope of the vertical slip on -t_s a_z, the gas's own support; on Garaud's -z Omega^2 t_s where h < H):\n\n| size | R [AU] | grains | vs support | 95% interval | grains with h < H | vs Garaud | 95% interval |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+        for r in &self.settling {
+            s.push_str(&format!(
+                "| {} | {:.0}-{:.0} | {} | {} | [{}, {}] | {} | {} | [{}, {}] |\n",
+                r.size,
+                r.r_au.0,
+                r.r_au.1,
+                r.n,
+                f(r.support.0),
+                f(r.support.1),
+                f(r.support.2),
+                r.n_resolved,
+                f(r.garaud.0),
+                f(r.garaud.1),
+                f(r.garaud.2)
+            ));
+        }
+        s.push_str("\n**Drift** (dust - gas median radial velocity after the transient, m/s; Nakagawa with each grain's St and the gas's measured eta, and with the model's eta):\n\n| size | band [AU] | grains | St | measured | error | expected, measured eta | expected, model eta | eta_gas / eta_model |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+        for r in &self.drift {
+            s.push_str(&format!(
+                "| {} | {:.0}-{:.0} | {} | {} | {} | {} | {} | {} | {} |\n",
+                r.size,
+                r.band_au.0,
+                r.band_au.1,
+                r.n,
+                f(r.st),
+                f(r.measured / 100.0),
+                f(r.error / 100.0),
+                f(r.expected / 100.0),
+                f(r.expected_model_eta / 100.0),
+                f(r.eta_ratio)
+            ));
+        }
+        s.push('\n');
+        s
+    }
+
     /// The table with each value rounded to `digits` significant digits
     /// (insta snapshots: last-bit changes pass, real changes fail).
     pub fn rounded_table(&self, digits: usize) -> String {
@@ -546,8 +612,14 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
         model: &model,
         dust: &dust,
         relaxed: &relaxed,
-        at400: dust.iter().map(|d| gas_at_grains(&model, &d.at400)).collect(),
-        last: dust.iter().map(|d| gas_at_grains(&model, &d.last)).collect(),
+        at400: dust
+            .iter()
+            .map(|d| gas_at_grains(&model, &d.at400))
+            .collect(),
+        last: dust
+            .iter()
+            .map(|d| gas_at_grains(&model, &d.last))
+            .collect(),
         paper_n: n_gas >= PAPER_MIN_GAS,
         high: study.name.contains("high"),
     };

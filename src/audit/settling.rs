@@ -11,7 +11,7 @@
 //! SPH density), and the paper's law is reported where h < H.
 
 use super::stats::{lad_slope_interval, median, seed_for};
-use super::{check, not_assessable, reported, tol, Check, Context, DISK_RANGE, AU};
+use super::{check, not_assessable, reported, tol, Check, Context, AU, DISK_RANGE};
 use crate::analytic::settling;
 use crate::config::study::grain_label;
 use crate::units;
@@ -72,7 +72,10 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<SettlingRow>) {
             .filter_map(|i| {
                 let g = &gas[i];
                 let om = model.omega(g.r);
-                let ok = g.r >= r_lo && g.r <= r_hi && g.t_s.is_finite() && om * g.t_s < TERMINAL_OMEGA_TS;
+                let ok = g.r >= r_lo
+                    && g.r <= r_hi
+                    && g.t_s.is_finite()
+                    && om * g.t_s < TERMINAL_OMEGA_TS;
                 ok.then(|| {
                     let z = s.dust.pos[i][2];
                     Grain {
@@ -86,14 +89,6 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<SettlingRow>) {
             })
             .collect();
         let all: Vec<&Grain> = grains.iter().collect();
-        if std::env::var("DUSTSPH_AUDIT_DEBUG").is_ok() {
-            let q: Vec<f64> = (0..s.dust.len()).filter(|&i| gas[i].r >= r_lo && gas[i].r <= r_hi && s.dust.pos[i][2].abs() > 0.3 * model.scale_height(gas[i].r)).map(|i| gas[i].acc_hydro[2] / (model.omega(gas[i].r).powi(2) * s.dust.pos[i][2])).collect();
-            let ots: Vec<f64> = (0..s.dust.len()).filter(|&i| gas[i].r >= r_lo && gas[i].r <= r_hi).map(|i| model.omega(gas[i].r) * gas[i].t_s).collect();
-            let xs: Vec<f64> = grains.iter().map(|g| g.support.abs()).collect();
-            let ys: Vec<f64> = grains.iter().map(|g| g.slip_z.abs()).collect();
-            let gs: Vec<f64> = grains.iter().map(|g| g.garaud.abs()).collect();
-            eprintln!("{label}: n {} aP/(Om2 z) median {:.3} (n {}), Omega t_s median {:.3}, |support| med {:.1} m/s, |garaud| med {:.1}, |slip| med {:.1}", grains.len(), super::median(q.clone()), q.len(), super::median(ots), super::median(xs)/100.0, super::median(gs)/100.0, super::median(ys)/100.0);
-        }
         let name = format!("settling_vs_support[{label}, 50-200 AU]");
         let what = "vertical slip (dust - SPH gas at the grain) vs -t_s a_z, the gas's own hydrodynamic (pressure and viscous) acceleration interpolated at the grain, and eq. 19 at its SPH density, terminal grains (Omega t_s < 0.5) ~400 yr after the dust is added; LAD slope, bootstrap 95% interval";
         // the slip expected from the gas, against the gas's velocity noise:
@@ -117,7 +112,7 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<SettlingRow>) {
                 what,
                 "fewer than 30 terminal grains (Omega t_s < 0.5) in 50-200 AU",
             ));
-        } else if !(expected_half_width < delta) {
+        } else if expected_half_width.is_nan() || expected_half_width >= delta {
             checks.push(reported(
                 name,
                 what,
@@ -166,7 +161,10 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<SettlingRow>) {
             ));
         }
         for (b, &(lo, hi)) in R_BINS_AU.iter().enumerate() {
-            let bin: Vec<&Grain> = grains.iter().filter(|g| g.r >= lo * AU && g.r < hi * AU).collect();
+            let bin: Vec<&Grain> = grains
+                .iter()
+                .filter(|g| g.r >= lo * AU && g.r < hi * AU)
+                .collect();
             if bin.len() < 10 {
                 continue;
             }
@@ -186,8 +184,8 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<SettlingRow>) {
         }
         // claim 20: v_z against z for 1 mm and 100 um
         let (mut xd, mut yd) = (Vec::new(), Vec::new());
-        for i in 0..s.dust.len() {
-            let r = gas[i].r;
+        for (i, g) in gas.iter().enumerate() {
+            let r = g.r;
             if r >= r_lo && r <= r_hi {
                 xd.push(s.dust.pos[i][2] / AU);
                 yd.push(s.dust.vel[i][2] / 1e5);

@@ -92,6 +92,9 @@ pub struct SnapshotData {
     pub dust: PhaseData,
     /// Mass accreted by the star so far, g.
     pub accreted_g: f64,
+    /// The star's position in the simulation's frame, cm (the phases'
+    /// positions are about it).
+    pub star_pos: [f64; 3],
 }
 
 fn read_phase(f: &hdf5::File, group: &str, star: ([f64; 3], [f64; 3])) -> hdf5::Result<PhaseData> {
@@ -172,6 +175,7 @@ pub fn read(path: &Path) -> Result<SnapshotData, String> {
             gas: read_phase(&f, "PartType0", star)?,
             dust: read_phase(&f, "PartType3", star)?,
             accreted_g: accreted * units::MASS_G,
+            star_pos: star.0.map(|x| x * units::LENGTH_CM),
         })
     };
     go().map_err(|e| format!("{}: {e}", path.display()))

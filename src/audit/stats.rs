@@ -83,7 +83,12 @@ pub fn seed_for(tag: u64, x: f64) -> u64 {
 /// Bootstrap resamples of an estimator: the sample indices drawn with
 /// replacement `reps` times from a generator seeded with `seed`.
 /// Returns the (2.5, 97.5) percentiles of the estimates.
-pub fn bootstrap_interval(n: usize, reps: usize, seed: u64, est: impl Fn(&[usize]) -> f64) -> (f64, f64) {
+pub fn bootstrap_interval(
+    n: usize,
+    reps: usize,
+    seed: u64,
+    est: impl Fn(&[usize]) -> f64,
+) -> (f64, f64) {
     if n < 3 {
         return (f64::NAN, f64::NAN);
     }
@@ -172,7 +177,10 @@ mod tests {
 
     #[test]
     fn weighted_median_picks_the_half_weight_point() {
-        assert_eq!(weighted_median(vec![(1.0, 1.0), (2.0, 1.0), (3.0, 5.0)]), 3.0);
+        assert_eq!(
+            weighted_median(vec![(1.0, 1.0), (2.0, 1.0), (3.0, 5.0)]),
+            3.0
+        );
         assert_eq!(median(vec![3.0, 1.0, 2.0, f64::NAN]), 2.0);
     }
 }

@@ -5,10 +5,10 @@
 //! drag leaves alone: their orbital energy about the model's star.
 
 use super::{check, not_assessable, tol, Check, Context, AU, YR};
-use crate::config::study::grain_label;
-use std::collections::BTreeMap;
 use crate::analytic::disk_model as dm;
 use crate::analytic::{drift, settling};
+use crate::config::study::grain_label;
+use std::collections::BTreeMap;
 
 /// The reference checks.
 pub fn checks(cx: &Context) -> Vec<Check> {
@@ -64,6 +64,42 @@ pub fn checks(cx: &Context) -> Vec<Check> {
         "analytic_hand_calculation",
         (peak - 1.0).abs() < tol("analytic_hand_calculation"),
     ));
+    // the engine's equation of state against the paper's: the sound speed
+    // each gas particle of the relaxed disk carries against c_s(r) of the
+    // disk model at its cylindrical radius about the coordinate origin,
+    // where the EOS is centred (as Phantom's locally isothermal ieos = 3;
+    // the star starts there and moves by its reflex); the offset about the
+    // star itself is reported beside
+    let g = &cx.relaxed.gas;
+    if g.cs.len() == g.len() && !g.is_empty() {
+        let sp = cx.relaxed.star_pos;
+        let worst = |about_star: bool| {
+            (0..g.len())
+                .map(|i| {
+                    let [x, y, _] = g.pos[i];
+                    let r = if about_star {
+                        g.r(i)
+                    } else {
+                        ((x + sp[0]).powi(2) + (y + sp[1]).powi(2)).sqrt()
+                    };
+                    (g.cs[i] / model.sound_speed(r) - 1.0).abs()
+                })
+                .fold(0.0f64, f64::max)
+        };
+        let (w, w_star) = (worst(false), worst(true));
+        checks.push(check(
+            "eos.sound_speed[relaxed gas]".into(),
+            "the sound speed of every gas particle (the engine's EOS, as the snapshot carries it) against the disk model's c_s(r) = c0 (r / r0)^-q at its cylindrical radius about the origin, where the EOS is centred, max |ratio - 1|",
+            w,
+            format!(
+                "< {} (about the star, {:.3} AU from the origin: {w_star:.1e})",
+                tol("audit_eos_sound_speed"),
+                (sp[0] * sp[0] + sp[1] * sp[1]).sqrt() / AU
+            ),
+            "audit_eos_sound_speed",
+            w < tol("audit_eos_sound_speed"),
+        ));
+    }
     // the star's mass that the drag-free grains orbit: about a star of the
     // model's mass M (plus what it accreted) a grain's energy E = v^2/2 -
     // G M / r is conserved; about M (1 + eps) the E computed with M changes
@@ -75,11 +111,14 @@ pub fn checks(cx: &Context) -> Vec<Check> {
         let span = (d.last.time_yr - d.first.time_yr) * YR;
         let m0 = model.star_mass + d.first.accreted_g;
         let m1 = model.star_mass + d.last.accreted_g;
-        let at_end: BTreeMap<u64, usize> = (0..d.last.dust.len()).map(|i| (d.last.dust.id[i], i)).collect();
+        let at_end: BTreeMap<u64, usize> = (0..d.last.dust.len())
+            .map(|i| (d.last.dust.id[i], i))
+            .collect();
         let first_gas = super::gas_at_grains(model, &d.first);
         let (mut x, mut y) = (Vec::new(), Vec::new());
-        for i in 0..d.first.dust.len() {
-            if !(first_gas[i].t_s > DRAG_FREE_TS_OVER_SPAN * span && d.first.dust.r(i) > 20.0 * AU) {
+        for (i, g) in first_gas.iter().enumerate() {
+            let drag_free = g.t_s > DRAG_FREE_TS_OVER_SPAN * span;
+            if !drag_free || d.first.dust.r(i) <= 20.0 * AU {
                 continue;
             }
             let Some(&j) = at_end.get(&d.first.dust.id[i]) else {
@@ -91,13 +130,18 @@ pub fn checks(cx: &Context) -> Vec<Check> {
             };
             let e0 = d.first.dust.specific_energy(i, m0);
             let e1 = d.last.dust.specific_energy(j, m1);
-            x.push(-crate::units::G_CGS * model.star_mass * (1.0 / r(&d.last.dust, j) - 1.0 / r(&d.first.dust, i)));
+            x.push(
+                -crate::units::G_CGS
+                    * model.star_mass
+                    * (1.0 / r(&d.last.dust, j) - 1.0 / r(&d.first.dust, i)),
+            );
             y.push(e1 - e0);
         }
         if x.len() < 30 || span <= 0.0 {
             continue;
         }
-        let (eps, lo, hi) = super::stats::lad_slope_interval(&x, &y, 200, super::stats::seed_for(11, d.size_cm));
+        let (eps, lo, hi) =
+            super::stats::lad_slope_interval(&x, &y, 200, super::stats::seed_for(11, d.size_cm));
         let t = tol("audit_star_mass");
         checks.push(check(
             format!("star_mass[{label}, drag-free]"),

@@ -784,7 +784,11 @@ fn fig7_draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, bands: &[Panel])
 /// Migration rate against grain size in two radius bands, with the
 /// analytic drift curve (a figure the paper lacks; claim 18): the audit's
 /// drift table ([`crate::audit::drift`]).
-pub fn fig7(dir: &Path, model: &PowerLawDisk, rows: &[crate::audit::drift::DriftRow]) -> Result<Vec<PathBuf>, String> {
+pub fn fig7(
+    dir: &Path,
+    model: &PowerLawDisk,
+    rows: &[crate::audit::drift::DriftRow],
+) -> Result<Vec<PathBuf>, String> {
     let mut bands = Vec::new();
     let akyr = AU / (1000.0 * crate::units::YEAR_S);
     for &(lo, hi) in &crate::audit::DRIFT_BANDS {
@@ -829,7 +833,7 @@ fn fig8_draw<DB: DrawingBackend>(
     let hi = all.iter().copied().fold(0.0f64, f64::max) * 2.0;
     let mut chart = ChartBuilder::on(root)
         .caption(
-            "t_s of each grain (drag law in the code) vs eq. 19 / Stokes from the SPH gas density",
+            "realised t_s (drag acceleration / slip, per size and (R, z) bin) vs eq. 19 at the SPH gas density",
             (FONT, 15),
         )
         .margin(10)
@@ -840,7 +844,7 @@ fn fig8_draw<DB: DrawingBackend>(
     chart
         .configure_mesh()
         .x_desc("t_s, eq. 19 [yr]")
-        .y_desc("t_s, code [yr]")
+        .y_desc("t_s, measured from the drag [yr]")
         .label_style((FONT, 12))
         .axis_desc_style((FONT, 13))
         .x_label_formatter(&|v| format!("{v:.0e}"))
@@ -856,12 +860,16 @@ fn fig8_draw<DB: DrawingBackend>(
         .label("equality")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
     for (k, (label, pts)) in sets.iter().enumerate() {
-        let c = palette(k, sets.len());
+        let c = if k + 1 == sets.len() {
+            RGBColor(150, 150, 150)
+        } else {
+            palette(k, sets.len() - 1)
+        };
         chart
-            .draw_series(pts.iter().map(|&p| Circle::new(p, 2, c.filled())))
+            .draw_series(pts.iter().map(|&p| Circle::new(p, 4, c.filled())))
             .map_err(err)?
             .label(label.clone())
-            .legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
+            .legend(move |(x, y)| Circle::new((x + 10, y), 4, c.filled()));
     }
     chart
         .configure_series_labels()
@@ -874,24 +882,32 @@ fn fig8_draw<DB: DrawingBackend>(
     Ok(())
 }
 
-/// t_s in the disk against eq. 19 (a figure the paper lacks).
-pub fn fig8(dir: &Path, model: &PowerLawDisk, runs: &[&RunData]) -> Result<Vec<PathBuf>, String> {
-    let yr = crate::units::YEAR_S;
-    let mut sets = Vec::new();
-    for r in runs {
-        let s = &r.first;
-        let gas = crate::audit::snapshot_data::GasField::new(&s.gas);
-        let mut pts = Vec::new();
-        for i in (0..s.dust.len()).step_by(3) {
-            let rr = s.dust.r(i);
-            if !(20.0 * AU..300.0 * AU).contains(&rr) {
-                continue;
-            }
-            let g = crate::audit::gas_at_grain(model, s, &gas, i);
-            let ts = g.t_s;
-            pts.push((ts / yr, s.dust.stopping_time[i] / yr));
+/// The stopping time the engine realised in the disk against eq. 19 (a
+/// figure the paper lacks): the audit's coupling table
+/// ([`crate::audit::coupling`]), one point per size and (R, z) bin, the
+/// measured t_s (realised drag / slip) against eq. 19 at the audit's SPH
+/// gas density (filled, per size) and at the disk model's density (grey).
+pub fn fig8(
+    dir: &Path,
+    rows: &[crate::audit::coupling::CouplingRow],
+) -> Result<Vec<PathBuf>, String> {
+    let mut sets: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    for r in rows {
+        if !(r.t_s_measured_yr.is_finite() && r.t_s_measured_yr > 0.0) {
+            continue;
         }
-        sets.push((r.label.clone(), pts));
+        match sets.iter_mut().find(|s| s.0 == r.size) {
+            Some(s) => s.1.push((r.t_s_sph_yr, r.t_s_measured_yr)),
+            None => sets.push((r.size.clone(), vec![(r.t_s_sph_yr, r.t_s_measured_yr)])),
+        }
     }
+    let model: Vec<(f64, f64)> = rows
+        .iter()
+        .filter(|r| {
+            r.t_s_measured_yr.is_finite() && r.t_s_measured_yr > 0.0 && r.t_s_model_yr > 0.0
+        })
+        .map(|r| (r.t_s_model_yr, r.t_s_measured_yr))
+        .collect();
+    sets.push(("vs eq. 19 at the model's density".into(), model));
     png_and_svg!(dir, "fig8_ts_vs_eq19", (900, 700), fig8_draw, &sets)
 }

@@ -142,7 +142,7 @@ pub fn write(
             title: "Fig. 6: v_z against z with Garaud's law",
             paper: "v_z against z beside eq. 22 evaluated with the simulated gas density and the code's c_s law, for 1 mm and 100 um at 400 yr after the dust is added (caption missing from the OCR). Claim 20: v_z ∝ -z, clear for 1 mm, weaker or noisier for 100 um.",
             files: figures::fig6(out, &model, &h)?,
-            checks: &["garaud_slope", "claim20"],
+            checks: &["settling_vs_support", "garaud_slope", "claim20"],
         },
         Figure {
             title: "Migration rate against grain size (not in the paper)",
@@ -158,10 +158,16 @@ pub fn write(
             checks: &["drift_", "claim18"],
         },
         Figure {
-            title: "Stopping time in the disk against eq. 19 (not in the paper)",
-            paper: "Eq. 19-20: t_s = rho_s s / (rho_g c_s) in the Epstein regime, Stokes for s > 9 lambda / 4 (claims 3-4: Re < 1, Epstein for 1 um to 1 m).",
-            files: figures::fig8(out, &model, &l)?,
-            checks: &["t_s_in_disk", "claim3", "claim4"],
+            title: "The realised stopping time in the disk against eq. 19 (not in the paper)",
+            paper: "Eq. 19-20: t_s = rho_s s / (rho_g c_s) in the Epstein regime, Stokes for s > 9 lambda / 4 (claims 3-4: Re < 1, Epstein for 1 um to 1 m). Here t_s is measured from the dynamics: the drag acceleration the engine realised over each grain's last step, divided by the slip the audit measures, per (R, z) bin, for grains with t_s > 30 drag steps.",
+            files: figures::fig8(
+                out,
+                audits
+                    .iter()
+                    .find(|a| a.file == low.file.display().to_string())
+                    .map_or(&[][..], |a| &a.coupling[..]),
+            )?,
+            checks: &["coupling_rate", "claim3", "claim4"],
         },
     ];
     // provenance
@@ -246,6 +252,13 @@ pub fn write(
         }
         md.push('\n');
         html.push_str("</table>");
+    }
+    md.push_str("## The measurements behind the audit\n\n");
+    html.push_str("<h2>The measurements behind the audit</h2>");
+    for a in audits {
+        let t = a.tables_markdown();
+        md.push_str(&t);
+        html.push_str(&format!("<pre>{}</pre>", html_escape(&t)));
     }
     md.push_str("## The whole audit\n\n");
     html.push_str("<h2>The whole audit</h2>");

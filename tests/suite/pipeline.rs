@@ -282,7 +282,13 @@ fn smoke_audit_passes_with_ten_assessable_checks_and_its_table_is_stable() {
             .iter()
             .any(|c| c.name.starts_with(prefix) && c.status == dustsph::audit::Status::Pass)
     };
-    for kind in ["analytic.", "t_s_in_disk[", "garaud_slope[", "claim"] {
+    for kind in [
+        "analytic.",
+        "star_mass[",
+        "unbound[",
+        "coupling_rate[",
+        "claim",
+    ] {
         assert!(assessed(kind), "no passing `{kind}` check:\n{}", a.table());
     }
     // two significant digits: last-bit changes pass, real changes fail
@@ -429,4 +435,99 @@ fn smoke_report_draws_every_figure_and_renders_in_headless_chromium() {
             .unwrap_or("no marker")
     );
     let _ = std::fs::remove_dir_all(&reports);
+}
+
+/// Scale a per-particle dataset of the dust in a snapshot in place.
+fn scale_dust_dataset(path: &Path, name: &str, by: [f64; 3]) {
+    let f = hdf5::File::open_rw(path).unwrap();
+    let d = f.dataset(&format!("PartType3/{name}")).unwrap();
+    let mut a: ndarray::Array2<f64> = d.read_2d().unwrap();
+    for mut row in a.rows_mut() {
+        for c in 0..3 {
+            row[c] *= by[c];
+        }
+    }
+    d.write(&a).unwrap();
+}
+
+/// The snapshot of the smoke run of `size` nearest `t_yr` after the dust
+/// was added, in the cache `runs`.
+fn smoke_output(runs: &Path, size: &str, t_yr: f64) -> PathBuf {
+    let study = Study::load(&lowres(), Some("smoke")).unwrap();
+    let run = study
+        .runs
+        .iter()
+        .find(|r| r.point.as_deref() == Some(&format!("grain_size = {size}")))
+        .unwrap();
+    let d = dustsph::pipeline::cache::RunDir::new(runs, &run.id);
+    let m = d.manifest().unwrap().unwrap();
+    let t0 = m.outputs[0].time_yr;
+    let o = m
+        .outputs
+        .iter()
+        .min_by(|a, b| {
+            ((a.time_yr - t0) - t_yr)
+                .abs()
+                .total_cmp(&((b.time_yr - t0) - t_yr).abs())
+        })
+        .unwrap();
+    d.dir.join(&o.file)
+}
+
+#[test]
+fn the_smoke_audit_fails_when_a_snapshot_says_the_physics_is_wrong() {
+    // the same runs with three quantities broken in their snapshots, each
+    // as a wrong engine would have written it: the realised drag doubled
+    // (a drag law twice too strong), the grains' vertical velocities
+    // reversed (settling upwards), every 10 um grain twice as fast at the
+    // end (ejected); each must fail its check and leave the others alone
+    let (runs, _) = smoke_matrix();
+    let broken = scratch("broken");
+    let st = Command::new("cp")
+        .args([
+            "-r",
+            &format!("{}/.", runs.display()),
+            broken.to_str().unwrap(),
+        ])
+        .status()
+        .unwrap();
+    assert!(st.success());
+    scale_dust_dataset(
+        &smoke_output(&broken, "1 mm", 400.0),
+        "DragAcceleration",
+        [2.0; 3],
+    );
+    scale_dust_dataset(
+        &smoke_output(&broken, "1 mm", 400.0),
+        "Velocities",
+        [1.0, 1.0, -1.0],
+    );
+    scale_dust_dataset(&smoke_output(&broken, "10 um", 1e9), "Velocities", [2.0; 3]);
+    let study = Study::load(&lowres(), Some("smoke")).unwrap();
+    let a = dustsph::audit::audit(&study, &broken).unwrap();
+    let status = |name: &str| {
+        a.checks
+            .iter()
+            .find(|c| c.name.starts_with(name))
+            .unwrap_or_else(|| panic!("no check {name}:\n{}", a.table()))
+            .status
+            .clone()
+    };
+    use dustsph::audit::Status;
+    for name in [
+        "coupling_rate[1 mm",
+        "claim20.vz_vs_z[1 mm]",
+        "unbound[10 um]",
+    ] {
+        assert_eq!(
+            status(name),
+            Status::Fail,
+            "{name} did not fail:\n{}",
+            a.table()
+        );
+    }
+    for name in ["coupling_rate[1 cm", "unbound[1 mm]"] {
+        assert_eq!(status(name), Status::Pass, "{name} failed:\n{}", a.table());
+    }
+    let _ = std::fs::remove_dir_all(&broken);
 }
