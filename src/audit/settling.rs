@@ -1,26 +1,38 @@
-//! Settling: the terminal slip of the grains against the support the gas
-//! they sit in actually has, and against Garaud's law.
+//! Settling: the vertical slip of the grains through the gas against
+//! Garaud's law, and against the support the gas's particles have.
 //!
-//! A grain with `Omega t_s < 1/2` in gas of pressure acceleration `a_P`
-//! slips through it at `v_d - v_g = -t_s a_P` (the gas feels `g + a_P`, the
-//! grain `g` and the drag). In thermal hydrostatic balance `a_P,z = Omega^2
-//! z`, which is Garaud's `-z Omega^2 t_s` (eq. 22); where h > H the SPH gas
-//! is held up by its velocity noise too, and `a_P,z` is a fraction of
-//! `Omega^2 z`. So the drag is judged against the gas's own support (the
-//! audit's SPH gradient of `P = c_s^2 rho` at the grain, and eq. 19 at its
-//! SPH density), and the paper's law is reported where h < H.
+//! A grain with `Omega t_s < 1/2` settles through a gas whose mean velocity
+//! field is stationary at the slow mode of `z'' + z'/t_s + Omega^2 z = 0`,
+//! `v_z = s z`, `s = (-1 + sqrt(1 - 4 Omega^2 t_s^2)) / (2 t_s)`, which is
+//! Garaud's `-z Omega^2 t_s` (eq. 22) for `Omega t_s -> 0`. That holds
+//! whatever holds the gas up, thermal pressure or the SPH velocity noise's
+//! kinetic pressure: the grain relaxes to the gas's mean field, and only
+//! gravity acts on it besides. The slip (the grain's v_z minus the gas
+//! velocity the audit interpolates at it) is judged against that slow mode
+//! where the gas is resolved (h < H), with t_s from eq. 19 at the audit's
+//! SPH density.
+//!
+//! Reported beside: the slip against `-t_s a_z`, `a_z` the gas particles'
+//! hydrodynamic acceleration interpolated at the grain (0.37-0.43 of
+//! `Omega^2 z` on the 1000-gas disk, 0.7 on the 25 000-gas disk). It is the
+//! reference the integrated drag uses within a step, and it is not the
+//! support of the gas's mean field where the particles' velocity noise
+//! holds the gas up: measured at 25 000 gas 400 yr after 100 um grains were
+//! added, the slope is 1.01 [0.98, 1.05] against the slow mode and 1.44
+//! [1.40, 1.48] against `-t_s a_z` (issue 21).
 
-use super::stats::{lad_slope_interval, median, seed_for};
+use super::stats::{lad_slope_interval, seed_for};
 use super::{check, not_assessable, reported, tol, Check, Context, AU, DISK_RANGE};
-use crate::analytic::settling;
 use crate::config::study::grain_label;
 use crate::units;
 use serde::{Deserialize, Serialize};
 
 /// Radial bins of the settling table, AU.
 pub const R_BINS_AU: [(f64, f64); 2] = [(50.0, 100.0), (100.0, 200.0)];
-/// The terminal regime: `Omega t_s` below this.
-pub const TERMINAL_OMEGA_TS: f64 = 0.5;
+/// The overdamped regime the slow mode describes: `Omega t_s` below this
+/// (at 1/2 the two modes merge and a grain started at rest approaches the
+/// slow mode only over many t_s).
+pub const TERMINAL_OMEGA_TS: f64 = 0.3;
 /// Bootstrap resamples.
 const REPS: usize = 400;
 
@@ -49,6 +61,16 @@ struct Grain {
     support: f64,
     garaud: f64,
     resolved: bool,
+}
+
+/// The slow mode's settling velocity at height `z` (overdamped, `Omega
+/// t_s < 1/2`): `s z`, `s = (-1 + sqrt(1 - 4 Omega^2 t_s^2)) / (2 t_s)`,
+/// Garaud's `-z Omega^2 t_s` to first order (written as
+/// `-2 Omega^2 t_s z / (1 + sqrt(1 - 4 Omega^2 t_s^2))`, exact at small t_s).
+pub fn slow_mode_vz(z: f64, omega: f64, t_s: f64) -> f64 {
+    let x = 2.0 * omega * t_s;
+    let root = (1.0 - x * x).max(0.0).sqrt();
+    -2.0 * omega * omega * t_s * z / (1.0 + root)
 }
 
 fn slope(g: &[&Grain], f: impl Fn(&Grain) -> f64, seed: u64) -> (f64, f64, f64) {
@@ -82,52 +104,22 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<SettlingRow>) {
                         r: g.r,
                         slip_z: s.dust.vel[i][2] - g.vel[2],
                         support: -g.t_s * g.acc_hydro[2],
-                        garaud: settling::terminal_vz(z, om, g.t_s),
+                        garaud: slow_mode_vz(z, om, g.t_s),
                         resolved: g.h < model.scale_height(g.r),
                     }
                 })
             })
             .collect();
         let all: Vec<&Grain> = grains.iter().collect();
-        let name = format!("settling_vs_support[{label}, 50-200 AU]");
-        let what = "vertical slip (dust - SPH gas at the grain) vs -t_s a_z, the gas's own hydrodynamic (pressure and viscous) acceleration interpolated at the grain, and eq. 19 at its SPH density, terminal grains (Omega t_s < 0.5) ~400 yr after the dust is added; LAD slope, bootstrap 95% interval";
-        // the slip expected from the gas, against the gas's velocity noise:
-        // where it is below, the slope's interval cannot be narrower than
-        // 1 +- delta whatever the drag does, and the size is no test of it
-        let sigma_gas = {
-            let v: Vec<f64> = (0..s.gas.len())
-                .filter(|&i| s.gas.r(i) >= r_lo && s.gas.r(i) <= r_hi)
-                .map(|i| s.gas.vel[i][2])
-                .collect();
-            let m = median(v.clone());
-            1.4826 * median(v.iter().map(|x| (x - m).abs()).collect())
-        };
-        let sxx: f64 = grains.iter().map(|g| g.support * g.support).sum();
-        // LAD's efficiency against least squares for Gaussian noise: 2/pi
-        let expected_half_width =
-            1.96 * (0.5 * std::f64::consts::PI).sqrt() * sigma_gas / sxx.sqrt();
-        if all.len() < 30 {
-            checks.push(not_assessable(
-                name,
-                what,
-                "fewer than 30 terminal grains (Omega t_s < 0.5) in 50-200 AU",
-            ));
-        } else if expected_half_width.is_nan() || expected_half_width >= delta {
-            checks.push(reported(
-                name,
-                what,
-                &format!(
-                    "the slip the gas's support predicts is below the gas's vertical velocity noise ({:.0} m/s): expected interval +-{expected_half_width:.2} > {delta}, so the size is no test of the drag",
-                    sigma_gas / 100.0
-                ),
-                slope(&all, |g| g.support, seed_for(31, d.size_cm)).0,
-            ));
-        } else {
-            let (b, lo, hi) = slope(&all, |g| g.support, seed_for(31, d.size_cm));
+        let resolved: Vec<&Grain> = grains.iter().filter(|g| g.resolved).collect();
+        let name = format!("settling_slope[{label}, 50-200 AU, h < H]");
+        let what = "vertical slip (dust - the SPH gas velocity at the grain) vs the slow mode of z'' + z'/t_s + Omega^2 z = 0 (Garaud's -z Omega^2 t_s, eq. 22, as Omega t_s -> 0; t_s from eq. 19 at the audit's SPH density), grains with Omega t_s < 0.3 where the gas's h < H, ~400 yr after the dust is added; LAD slope, bootstrap 95% interval";
+        if resolved.len() >= 30 {
+            let (b, lo, hi) = slope(&resolved, |g| g.garaud, seed_for(41, d.size_cm));
             checks.push(Check {
                 expected: format!(
                     "1 +- {delta}, whole 95% interval [{lo:.2}, {hi:.2}] ({} grains, t+{t400:.0} yr)",
-                    all.len()
+                    resolved.len()
                 ),
                 ..check(
                     name,
@@ -138,27 +130,25 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<SettlingRow>) {
                     lo >= 1.0 - delta && hi <= 1.0 + delta,
                 )
             });
+        } else if !all.is_empty() {
+            checks.push(not_assessable(
+                name,
+                what,
+                "fewer than 30 grains with Omega t_s < 0.3 where the gas's h < H: below the paper's particle count the gas is held up by its velocity noise and its mean field is not stationary after the dust is added (the gas's h shrinks, since it counts both phases), so no reference for the slip is exact",
+            ));
         }
-        // Garaud's law where the gas is resolved (h < H)
-        let resolved: Vec<&Grain> = grains.iter().filter(|g| g.resolved).collect();
-        let garaud_name = format!("garaud_slope[{label}, 50-200 AU, h < H]");
-        if resolved.len() >= 30 {
-            let (b, lo, hi) = slope(&resolved, |g| g.garaud, seed_for(41, d.size_cm));
+        // the slip against the particles' own support, reported
+        if all.len() >= 30 {
+            let (b, lo, hi) = slope(&all, |g| g.support, seed_for(31, d.size_cm));
             checks.push(Check {
-                expected: format!("1 (paper eq. 22); 95% interval [{lo:.2}, {hi:.2}], {} grains", resolved.len()),
+                expected: format!("95% interval [{lo:.2}, {hi:.2}], {} grains", all.len()),
                 ..reported(
-                    garaud_name,
-                    "vertical slip vs Garaud's -z Omega^2 t_s (eq. 22, t_s at the SPH density), terminal grains where the gas's h < H: the paper's law, which holds only where the gas is in thermal hydrostatic balance (reported; the drag is judged against the gas's own support above)",
-                    "reported: the gas's support is the reference, this says how far the gas is from thermal balance",
+                    format!("settling_vs_support[{label}, 50-200 AU]"),
+                    "vertical slip vs -t_s a_z, a_z the gas particles' hydrodynamic acceleration interpolated at the grain, grains with Omega t_s < 0.3",
+                    "reported: the particles' support is not the support of the gas's mean field where their velocity noise holds the gas up (module doc)",
                     b,
                 )
             });
-        } else if !all.is_empty() {
-            checks.push(not_assessable(
-                garaud_name,
-                "Garaud's law, terminal grains where h < H",
-                "fewer than 30 terminal grains where the gas's h < H (h > H at this particle count)",
-            ));
         }
         for (b, &(lo, hi)) in R_BINS_AU.iter().enumerate() {
             let bin: Vec<&Grain> = grains
