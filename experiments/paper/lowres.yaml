@@ -80,7 +80,7 @@ profiles:
     description: the audit's mutation matrix (scripts/mutations.py), the smoke disk with the paper's full 8000-yr dust phase, so that the claims on the final state are assessed; shares its relaxation and its runs with the other file's
     n_gas: 1000
     stages:
-      relax: { duration: 2000 yr, checkpoint_every_wall_s: 2 }
+      relax: { checkpoint_every_wall_s: 2, duration: 2000 yr }
       dust: { duration: 8000 yr, outputs: { at: [400 yr], every: 1000 yr }, checkpoint_every_wall_s: 30 }
     slurm: { cpus_per_task: 2, time: "01:00:00", mem: 2G }
   quick:

@@ -155,7 +155,7 @@ mod tests {
         let mut y: Vec<f64> = x.iter().map(|a| 0.7 * a).collect();
         // a fifth of the points thrown far off: least squares moves, LAD not
         for k in (0..y.len()).step_by(5) {
-            y[k] += 50.0;
+            y[k] += 50.0 * x[k].signum();
         }
         assert!((lad_slope(&x, &y) - 0.7).abs() < 1e-12);
         let (b_ls, _) = slope_through_origin(&x, &y);
