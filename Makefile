@@ -38,7 +38,8 @@ pydeps:
 # The paper's two matrices at PROFILE (quick by default: minutes on 2 cores;
 # PROFILE=paper for the paper's resolution) through the run cache RUNS; the
 # report audits both (report mode: printed, written, never fatal) and draws
-# the figures; then every verification experiment.
+# the figures; the drift-peak study (3 mm, 3 cm, 300 um between the paper's
+# sizes) is run and audited; then every verification experiment.
 PROFILE ?= quick
 RUNS ?= runs
 reproduce: deps
@@ -49,6 +50,8 @@ reproduce: deps
 	./target/release/dustsph status experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/$(PROFILE)/status_lowres.txt
 	./target/release/dustsph status experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/$(PROFILE)/status_highres.txt
 	./target/release/dustsph report --profile $(PROFILE) --runs $(RUNS) --reports $(OUT)
+	./target/release/dustsph run experiments/paper/drift_peak.yaml --profile $(PROFILE) --runs $(RUNS)
+	./target/release/dustsph audit experiments/paper/drift_peak.yaml --profile $(PROFILE) --runs $(RUNS) --reports $(OUT) --report-only
 	mkdir -p $(OUT)/runs
 	@rm -f $(OUT)/verification.txt.tmp; for f in experiments/verification/*.yaml; do \
 	  echo "== $$f"; ./target/release/dustsph verify $$f > $(OUT)/line.tmp || exit 1; \
