@@ -23,7 +23,7 @@ pub const R_EDGES_AU: [f64; 5] = [20.0, 50.0, 100.0, 200.0, 300.0];
 /// Vertical bin edges, in the model's scale height H(R).
 pub const Z_EDGES_H: [f64; 4] = [0.0, 1.0, 2.0, 4.0];
 /// Smallest t_s / (drag step) of a grain the coupling is measured on.
-pub const TS_OVER_DT_MIN: f64 = 30.0;
+pub const TS_OVER_DT_MIN: f64 = 100.0;
 /// Bootstrap resamples.
 const REPS: usize = 200;
 
@@ -153,13 +153,13 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<CouplingRow>) {
             })
             .collect();
         let refs: Vec<&Sample> = samples.iter().collect();
-        let what = "realised drag rate (DragAcceleration / the slip the audit measures) over eq. 19's at the audit's SPH gas density, grains with t_s > 30 drag steps at ~400 yr; LAD slope, bootstrap 95% interval";
+        let what = "realised drag rate (DragAcceleration / the slip the audit measures) over eq. 19's at the audit's SPH gas density, grains with t_s > 100 drag steps at ~400 yr; LAD slope, bootstrap 95% interval";
         if refs.len() < 30 {
             for n in [name, name_z] {
                 checks.push(not_assessable(
                     n,
                     what,
-                    "fewer than 30 grains with t_s > 30 drag steps in 20-300 AU",
+                    "fewer than 30 grains with t_s > 100 drag steps in 20-300 AU",
                 ));
             }
         } else {

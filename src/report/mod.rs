@@ -159,7 +159,7 @@ pub fn write(
         },
         Figure {
             title: "The realised stopping time in the disk against eq. 19 (not in the paper)",
-            paper: "Eq. 19-20: t_s = rho_s s / (rho_g c_s) in the Epstein regime, Stokes for s > 9 lambda / 4 (claims 3-4: Re < 1, Epstein for 1 um to 1 m). Here t_s is measured from the dynamics: the drag acceleration the engine realised over each grain's last step, divided by the slip the audit measures, per (R, z) bin, for grains with t_s > 30 drag steps.",
+            paper: "Eq. 19-20: t_s = rho_s s / (rho_g c_s) in the Epstein regime, Stokes for s > 9 lambda / 4 (claims 3-4: Re < 1, Epstein for 1 um to 1 m). Here t_s is measured from the dynamics: the drag acceleration the engine realised over each grain's last step, divided by the slip the audit measures, per (R, z) bin, for grains with t_s > 100 drag steps.",
             files: figures::fig8(
                 out,
                 audits
