@@ -56,11 +56,18 @@ struct Tol {
     reason: String,
 }
 
-/// SHA-256 of the compiled-in tolerances file, hex: written into every
-/// audit and every run manifest (pre-registration).
+/// SHA-256, hex, of the compiled-in tolerances' names and values (one
+/// `name=value` line each, sorted): written into every audit and every run
+/// manifest (pre-registration). A changed threshold changes it; a source
+/// or reason reworded does not.
 pub fn tolerances_sha256() -> String {
     use sha2::{Digest, Sha256};
-    let d = Sha256::digest(TOLERANCES.as_bytes());
+    let t: BTreeMap<String, Tol> = serde_saphyr::from_str(TOLERANCES).expect("tolerances parse");
+    let canon: String = t
+        .iter()
+        .map(|(k, v)| format!("{k}={:e}\n", v.value))
+        .collect();
+    let d = Sha256::digest(canon.as_bytes());
     d.iter().map(|b| format!("{b:02x}")).collect()
 }
 

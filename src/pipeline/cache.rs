@@ -111,8 +111,8 @@ pub struct Manifest {
     pub progress: Option<ProgressRecord>,
     /// The error of a failed run.
     pub error: Option<String>,
-    /// SHA-256 of `reference/tolerances.yaml` as compiled into the binary
-    /// that ran it (pre-registration: the report flags an audit whose
+    /// SHA-256 of the names and values of `reference/tolerances.yaml` as
+    /// compiled into the binary that ran it ([`crate::audit::tolerances_sha256`]) (pre-registration: the report flags an audit whose
     /// tolerances changed after the runs it judges). Absent in manifests
     /// written before issue 21.
     #[serde(default)]
