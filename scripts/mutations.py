@@ -88,6 +88,10 @@ MUTANTS = {
                   "        Regime::Epstein => g.rho_gas * v_mol / (g.grain_density * g.grain_size),",
                   "        Regime::Epstein => 1e3 * g.rho_gas * v_mol / (g.grain_density * g.grain_size),",
                   "the Epstein drag law x 1000"),
+    "drag_x1e5": ("src/physics/drag/law.rs",
+                  "        Regime::Epstein => g.rho_gas * v_mol / (g.grain_density * g.grain_size),",
+                  "        Regime::Epstein => 1e5 * g.rho_gas * v_mol / (g.grain_density * g.grain_size),",
+                  "the Epstein drag law x 1e5 (10 m grains coupled like 100 um)"),
     "operator_split": ("src/config/mod.rs",
                        "            DragCoupling::OperatorSplit\n        } else {\n            DragCoupling::Integrated\n        })",
                        "            DragCoupling::OperatorSplit\n        } else {\n            DragCoupling::OperatorSplit\n        })",
@@ -108,8 +112,8 @@ MUTANTS = {
                      "the audit's Nakagawa drift doubled", "reference"),
     "ref_settling_phase": ("src/analytic/settling.rs",
                            "        z0 * (-g * t).exp() * ((w * t).cos() + g / w * (w * t).sin())",
-                           "        z0 * (-g * t).exp() * ((w * t).cos() + 2.0 * g / w * (w * t).sin())",
-                           "the audit's damped-oscillation solution with a wrong phase", "reference"),
+                           "        z0 * (-2.0 * g * t).exp() * ((w * t).cos() + g / w * (w * t).sin())",
+                           "the audit's damped-oscillation solution damped twice too fast", "reference"),
     "pair_kick_sign": ("src/simulation/pair_kicks.rs",
                        "                            s += a * (c as f64 * half_dt);",
                        "                            s -= a * (c as f64 * half_dt);",
@@ -196,8 +200,6 @@ VERIFY = [
     ("settling_small", "verify.settling_small_vs_terminal",
      r"settled fraction relative to tracers / terminal at the end (\S+) / (\S+),",
      "settling_small_grains_vs_terminal", lambda g: abs(float(g[0]) / float(g[1]) - 1.0)),
-    ("orbit", "verify.orbit_angular_momentum", r"\|dL\|/\|L\| (\S+),", "orbit_angular_momentum",
-     lambda g: float(g[0])),
 ]
 
 

@@ -89,23 +89,20 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<CouplingRow>) {
     let model = cx.model;
     let (mut checks, mut rows) = (Vec::new(), Vec::new());
     let delta = tol("audit_coupling_rate");
+    let mut worst_unbound: Option<(f64, String)> = None;
     for (k, d) in cx.dust.iter().enumerate() {
         let label = grain_label(d.size_cm / units::LENGTH_CM);
         // grains the engine has ejected (positive energy about the star) at
-        // the end, and those the star accreted (physics: reported)
+        // the end (the check over every size is below), and those the star
+        // accreted (physics: reported)
         {
             let last = &d.last;
             let m_star = model.star_mass + last.accreted_g;
             let n0 = d.first.dust.len().max(1) as f64;
             let unbound = last.dust.unbound(m_star) as f64 / n0;
-            checks.push(check(
-                format!("unbound[{label}]"),
-                "dust particles with positive energy about the star at the end of the dust phase, over those added",
-                unbound,
-                format!("< {}", tol("audit_unbound_fraction")),
-                "audit_unbound_fraction",
-                unbound <= tol("audit_unbound_fraction"),
-            ));
+            if worst_unbound.as_ref().is_none_or(|w: &(f64, String)| unbound > w.0) {
+                worst_unbound = Some((unbound, label.clone()));
+            }
             let accreted = (d.first.dust.len() - last.dust.len()) as f64 / n0;
             checks.push(reported(
                 format!("accreted[{label}]"),
@@ -232,6 +229,16 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<CouplingRow>) {
                 });
             }
         }
+    }
+    if let Some((unbound, label)) = worst_unbound {
+        checks.push(check(
+            "unbound[worst size]".into(),
+            "dust particles with positive energy about the star (its mass with what it accreted) at the end of the dust phase, over those added, for the size with the most",
+            unbound,
+            format!("< {} (worst: {label})", tol("audit_unbound_fraction")),
+            "audit_unbound_fraction",
+            unbound <= tol("audit_unbound_fraction"),
+        ));
     }
     (checks, rows)
 }

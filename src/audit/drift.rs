@@ -291,7 +291,24 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<DriftRow>) {
             .min_by(|a, b| a.measured.total_cmp(&b.measured));
         let name = format!("drift_peak_st[{band}]");
         let what = "the Stokes number of the fastest drift over the sizes (parabola in log St through the fastest and its neighbours) vs Nakagawa's St = 1, log10";
-        match (fastest, peak_st(&pts)) {
+        // the matrix brackets St = 1 when its sizes reach a factor 3 either
+        // side: a significant fastest drift at an end of it is then a peak
+        // in the wrong place, not an unlocated one
+        let st_range = pts
+            .iter()
+            .filter(|p| p.0.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.0), b.max(p.0)));
+        let brackets = st_range.0 < -0.5 && st_range.1 > 0.5;
+        let at_end = fastest.map(|f| {
+            let l = f.st.log10();
+            (l - st_range.0).abs() < 1e-12 || (l - st_range.1).abs() < 1e-12
+        });
+        let peak = match (peak_st(&pts), at_end) {
+            (Some(p), _) => Some(p),
+            (None, Some(true)) if brackets => fastest.map(|f| f.st.log10()),
+            _ => None,
+        };
+        match (fastest, peak) {
             (Some(fr), Some(lst)) if -fr.measured > EXPECTED_SIGMAS * fr.error => {
                 let dec = tol("audit_drift_peak_decades");
                 checks.push(check(
@@ -332,7 +349,7 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<DriftRow>) {
             _ => checks.push(not_assessable(
                 name,
                 what,
-                "no size drifts inward at more than 5 standard errors, or the fastest is the smallest or largest St of the matrix",
+                "no size drifts inward at more than 5 standard errors, or the fastest is at an end of a matrix whose St does not reach a factor 3 either side of 1",
             )),
         }
         rows.extend(band_rows);

@@ -526,7 +526,7 @@ fn the_smoke_audit_fails_when_a_snapshot_says_the_physics_is_wrong() {
             a.table()
         );
     }
-    for name in ["coupling_rate[1 cm", "unbound[1 mm]"] {
+    for name in ["coupling_rate[1 cm", "star_mass[10 m"] {
         assert_eq!(status(name), Status::Pass, "{name} failed:\n{}", a.table());
     }
     let _ = std::fs::remove_dir_all(&broken);
