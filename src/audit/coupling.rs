@@ -100,7 +100,10 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<CouplingRow>) {
             let m_star = model.star_mass + last.accreted_g;
             let n0 = d.first.dust.len().max(1) as f64;
             let unbound = last.dust.unbound(m_star) as f64 / n0;
-            if worst_unbound.as_ref().is_none_or(|w: &(f64, String)| unbound > w.0) {
+            if worst_unbound
+                .as_ref()
+                .is_none_or(|w: &(f64, String)| unbound > w.0)
+            {
                 worst_unbound = Some((unbound, label.clone()));
             }
             let accreted = (d.first.dust.len() - last.dust.len()) as f64 / n0;

@@ -297,7 +297,9 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<DriftRow>) {
         let st_range = pts
             .iter()
             .filter(|p| p.0.is_finite())
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.0), b.max(p.0)));
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                (a.min(p.0), b.max(p.0))
+            });
         let brackets = st_range.0 < -0.5 && st_range.1 > 0.5;
         let at_end = fastest.map(|f| {
             let l = f.st.log10();
