@@ -477,10 +477,11 @@ fn smoke_output(runs: &Path, size: &str, t_yr: f64) -> PathBuf {
 #[test]
 fn the_smoke_audit_fails_when_a_snapshot_says_the_physics_is_wrong() {
     // the same runs with three quantities broken in their snapshots, each
-    // as a wrong engine would have written it: the realised drag doubled
-    // (a drag law twice too strong), the grains' vertical velocities
-    // reversed (settling upwards), every 10 um grain twice as fast at the
-    // end (ejected); each must fail its check and leave the others alone
+    // as a wrong engine would have written it: the 1 cm grains' realised
+    // drag doubled (a drag law twice too strong), the 1 mm grains' vertical
+    // velocities reversed (settling upwards), every 10 um grain twice as
+    // fast at the end (ejected); each must fail its check and leave the
+    // others alone
     let (runs, _) = smoke_matrix();
     let broken = scratch("broken");
     let st = Command::new("cp")
@@ -493,7 +494,7 @@ fn the_smoke_audit_fails_when_a_snapshot_says_the_physics_is_wrong() {
         .unwrap();
     assert!(st.success());
     scale_dust_dataset(
-        &smoke_output(&broken, "1 mm", 400.0),
+        &smoke_output(&broken, "1 cm", 400.0),
         "DragAcceleration",
         [2.0; 3],
     );
@@ -515,9 +516,9 @@ fn the_smoke_audit_fails_when_a_snapshot_says_the_physics_is_wrong() {
     };
     use dustsph::audit::Status;
     for name in [
-        "coupling_rate[1 mm",
+        "coupling_rate[1 cm",
         "claim20.vz_vs_z[1 mm]",
-        "unbound[10 um]",
+        "unbound[worst size]",
     ] {
         assert_eq!(
             status(name),
@@ -526,7 +527,7 @@ fn the_smoke_audit_fails_when_a_snapshot_says_the_physics_is_wrong() {
             a.table()
         );
     }
-    for name in ["coupling_rate[1 cm", "star_mass[10 m"] {
+    for name in ["coupling_rate[10 cm", "star_mass[10 m"] {
         assert_eq!(status(name), Status::Pass, "{name} failed:\n{}", a.table());
     }
     let _ = std::fs::remove_dir_all(&broken);
