@@ -329,7 +329,7 @@ audit_claim17_factor:
   reason: "within a factor 3 of the paper's ~10 as read (the reading with 1 is reported beside in the expected column); assessed only at the paper's particle count, since the midplane density of a settled layer thinner than h is not resolved below it (it was >= 0.5, 20x below the paper's value)"
 audit_star_mass:
   value: 5.0e-3
-  source: "the star's mass the drag-free grains (t_s > 1000 x the dust phase, outside 20 AU) orbit, relative to the disk model's: LAD slope of each grain's change of E = v^2/2 - G M / r about the model's star (with what it accreted) between the dust's addition and the end, on -G M (1/r_1 - 1/r_0), bootstrap interval; unmutated mutation profile: 1.6e-3 [5e-4, 2.1e-3] (10 m, 269 grains), 2.2e-3 [-2.3e-3, 5.1e-3] (1 m)"
+  source: "the star's mass the drag-free grains (t_s > 1000 x the dust phase, outside 20 AU) orbit, relative to the disk model's: LAD slope of each grain's change of E = v^2/2 - G M / r about the model's star (with what it accreted) between the dust's addition and the end, on G M (1/r_1 - 1/r_0), bootstrap interval; unmutated mutation profile: -1.6e-3 [-2.1e-3, -5e-4] (10 m, 269 grains), -2.2e-3 [-5.1e-3, 2.3e-3] (1 m); the engine's star x 1.01 reads +8.2e-3"
   reason: "the star takes the gas's impulses, so the star-centred frame is not inertial at ~1e-3 (the measured offset); 5e-3 admits it and fails a star 1% heavier inside the engine's gravity (the mutation matrix's star_mass_x1p01)"
 audit_eos_sound_speed:
   value: 1.0e-6

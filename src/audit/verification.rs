@@ -102,8 +102,9 @@ pub fn checks(cx: &Context) -> Vec<Check> {
     }
     // the star's mass that the drag-free grains orbit: about a star of the
     // model's mass M (plus what it accreted) a grain's energy E = v^2/2 -
-    // G M / r is conserved; about M (1 + eps) the E computed with M changes
-    // by -eps G M (1/r_1 - 1/r_0) between two snapshots. The LAD slope of
+    // G M / r is conserved; about M (1 + eps) it is E' = v^2/2 - G M (1 +
+    // eps) / r that is, and the E computed with M = E' + eps G M / r changes
+    // by eps G M (1/r_1 - 1/r_0) between two snapshots. The LAD slope of
     // the change on that over the grains measures eps: the engine's gravity,
     // its star and its orbit integration judged against the disk model
     for d in cx.dust {
@@ -131,7 +132,7 @@ pub fn checks(cx: &Context) -> Vec<Check> {
             let e0 = d.first.dust.specific_energy(i, m0);
             let e1 = d.last.dust.specific_energy(j, m1);
             x.push(
-                -crate::units::G_CGS
+                crate::units::G_CGS
                     * model.star_mass
                     * (1.0 / r(&d.last.dust, j) - 1.0 / r(&d.first.dust, i)),
             );
@@ -145,7 +146,7 @@ pub fn checks(cx: &Context) -> Vec<Check> {
         let t = tol("audit_star_mass");
         checks.push(check(
             format!("star_mass[{label}, drag-free]"),
-            "the star's mass the drag-free grains orbit (t_s > 1000 x the dust phase), relative to the model's, minus 1: LAD slope of each grain's change of E = v^2/2 - G M / r on -G M (1/r_1 - 1/r_0), dust added to end",
+            "the star's mass the drag-free grains orbit (t_s > 1000 x the dust phase), relative to the model's, minus 1: LAD slope of each grain's change of E = v^2/2 - G M / r on G M (1/r_1 - 1/r_0), dust added to end",
             eps,
             format!("0 +- {t} (95% interval [{lo:.1e}, {hi:.1e}], {} grains)", x.len()),
             "audit_star_mass",
