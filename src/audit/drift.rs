@@ -74,24 +74,6 @@ pub fn snapshot_drift(s: &SnapshotData, lo: f64, hi: f64) -> (f64, f64, f64) {
     (md - mg, (ed * ed + eg * eg).sqrt(), mg)
 }
 
-/// The drift over the outputs after the transient: the mean of each
-/// output's [`snapshot_drift`], with its standard error (the outputs'
-/// errors combined as independent), cm/s.
-pub fn phase_drift(snaps: &[&SnapshotData], lo: f64, hi: f64) -> (f64, f64) {
-    let v: Vec<(f64, f64, f64)> = snaps
-        .iter()
-        .map(|s| snapshot_drift(s, lo, hi))
-        .filter(|x| x.0.is_finite() && x.1.is_finite())
-        .collect();
-    if v.is_empty() {
-        return (f64::NAN, f64::NAN);
-    }
-    let n = v.len() as f64;
-    let mean = v.iter().map(|x| x.0).sum::<f64>() / n;
-    let err = v.iter().map(|x| x.1 * x.1).sum::<f64>().sqrt() / n;
-    (mean, err)
-}
-
 /// The peak of `(log10 St, drift)` points by a parabola through the
 /// fastest (most negative) and its two neighbours in St; None at an end.
 pub fn peak_st(points: &[(f64, f64)]) -> Option<f64> {
@@ -222,7 +204,7 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<DriftRow>) {
             let v: Vec<Sampled> = per_run[k][b]
                 .iter()
                 .filter(|x| x.n >= 30)
-                .map(|x| Sampled { ..*x })
+                .copied()
                 .collect();
             let v = &v[..];
             let n_out = v.iter().filter(|x| x.error.is_finite()).count().max(1) as f64;

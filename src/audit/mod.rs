@@ -211,24 +211,6 @@ pub fn eta_of_rotation(model: &PowerLawDisk, r: f64, z: f64, v_phi: f64) -> f64 
     0.5 * (1.0 - v_phi * v_phi / vk2)
 }
 
-/// The gas's pressure support eta in [lo, hi) AU from its rotation,
-/// [`eta_of_rotation`] per gas particle there, median.
-pub fn measured_eta(model: &PowerLawDisk, gas: &snapshot_data::PhaseData, lo: f64, hi: f64) -> f64 {
-    let v: Vec<f64> = (0..gas.len())
-        .filter(|&i| gas.r(i) >= lo * AU && gas.r(i) < hi * AU)
-        .map(|i| {
-            let r = gas.r(i);
-            let [x, y, z] = gas.pos[i];
-            let [u, w, _] = gas.vel[i];
-            eta_of_rotation(model, r, z, (x * w - y * u) / r)
-        })
-        .collect();
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    median(v)
-}
-
 /// One dust run's snapshots: the first (dust just added), the one nearest
 /// 400 yr after, the one that ends the transient, the final, and the list
 /// of every output.
