@@ -1,9 +1,11 @@
 # Barriere-Fouchet, Gonzalez, Murray, Humble & Maddison 2005, A&A 443, 185
 # ("Dust distribution in protoplanetary disks: vertical settling and radial
 # migration"), as the pipeline uses it. Every value carries its source in the
-# paper (section, equation or Table 1) and, where the OCR copy
-# (../shared/paper/barriere-fouchet-2005.ocr.txt) is garbled or the text is
-# silent, `ocr` or `reading` says what was read and which reading is used.
+# paper (section, equation or Table 1) and, where the OCR copy of the paper
+# is garbled or the text is silent, `ocr` or `reading` says what was read and
+# which reading is used. The project's reading of the paper, with every
+# reading below and the config key of its alternative: reference/paper_reading.md
+# (sect. 1 the model, sect. 2 the readings, sect. 4 the claims).
 # Code units: mass 1 Msun, length 100 AU, G = 1, time 1000/(2 pi) yr.
 
 units:
@@ -16,7 +18,7 @@ star:
   mass_msun: 1.0
   source: "Table 1 (M_* = 1 M_sun), sect. 4"
   accretion_radius_code: 0.004
-  reading: "not given; an accretion radius just inside the inner edge (0.4 AU against r_in = 0.5 AU), physics.md 'Choices the paper leaves open'. The mass accreted is reported per phase."
+  reading: "not given; an accretion radius just inside the inner edge (0.4 AU against r_in = 0.5 AU), reference/paper_reading.md sect. 2.21. The mass accreted is reported per phase."
 
 disk:
   gas_mass_msun: 0.01
@@ -68,7 +70,7 @@ hydrodynamics:
   eta: 1.2
   reading_eta: "not given; 1.2 gives ~58 neighbours with the cubic spline. With dust laid on gas, counting both phases halves each phase's neighbours (the dusty-wave test measures what that does to the gas: 31% excess lattice stiffness on a lattice; `physics.h_from` chooses)"
   h_floor: "OCR of sect. 3.5 ('Limitations'): 'h_code = Max(?, h)' with the first argument lost; the paper introduces it for the small radii where H < h"
-  reading_h_floor: "NO floor in the paper experiments (physics.h_floor_scale_height: false): h from the number density alone. A literal global h_code = max(H, h) changes nothing where H < h (the zone the paper introduces it for) and binds only where h < H, the outer disk the paper calls resolved; there it would hold h = H, so the paper's resolution condition (H > h) would fail everywhere and its 'unresolved only inside 6 AU / 20-40 AU' would be empty. The paper's unresolved radii fit the natural h (h = H at ~26 AU for 25 000 particles on the initial profile). The floor also costs (H/h)^3 ~ 3x (low) and ~18x (high resolution) in neighbours and removes the vertical resolution at the radii of Figs. 3 and 5 (../shared/paper/reading.md section 5). The floor stays an option (h_floor_scale_height: true) for the sensitivity measurement (issue 11)."
+  reading_h_floor: "NO floor in the paper experiments (physics.h_floor_scale_height: false): h from the number density alone. A literal global h_code = max(H, h) changes nothing where H < h (the zone the paper introduces it for) and binds only where h < H, the outer disk the paper calls resolved; there it would hold h = H, so the paper's resolution condition (H > h) would fail everywhere and its 'unresolved only inside 6 AU / 20-40 AU' would be empty. The paper's unresolved radii fit the natural h (h = H at ~26 AU for 25 000 particles on the initial profile). The floor also costs (H/h)^3 ~ 3x (low) and ~18x (high resolution) in neighbours and removes the vertical resolution at the radii of Figs. 3 and 5 (reference/paper_reading.md sect. 2.7). The floor stays an option (h_floor_scale_height: true) for the sensitivity measurement (issue 11)."
   trusted_radii_au: { high_resolution: 6, low_resolution: "20-40" }
   reading_dust_limiter: "block steps: a dust particle's bin at least every neighbour's (integrator.timesteps.dust_limiter_bins: 0, the default and the paper profile). Measured at the paper's low resolution, 400 yr after the dust was added, against dust_limiter_bins: 2 and a second seed (reports/dust_limiter_400yr.txt): slack 2 cuts the dust phase's updates by 44% (1 mm 4.60 M -> 2.56 M, 1 um 4.37 M -> 2.50 M) and leaves 1 mm within the seed scatter in z_rms,d (ratios 0.1-1.0), but 1 um settles further at 40-190 AU (z_rms,d/R 0.099 against 0.124 at 40-60 AU, 11x the seed scatter; 5-23x out to 190 AU). So the limiter is kept for every size; a per-size slack (2 for >= 1 mm) is a possible saving not yet measured over 8000 yr"
   reading_dust_mode: "the paper's reading (physics.dust_mode: paper): the dust is a particle set like the gas; with h from all phases the gas's h shrinks by 2^(1/3) once the dust is added (0.76-0.78 of the dust-free h at 40-300 AU on the 25 000-gas disk), the dust limits and wakes the gas's bins, and the live star is pulled by it and accretes it. Passive dust (dust_mode: passive, h_from: own_phase) leaves the gas the dust-free gas (tests/suite/passive_dust.rs). Measured at the paper's low resolution, 400 yr after 1 mm and 1 um grains were added (reports/passive_vs_paper_400yr.txt; scripts/passive_vs_paper.py): beyond 130 AU the two agree within the two-seed scatter (z_rms,d/R of 1 mm 0.0858 vs 0.0855, seed scatter 0.0021); at 40-90 AU they do not: z_rms,d/R of 1 mm 0.043 (paper) vs 0.027 (passive), seed scatter 0.0015 (ratio 11), of 1 um 0.124 vs 0.108 at 40-60 AU (ratio 7). The paper's reading puffs the inner dust layer (its gas, resolved by half as many gas neighbours, is noisier). After 8000 yr (reports/passive_vs_paper_8000yr.txt, no second seed at that time) the passive 1 mm layer is thinner at every radius (z_rms,d/R 0.024 against 0.041 at 40-60 AU, 0.012 against 0.020 at 130-190 AU) and keeps more grains beyond 40 AU (1413 against 1233 at 40-60 AU, 1526 against 1149 at 130-190 AU). So the paper profile keeps dust_mode: paper and solo runs; passive dust and fused species stay an option"
@@ -80,7 +82,7 @@ drag:
   mean_molecular_weight: 2.0
   reading_mu: "'hydrogen is considered as molecular': mu = 2"
   cross_section_cm2: 2.0e-15
-  reading_cross_section: "geometric H2 cross-section ~2e-15 cm^2 (physics.md); the OCR loses the value"
+  reading_cross_section: "geometric H2 cross-section ~2e-15 cm^2 (reference/paper_reading.md sect. 2.10); the OCR loses the value"
   stopping_time: "t_s = rho_grain s / (rho_g c_s) (eq. 20, Epstein)"
   sph_drag_sigma: 3.0
   ocr_sigma: "eq. 16's prefactor reads 'sigma = 1/D, D being the number of dimensions'"

@@ -91,6 +91,10 @@ enum Command {
         /// A failed check is reported, not an error.
         #[arg(long)]
         report_only: bool,
+        /// Run nothing: judge the runs done in the cache and, for the
+        /// others, their reductions in `<reports>/<profile>/reduced`.
+        #[arg(long)]
+        no_run: bool,
         /// Cores in all (default: all).
         #[arg(long)]
         threads: Option<usize>,
@@ -301,28 +305,32 @@ fn audit_study(
     runs: PathBuf,
     reports: &std::path::Path,
     report_only: bool,
+    no_run: bool,
     threads: usize,
 ) -> Result<ExitCode, String> {
     use dustsph::pipeline::execute::{self, ExecOptions, Outcome};
     let study = Study::load(file, profile).map_err(|e| e.to_string())?;
     dustsph::runner::install_interrupt_handler();
-    let opts = ExecOptions {
-        runs: runs.clone(),
-        threads,
-        quiet: true,
-        only: vec![],
-        only_id: None,
-    };
-    let res = execute::execute(&study, &opts)?;
-    if let Some((id, o)) = res
-        .iter()
-        .find(|(_, o)| !matches!(o, Outcome::Cached | Outcome::Computed { .. }))
-    {
-        return Err(format!("run {id} did not finish: {o:?}"));
+    if !no_run {
+        let opts = ExecOptions {
+            runs: runs.clone(),
+            threads,
+            quiet: true,
+            only: vec![],
+            only_id: None,
+        };
+        let res = execute::execute(&study, &opts)?;
+        if let Some((id, o)) = res
+            .iter()
+            .find(|(_, o)| !matches!(o, Outcome::Cached | Outcome::Computed { .. }))
+        {
+            return Err(format!("run {id} did not finish: {o:?}"));
+        }
     }
-    let a = dustsph::audit::audit(&study, &runs)?;
+    let out = reports.join(profile.unwrap_or("none"));
+    let a = audit_reduced(&study, &runs, &out)?;
     print!("{}", a.table());
-    let path = a.write_json(&study, &reports.join(profile.unwrap_or("none")))?;
+    let path = a.write_json(&study, &out)?;
     println!("audit written to {}", path.display());
     Ok(if a.failed() > 0 && !report_only {
         eprintln!("{} check(s) failed", a.failed());
@@ -330,6 +338,35 @@ fn audit_study(
     } else {
         ExitCode::SUCCESS
     })
+}
+
+/// Reduce a study (the runs done in `runs` measured and their reductions
+/// written to `<out>/reduced`, the others read from there), say which were
+/// read back, and judge it.
+fn audit_reduced(
+    study: &Study,
+    runs: &std::path::Path,
+    out: &std::path::Path,
+) -> Result<dustsph::audit::Audit, String> {
+    let dir = out.join("reduced");
+    let red = dustsph::audit::reduce(study, runs, Some(&dir))?;
+    if !red.read_back.is_empty() {
+        eprintln!(
+            "{}: not in the run cache {}, so judged from their reductions in {}: {}",
+            study.file.display(),
+            runs.display(),
+            dir.display(),
+            red.read_back.join(", ")
+        );
+    }
+    if !red.missing.is_empty() {
+        eprintln!(
+            "{}: neither run nor reduced (their checks are missing): {}",
+            study.file.display(),
+            red.missing.join(", ")
+        );
+    }
+    dustsph::audit::judge(study, &red)
 }
 
 fn main() -> ExitCode {
@@ -340,6 +377,7 @@ fn main() -> ExitCode {
         runs,
         reports,
         report_only,
+        no_run,
         threads,
     } = &cli.command
     {
@@ -351,6 +389,7 @@ fn main() -> ExitCode {
             dir,
             reports,
             *report_only,
+            *no_run,
             t,
         ) {
             Ok(c) => c,
@@ -461,7 +500,7 @@ fn main() -> ExitCode {
             let mut audits = Vec::new();
             for s in [&l, &h] {
                 // report mode: a failed check goes into the report
-                let a = dustsph::audit::audit(s, &runs)?;
+                let a = audit_reduced(s, &runs, &out)?;
                 print!("{}", a.table());
                 println!("audit written to {}", a.write_json(s, &out)?.display());
                 audits.push(a);

@@ -10,7 +10,7 @@
 # 100 AU, G = 1, so 1 code time = 1000/(2 pi) yr). The relaxation is
 # computed once and shared by every grain size (the run cache keys each run
 # by the hash of its resolved config). Parameters: reference/paper.yaml;
-# readings of the paper: ../shared/paper/reading.md sections 4 and 6.
+# readings of the paper: reference/paper_reading.md sections 1 and 2.
 name: highres
 description: paper high resolution, four grain sizes from 10 cm to 100 um
 seed: 2005
@@ -20,7 +20,7 @@ stages:
     description: the gas alone, 8000 yr (8 orbits at 100 AU)
     setup:
       kind: disk
-      n_gas: 160000              # ~160 000 SPH particles (reading.md sect. 4)
+      n_gas: 160000              # ~160 000 SPH particles (reference/paper_reading.md sect. 1.11, 2.5)
       r_in: 0.5 AU
       r_out: 300 AU
       sigma_index: 1.5           # Sigma ∝ r^-3/2

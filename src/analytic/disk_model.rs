@@ -3,7 +3,8 @@
 //! vertically isothermal (Gaussian) density, and the drag of one grain in
 //! it (Epstein and Stokes stopping times, the mean free path, the size with
 //! a Stokes number of one). Written from the formulas of
-//! `../shared/paper/physics.md`, independently of `physics::drag`.
+//! `reference/paper_reading.md` (sect. 1.7 and 5), independently of
+//! `physics::drag`.
 //!
 //! - Sigma(r) = Sigma_0 (r / r_0)^-p, normalised to the disk mass;
 //! - c_s(r) = c_0 (r / r_0)^-q, Omega = sqrt(G M / r^3), H = c_s / Omega;
@@ -134,7 +135,8 @@ pub fn t_stop_moving(s: f64, rho_s: f64, rho: f64, c_s: f64, lambda: f64, dv: f6
 
 /// Mean molecular weight of the paper's gas (H2) and the config's default.
 pub const MU_H2: f64 = 2.0;
-/// H2 collision cross-section, cm^2 (physics.md; the config's default).
+/// H2 collision cross-section, cm^2 (`reference/paper_reading.md` sect. 2.10;
+/// the config's default).
 pub const SIGMA_H2_CM2: f64 = 2.0e-15;
 
 /// [`t_stop`] in H2 gas ([`MU_H2`], [`SIGMA_H2_CM2`]): the mean free path

@@ -13,9 +13,8 @@
 //! slip / dt and says nothing about t_s.
 
 use super::stats::{bootstrap_interval, lad_slope, median, seed_for};
-use super::{check, not_assessable, reported, tol, Check, Context, AU, YR};
-use crate::config::study::grain_label;
-use crate::units;
+use super::{check, not_assessable, reported, tol, Check, Context, DustRun, GasAtGrain, AU, YR};
+use crate::analytic::disk_model::PowerLawDisk;
 use serde::{Deserialize, Serialize};
 
 /// Radial bin edges of the coupling table, AU.
@@ -55,22 +54,93 @@ pub struct CouplingRow {
 }
 
 /// One grain's sample: `x = slip / t_s` (the drag eq. 19 asks for, per
-/// component), `y = -a_drag` (what the engine did).
-struct Sample {
-    x: [f64; 3],
-    y: [f64; 3],
-    r: f64,
-    z_over_h: f64,
-    z: f64,
-    t_s: f64,
+/// component), `y = -a_drag` (what the engine did), in single precision
+/// (the reduction stores them so; the slip is formed in double first).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Sample {
+    /// slip / t_s, cm/s^2.
+    pub x: [f32; 3],
+    /// -a_drag, cm/s^2.
+    pub y: [f32; 3],
+    /// Cylindrical radius, cm.
+    pub r: f32,
+    /// |z| / H(R).
+    pub z_over_h: f32,
+    /// z, cm.
+    pub z: f32,
+    /// Eq. 19 t_s at the SPH gas density, s.
+    pub t_s: f32,
+}
+
+/// What the coupling checks read of one dust run: its grains with t_s >
+/// [`TS_OVER_DT_MIN`] drag steps in 20-300 AU at ~400 yr, and its
+/// unbound and accreted fractions at the end.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CouplingSamples {
+    /// Dust particles with positive energy about the star at the end, over
+    /// those added.
+    pub unbound_fraction: f64,
+    /// Dust particles accreted by the end, over those added.
+    pub accreted_fraction: f64,
+    /// Whether the snapshot carried `DragAcceleration` (results version 5).
+    pub has_drag_acceleration: bool,
+    /// Grain material density, g/cm^3.
+    pub grain_density_g_cm3: f64,
+    /// The grains.
+    pub samples: Vec<Sample>,
+}
+
+/// Measure a dust run for the coupling checks (`gas400`: the gas at each
+/// grain of `d.at400`).
+pub fn measure(model: &PowerLawDisk, d: &DustRun, gas400: &[GasAtGrain]) -> CouplingSamples {
+    let last = &d.last;
+    let m_star = model.star_mass + last.accreted_g;
+    let n0 = d.first.dust.len().max(1) as f64;
+    let s = &d.at400;
+    let has = s.dust.acc_drag.len() == s.dust.len();
+    let samples = if !has {
+        Vec::new()
+    } else {
+        (0..s.dust.len())
+            .filter_map(|i| {
+                let g = &gas400[i];
+                let dt = s.dust.drag_dt[i];
+                let ok = g.r >= R_EDGES_AU[0] * AU
+                    && g.r < R_EDGES_AU[4] * AU
+                    && dt > 0.0
+                    && g.t_s.is_finite()
+                    && g.t_s > TS_OVER_DT_MIN * dt;
+                ok.then(|| {
+                    let v = s.dust.vel[i];
+                    let a = s.dust.acc_drag[i];
+                    let z = s.dust.pos[i][2];
+                    Sample {
+                        x: [0, 1, 2].map(|c| ((v[c] - g.vel_mass_weighted[c]) / g.t_s) as f32),
+                        y: [0, 1, 2].map(|c| -a[c] as f32),
+                        r: g.r as f32,
+                        z_over_h: (z.abs() / model.scale_height(g.r)) as f32,
+                        z: z as f32,
+                        t_s: g.t_s as f32,
+                    }
+                })
+            })
+            .collect()
+    };
+    CouplingSamples {
+        unbound_fraction: last.dust.unbound(m_star) as f64 / n0,
+        accreted_fraction: (d.first.dust.len() - last.dust.len()) as f64 / n0,
+        has_drag_acceleration: has,
+        grain_density_g_cm3: s.dust.grain_density.first().copied().unwrap_or(1.0),
+        samples,
+    }
 }
 
 fn slope_of(samples: &[&Sample], ix: &[usize], comps: &[usize]) -> f64 {
     let (mut x, mut y) = (Vec::new(), Vec::new());
     for &i in ix {
         for &c in comps {
-            x.push(samples[i].x[c]);
-            y.push(samples[i].y[c]);
+            x.push(f64::from(samples[i].x[c]));
+            y.push(f64::from(samples[i].y[c]));
         }
     }
     lad_slope(&x, &y)
@@ -90,34 +160,28 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<CouplingRow>) {
     let (mut checks, mut rows) = (Vec::new(), Vec::new());
     let delta = tol("audit_coupling_rate");
     let mut worst_unbound: Option<(f64, String)> = None;
-    for (k, d) in cx.dust.iter().enumerate() {
-        let label = grain_label(d.size_cm / units::LENGTH_CM);
+    for d in cx.runs {
+        let label = d.label.clone();
+        let m = &d.coupling;
         // grains the engine has ejected (positive energy about the star) at
         // the end (the check over every size is below), and those the star
         // accreted (physics: reported)
+        let unbound = m.unbound_fraction;
+        if worst_unbound
+            .as_ref()
+            .is_none_or(|w: &(f64, String)| unbound > w.0)
         {
-            let last = &d.last;
-            let m_star = model.star_mass + last.accreted_g;
-            let n0 = d.first.dust.len().max(1) as f64;
-            let unbound = last.dust.unbound(m_star) as f64 / n0;
-            if worst_unbound
-                .as_ref()
-                .is_none_or(|w: &(f64, String)| unbound > w.0)
-            {
-                worst_unbound = Some((unbound, label.clone()));
-            }
-            let accreted = (d.first.dust.len() - last.dust.len()) as f64 / n0;
-            checks.push(reported(
-                format!("accreted[{label}]"),
-                "dust particles accreted by the star by the end of the dust phase, over those added (physics: not a check)",
-                "drift through the inner disk onto the star",
-                accreted,
-            ));
+            worst_unbound = Some((unbound, label.clone()));
         }
-        let s = &d.at400;
+        checks.push(reported(
+            format!("accreted[{label}]"),
+            "dust particles accreted by the star by the end of the dust phase, over those added (physics: not a check)",
+            "drift through the inner disk onto the star",
+            m.accreted_fraction,
+        ));
         let name = format!("coupling_rate[{label}, 20-300 AU]");
         let name_z = format!("coupling_rate_z[{label}, 20-300 AU]");
-        if s.dust.acc_drag.len() != s.dust.len() {
+        if !m.has_drag_acceleration {
             for n in [name, name_z] {
                 checks.push(not_assessable(
                     n,
@@ -127,31 +191,7 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<CouplingRow>) {
             }
             continue;
         }
-        let gas = &cx.at400[k];
-        let samples: Vec<Sample> = (0..s.dust.len())
-            .filter_map(|i| {
-                let g = &gas[i];
-                let dt = s.dust.drag_dt[i];
-                let ok = g.r >= R_EDGES_AU[0] * AU
-                    && g.r < R_EDGES_AU[4] * AU
-                    && dt > 0.0
-                    && g.t_s.is_finite()
-                    && g.t_s > TS_OVER_DT_MIN * dt;
-                ok.then(|| {
-                    let v = s.dust.vel[i];
-                    let a = s.dust.acc_drag[i];
-                    let z = s.dust.pos[i][2];
-                    Sample {
-                        x: [0, 1, 2].map(|c| (v[c] - g.vel_mass_weighted[c]) / g.t_s),
-                        y: [0, 1, 2].map(|c| -a[c]),
-                        r: g.r,
-                        z_over_h: z.abs() / model.scale_height(g.r),
-                        z,
-                        t_s: g.t_s,
-                    }
-                })
-            })
-            .collect();
+        let samples = &m.samples;
         let refs: Vec<&Sample> = samples.iter().collect();
         let what = "realised drag rate (DragAcceleration / the slip the audit measures) over eq. 19's at the audit's SPH gas density, grains with t_s > 100 drag steps at ~400 yr; LAD slope, bootstrap 95% interval";
         if refs.len() < 30 {
@@ -195,10 +235,8 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<CouplingRow>) {
                 let bin: Vec<&Sample> = samples
                     .iter()
                     .filter(|p| {
-                        p.r >= rb[0] * AU
-                            && p.r < rb[1] * AU
-                            && p.z_over_h >= zb[0]
-                            && p.z_over_h < zb[1]
+                        let (r, zh) = (f64::from(p.r), f64::from(p.z_over_h));
+                        r >= rb[0] * AU && r < rb[1] * AU && zh >= zb[0] && zh < zb[1]
                     })
                     .collect();
                 if bin.len() < 10 {
@@ -209,12 +247,12 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<CouplingRow>) {
                     &[0, 1, 2],
                     seed_for(23, d.size_cm + rb[0] + 1e3 * zb[0]),
                 );
-                let ts = median(bin.iter().map(|p| p.t_s).collect());
-                let r_med = median(bin.iter().map(|p| p.r).collect());
-                let z_med = median(bin.iter().map(|p| p.z.abs()).collect());
+                let ts = median(bin.iter().map(|p| f64::from(p.t_s)).collect());
+                let r_med = median(bin.iter().map(|p| f64::from(p.r)).collect());
+                let z_med = median(bin.iter().map(|p| f64::from(p.z.abs())).collect());
                 let (ts_model, _) = crate::analytic::disk_model::t_stop_h2(
                     d.size_cm,
-                    s.dust.grain_density.first().copied().unwrap_or(1.0),
+                    m.grain_density_g_cm3,
                     model.rho(r_med, z_med),
                     model.sound_speed(r_med),
                 );

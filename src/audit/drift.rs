@@ -20,11 +20,9 @@
 use super::snapshot_data::{PhaseData, SnapshotData};
 use super::stats::{median, median_with_error};
 use super::{
-    check, eta_of_rotation, not_assessable, reported, tol, Check, Context, AU, DRIFT_BANDS,
+    check, eta_of_rotation, not_assessable, reported, tol, Check, Context, DustRun, AU, DRIFT_BANDS,
 };
 use crate::analytic::drift;
-use crate::config::study::grain_label;
-use crate::units;
 use serde::{Deserialize, Serialize};
 
 /// A drift expected beyond this many standard errors of its measurement
@@ -98,16 +96,58 @@ pub fn peak_st(points: &[(f64, f64)]) -> Option<f64> {
     Some((-b / (2.0 * a)).clamp(x0, x2))
 }
 
-/// One output's drift and its expectation in one band.
-#[derive(Clone, Copy)]
-struct Sampled {
-    measured: f64,
-    error: f64,
-    expected: f64,
-    expected_model_eta: f64,
-    st: f64,
-    eta_ratio: f64,
-    n: usize,
+/// One output's drift and its expectation in one band (cm/s).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Sampled {
+    /// Dust minus gas median radial velocity.
+    #[serde(with = "super::reduction::nan_as_null")]
+    pub measured: f64,
+    /// Its bootstrap standard error.
+    #[serde(with = "super::reduction::nan_as_null")]
+    pub error: f64,
+    /// Nakagawa with the gas's measured eta, median over the grains.
+    #[serde(with = "super::reduction::nan_as_null")]
+    pub expected: f64,
+    /// The same with the model's eta.
+    #[serde(with = "super::reduction::nan_as_null")]
+    pub expected_model_eta: f64,
+    /// Median St.
+    #[serde(with = "super::reduction::nan_as_null")]
+    pub st: f64,
+    /// eta_gas / eta_model.
+    #[serde(with = "super::reduction::nan_as_null")]
+    pub eta_ratio: f64,
+    /// Grains in the band.
+    pub n: usize,
+}
+
+/// What the drift checks read of one dust run: per band (of
+/// [`DRIFT_BANDS`]), one [`Sampled`] per output after the transient.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DriftSamples {
+    /// `[band][output]`.
+    pub bands: Vec<Vec<Sampled>>,
+}
+
+/// Measure a dust run for the drift checks: every output from the end of
+/// the transient on, one at a time.
+pub fn measure(
+    model: &crate::analytic::disk_model::PowerLawDisk,
+    d: &DustRun,
+) -> Result<DriftSamples, String> {
+    let t_tr = d.after_transient.time_yr - d.first.time_yr;
+    let mut bands: Vec<Vec<Sampled>> = DRIFT_BANDS.iter().map(|_| Vec::new()).collect();
+    for (t, path) in &d.outputs {
+        if *t + 1e-6 < t_tr || *t <= 0.0 {
+            continue;
+        }
+        let snap = super::snapshot_data::read(path)?;
+        let gas = super::gas_at_grains(model, &snap);
+        for (b, &(lo, hi)) in DRIFT_BANDS.iter().enumerate() {
+            bands[b].push(sample(model, &snap, &gas, lo, hi));
+        }
+    }
+    Ok(DriftSamples { bands })
 }
 
 /// The drift and Nakagawa's expectation for the grains of `snap` in
@@ -164,28 +204,8 @@ fn sample(
 
 /// The drift checks and table.
 pub fn checks(cx: &Context) -> (Vec<Check>, Vec<DriftRow>) {
-    let model = cx.model;
     let (mut checks, mut rows) = (Vec::new(), Vec::new());
     let f = tol("audit_drift_rate_factor");
-    // every output from the end of the transient on, one at a time
-    let mut per_run: Vec<Vec<Vec<Sampled>>> = Vec::new(); // [run][band][output]
-    for d in cx.dust {
-        let t_tr = d.after_transient.time_yr - d.first.time_yr;
-        let mut bands: Vec<Vec<Sampled>> = DRIFT_BANDS.iter().map(|_| Vec::new()).collect();
-        for (t, path) in &d.outputs {
-            if *t + 1e-6 < t_tr || *t <= 0.0 {
-                continue;
-            }
-            let Ok(snap) = super::snapshot_data::read(path) else {
-                continue;
-            };
-            let gas = super::gas_at_grains(model, &snap);
-            for (b, &(lo, hi)) in DRIFT_BANDS.iter().enumerate() {
-                bands[b].push(sample(model, &snap, &gas, lo, hi));
-            }
-        }
-        per_run.push(bands);
-    }
     let mean = |v: &[Sampled], f: &dyn Fn(&Sampled) -> f64| -> f64 {
         let x: Vec<f64> = v.iter().map(f).filter(|x| x.is_finite()).collect();
         if x.is_empty() {
@@ -197,11 +217,11 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<DriftRow>) {
     for (b, &(lo, hi)) in DRIFT_BANDS.iter().enumerate() {
         let band = format!("{lo:.0}-{hi:.0} AU");
         let mut band_rows = Vec::new();
-        for (k, d) in cx.dust.iter().enumerate() {
-            let label = grain_label(d.size_cm / units::LENGTH_CM);
+        for d in cx.runs {
+            let label = d.label.clone();
             // the outputs with at least 30 grains in the band (the fast
             // drifters empty the inner band)
-            let v: Vec<Sampled> = per_run[k][b]
+            let v: Vec<Sampled> = d.drift.bands[b]
                 .iter()
                 .filter(|x| x.n >= 30)
                 .copied()
@@ -303,7 +323,7 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<DriftRow>) {
                     "audit_drift_peak_decades",
                     lst.abs() <= dec,
                 ));
-                if cx.dust.len() >= 8 && lo < 50.0 {
+                if cx.runs.len() >= 8 && lo < 50.0 {
                     // claim 18 on the same parabola, in log size
                     let sp: Vec<(f64, f64)> = band_rows.iter().map(|r| (r.size_cm.log10(), r.measured)).collect();
                     let ls = peak_st(&sp).unwrap_or(f64::NAN);

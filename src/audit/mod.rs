@@ -27,17 +27,20 @@
 
 pub mod claims;
 pub mod coupling;
+pub mod disk_state;
 pub mod drift;
+pub mod reduction;
 pub mod settling;
 pub mod snapshot_data;
 pub mod stats;
 pub mod verification;
 
 use crate::analytic::disk_model::{self as dm, PowerLawDisk};
-use crate::config::study::{grain_label, Study};
+use crate::config::study::{grain_label, RunSpec, Study};
 use crate::config::{EosConfig, SetupConfig};
-use crate::pipeline::cache::RunDir;
+use crate::pipeline::cache::{RunDir, State};
 use crate::units;
+use reduction::{RelaxedReduction, RunReduction};
 use serde::{Deserialize, Serialize};
 use snapshot_data::{GasField, GasSample, SnapshotData};
 pub use stats::{median, slope_through_origin};
@@ -248,7 +251,48 @@ impl DustRun {
 /// Years after the dust's addition from which the drift is measured.
 pub const TRANSIENT_YR: f64 = 1000.0;
 
-/// The dust runs of a study, in the study's order.
+/// One dust run's snapshots from the run cache (None when the run is not
+/// done there).
+pub fn load_dust_run(run: &RunSpec, runs: &Path) -> Result<Option<DustRun>, String> {
+    let d = RunDir::new(runs, &run.id);
+    let Some(m) = d.manifest()? else {
+        return Ok(None);
+    };
+    if m.state != State::Done {
+        return Ok(None);
+    }
+    let t0 = m.outputs.first().map_or(0.0, |o| o.time_yr);
+    let outputs: Vec<(f64, std::path::PathBuf)> = m
+        .outputs
+        .iter()
+        .map(|o| (o.time_yr - t0, d.dir.join(&o.file)))
+        .collect();
+    let near = outputs
+        .iter()
+        .skip(1)
+        .min_by(|a, b| (a.0 - 400.0).abs().total_cmp(&(b.0 - 400.0).abs()))
+        .ok_or("no outputs")?;
+    let last = outputs.last().ok_or("no outputs")?;
+    let t_tr = TRANSIENT_YR.min(0.25 * last.0);
+    let tr = outputs
+        .iter()
+        .min_by(|a, b| (a.0 - t_tr).abs().total_cmp(&(b.0 - t_tr).abs()))
+        .ok_or("no outputs")?;
+    let size = run.experiment.add_dust.expect("dust").grains.size;
+    Ok(Some(DustRun {
+        label: grain_label(size),
+        size_cm: size * units::LENGTH_CM,
+        first: snapshot_data::read(&outputs[0].1)?,
+        at400: snapshot_data::read(&near.1)?,
+        after_transient: snapshot_data::read(&tr.1)?,
+        last: snapshot_data::read(&last.1)?,
+        dust_yr: last.0,
+        outputs,
+    }))
+}
+
+/// The dust runs of a study that are done in the cache, in the study's
+/// order.
 pub fn load_dust_runs(study: &Study, runs: &Path) -> Result<Vec<DustRun>, String> {
     let mut out = Vec::new();
     for r in study
@@ -256,43 +300,9 @@ pub fn load_dust_runs(study: &Study, runs: &Path) -> Result<Vec<DustRun>, String
         .iter()
         .filter(|r| r.experiment.add_dust.is_some())
     {
-        let d = RunDir::new(runs, &r.id);
-        let m = d.manifest()?.ok_or_else(|| {
-            format!(
-                "run {} ({}) has no manifest in {}",
-                r.id,
-                r.label(),
-                runs.display()
-            )
-        })?;
-        let t0 = m.outputs.first().map_or(0.0, |o| o.time_yr);
-        let outputs: Vec<(f64, std::path::PathBuf)> = m
-            .outputs
-            .iter()
-            .map(|o| (o.time_yr - t0, d.dir.join(&o.file)))
-            .collect();
-        let near = outputs
-            .iter()
-            .skip(1)
-            .min_by(|a, b| (a.0 - 400.0).abs().total_cmp(&(b.0 - 400.0).abs()))
-            .ok_or("no outputs")?;
-        let last = outputs.last().ok_or("no outputs")?;
-        let t_tr = TRANSIENT_YR.min(0.25 * last.0);
-        let tr = outputs
-            .iter()
-            .min_by(|a, b| (a.0 - t_tr).abs().total_cmp(&(b.0 - t_tr).abs()))
-            .ok_or("no outputs")?;
-        let size = r.experiment.add_dust.expect("dust").grains.size;
-        out.push(DustRun {
-            label: grain_label(size),
-            size_cm: size * units::LENGTH_CM,
-            first: snapshot_data::read(&outputs[0].1)?,
-            at400: snapshot_data::read(&near.1)?,
-            after_transient: snapshot_data::read(&tr.1)?,
-            last: snapshot_data::read(&last.1)?,
-            dust_yr: last.0,
-            outputs,
-        });
+        if let Some(d) = load_dust_run(r, runs)? {
+            out.push(d);
+        }
     }
     Ok(out)
 }
@@ -371,31 +381,30 @@ pub fn gas_at_grains(model: &PowerLawDisk, snap: &SnapshotData) -> Vec<GasAtGrai
         .collect()
 }
 
-/// What every family of checks reads.
+/// What every family of checks reads: the reductions of a study's runs.
 pub struct Context<'a> {
-    /// The study.
-    pub study: &'a Study,
     /// Its disk model.
     pub model: &'a PowerLawDisk,
-    /// Its dust runs.
-    pub dust: &'a [DustRun],
+    /// Its dust runs that are reduced, in the study's order.
+    pub runs: &'a [RunReduction],
     /// The relaxed gas.
-    pub relaxed: &'a SnapshotData,
-    /// The gas at every grain 400 yr after the dust was added, per run.
-    pub at400: Vec<Vec<GasAtGrain>>,
-    /// The gas at every grain at the end, per run.
-    pub last: Vec<Vec<GasAtGrain>>,
+    pub relaxed: &'a RelaxedReduction,
     /// At least the paper's particle count.
     pub paper_n: bool,
     /// The high-resolution study.
     pub high: bool,
 }
 
+/// Inner edge of the disk the paper trusts (claim 5: resolved outside
+/// 6 AU at high and 20-40 AU at low resolution), cm.
+pub fn r_trust(high: bool) -> f64 {
+    (if high { 6.0 } else { 40.0 }) * AU
+}
+
 impl Context<'_> {
-    /// Inner edge of the disk the paper trusts (claim 5: resolved outside
-    /// 6 AU at high and 20-40 AU at low resolution), cm.
+    /// [`r_trust`] of the study.
     pub fn r_trust(&self) -> f64 {
-        (if self.high { 6.0 } else { 40.0 }) * AU
+        r_trust(self.high)
     }
     /// The trusted zone in words.
     pub fn zone(&self) -> &'static str {
@@ -581,8 +590,126 @@ pub const DRIFT_BANDS: [(f64, f64); 2] = [(20.0, 60.0), (80.0, 150.0)];
 /// Radial range of the settling and coupling checks, AU.
 pub const DISK_RANGE: (f64, f64) = (50.0, 200.0);
 
+/// A study's reductions: each run measured from the run cache where it is
+/// done there, else read back from the reductions directory.
+pub struct StudyReduction {
+    /// The relaxed gas.
+    pub relaxed: RelaxedReduction,
+    /// The dust runs, in the study's order.
+    pub runs: Vec<RunReduction>,
+    /// The dust runs neither done nor reduced: label.
+    pub missing: Vec<String>,
+    /// The runs read back from reductions rather than measured: label.
+    pub read_back: Vec<String>,
+}
+
+/// A value through JSON and back: what is judged is what a reduction
+/// file holds, to the bit, whether it was just measured or read back.
+fn through_json<T: Serialize + serde::de::DeserializeOwned>(v: &T) -> Result<T, String> {
+    let j = serde_json::to_vec(v).map_err(|e| e.to_string())?;
+    serde_json::from_slice(&j).map_err(|e| e.to_string())
+}
+
+/// A run's reduction from `dir`, if there is one of this layout for it.
+fn read_reduction<T: serde::de::DeserializeOwned>(
+    dir: Option<&Path>,
+    id: &str,
+) -> Result<Option<T>, String> {
+    let Some(dir) = dir else { return Ok(None) };
+    let p = reduction::path(dir, id, "audit");
+    if !p.exists() {
+        return Ok(None);
+    }
+    let v = reduction::version_of(&p)?;
+    if v != reduction::REDUCTION_VERSION {
+        return Err(format!(
+            "{}: reduction version {v}, this build reads {}: remake it from the runs",
+            p.display(),
+            reduction::REDUCTION_VERSION
+        ));
+    }
+    reduction::read_gz(&p).map(Some)
+}
+
+/// The reductions of a study: each run that is done in `runs` is measured
+/// (and written to `dir` when given); the others are read from `dir`.
+pub fn reduce(study: &Study, runs: &Path, dir: Option<&Path>) -> Result<StudyReduction, String> {
+    let model = disk_model(study)
+        .ok_or("the study's first stage is not a disk with a locally isothermal EOS and a star")?;
+    let high = study.name.contains("high");
+    let relax = study
+        .runs
+        .iter()
+        .find(|r| r.upstream.is_none())
+        .ok_or("no relaxation run")?;
+    let mut read_back = Vec::new();
+    let done = |id: &str| -> Result<Option<crate::pipeline::cache::Manifest>, String> {
+        Ok(RunDir::new(runs, id)
+            .manifest()?
+            .filter(|m| m.state == State::Done))
+    };
+    let relaxed: RelaxedReduction =
+        match done(&relax.id)? {
+            Some(m) => {
+                let snap = snapshot_data::read(&RunDir::new(runs, &relax.id).dir.join("final.h5"))?;
+                let r = through_json(&reduction::measure_relaxed(&model, &snap, m))?;
+                if let Some(dir) = dir {
+                    reduction::write_gz(&reduction::path(dir, &relax.id, "audit"), &r)?;
+                }
+                r
+            }
+            None => {
+                read_back.push(relax.label());
+                read_reduction(dir, &relax.id)?.ok_or_else(|| {
+                    format!(
+                    "the relaxation {} ({}) is neither done in the run cache {} nor reduced in {}",
+                    relax.id,
+                    study.file.display(),
+                    runs.display(),
+                    dir.map_or("(no reductions directory)".into(), |d| d.display().to_string())
+                )
+                })?
+            }
+        };
+    let (mut out, mut missing) = (Vec::new(), Vec::new());
+    for r in study
+        .runs
+        .iter()
+        .filter(|r| r.experiment.add_dust.is_some())
+    {
+        let label = grain_label(r.experiment.add_dust.expect("dust").grains.size);
+        match (done(&r.id)?, load_dust_run(r, runs)?) {
+            (Some(m), Some(d)) => {
+                let red = through_json(&reduction::measure_run(&model, &d, m, r_trust(high))?)?;
+                if let Some(dir) = dir {
+                    reduction::write_gz(&reduction::path(dir, &r.id, "audit"), &red)?;
+                }
+                out.push(red);
+            }
+            _ => match read_reduction::<RunReduction>(dir, &r.id)? {
+                Some(red) => {
+                    read_back.push(r.label());
+                    out.push(red);
+                }
+                None => missing.push(label),
+            },
+        }
+    }
+    Ok(StudyReduction {
+        relaxed,
+        runs: out,
+        missing,
+        read_back,
+    })
+}
+
 /// Compute every check of a study whose runs are done in `runs`.
 pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
+    judge(study, &reduce(study, runs, None)?)
+}
+
+/// Every check of a study from its reductions.
+pub fn judge(study: &Study, red: &StudyReduction) -> Result<Audit, String> {
     let model = disk_model(study)
         .ok_or("the study's first stage is not a disk with a locally isothermal EOS and a star")?;
     let relax = study
@@ -594,25 +721,25 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
         SetupConfig::Disk { n_gas, .. } => n_gas,
         _ => 0,
     };
-    let dust = load_dust_runs(study, runs)?;
-    let relaxed = snapshot_data::read(&RunDir::new(runs, &relax.id).dir.join("final.h5"))?;
     let cx = Context {
-        study,
         model: &model,
-        dust: &dust,
-        relaxed: &relaxed,
-        at400: dust
-            .iter()
-            .map(|d| gas_at_grains(&model, &d.at400))
-            .collect(),
-        last: dust
-            .iter()
-            .map(|d| gas_at_grains(&model, &d.last))
-            .collect(),
+        runs: &red.runs,
+        relaxed: &red.relaxed,
         paper_n: n_gas >= PAPER_MIN_GAS,
         high: study.name.contains("high"),
     };
-    let mut checks = verification::checks(&cx);
+    let mut checks: Vec<Check> = red
+        .missing
+        .iter()
+        .map(|l| {
+            not_assessable(
+                format!("run[{l}]"),
+                "the dust run of this size",
+                "neither done in the run cache nor reduced: its checks are missing from this audit",
+            )
+        })
+        .collect();
+    checks.extend(verification::checks(&cx));
     let (coupling_checks, coupling_rows) = coupling::checks(&cx);
     checks.extend(coupling_checks);
     let (settling_checks, settling_rows) = settling::checks(&cx);
@@ -623,11 +750,14 @@ pub fn audit(study: &Study, runs: &Path) -> Result<Audit, String> {
     // pre-registration: the tolerances each run was made under
     let now = tolerances_sha256();
     let mut changed = Vec::new();
-    for r in &study.runs {
-        if let Ok(Some(m)) = RunDir::new(runs, &r.id).manifest() {
-            if m.tolerances_sha256.as_deref().is_some_and(|h| h != now) {
-                changed.push(r.label());
-            }
+    let manifests =
+        std::iter::once(&red.relaxed.manifest).chain(red.runs.iter().map(|r| &r.manifest));
+    for m in manifests {
+        if m.tolerances_sha256.as_deref().is_some_and(|h| h != now) {
+            changed.push(match &m.point {
+                Some(p) => format!("{}[{p}]", m.stage),
+                None => m.stage.clone(),
+            });
         }
     }
     Ok(Audit {

@@ -22,9 +22,10 @@
 //! [1.40, 1.48] against `-t_s a_z` (issue 21).
 
 use super::stats::{lad_slope_interval, seed_for};
-use super::{check, not_assessable, reported, tol, Check, Context, AU, DISK_RANGE};
-use crate::config::study::grain_label;
-use crate::units;
+use super::{
+    check, not_assessable, reported, tol, Check, Context, DustRun, GasAtGrain, AU, DISK_RANGE,
+};
+use crate::analytic::disk_model::PowerLawDisk;
 use serde::{Deserialize, Serialize};
 
 /// Radial bins of the settling table, AU.
@@ -55,12 +56,71 @@ pub struct SettlingRow {
     pub garaud: (f64, f64, f64),
 }
 
-struct Grain {
-    r: f64,
-    slip_z: f64,
-    support: f64,
-    garaud: f64,
-    resolved: bool,
+/// One grain at ~400 yr, as the settling checks read it (single
+/// precision; the slip is formed in double first).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Grain {
+    /// Cylindrical radius, cm.
+    pub r: f32,
+    /// Vertical slip, dust - gas, cm/s.
+    pub slip_z: f32,
+    /// `-t_s a_z`, the gas particles' own support, cm/s.
+    pub support: f32,
+    /// Garaud's slow mode at the grain, cm/s.
+    pub garaud: f32,
+    /// Whether the gas's h < H there.
+    pub resolved: bool,
+}
+
+/// What the settling checks read of one dust run at ~400 yr.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SettlingSamples {
+    /// Years after the dust was added.
+    pub t400_yr: f64,
+    /// Grains in 50-200 AU in the overdamped regime.
+    pub grains: Vec<Grain>,
+    /// Every grain in 50-200 AU: (z [AU], v_z [km/s]) (claim 20).
+    pub vz_vs_z: Vec<[f32; 2]>,
+}
+
+/// Measure a dust run for the settling checks.
+pub fn measure(model: &PowerLawDisk, d: &DustRun, gas400: &[GasAtGrain]) -> SettlingSamples {
+    let (r_lo, r_hi) = (DISK_RANGE.0 * AU, DISK_RANGE.1 * AU);
+    let s = &d.at400;
+    let grains = (0..s.dust.len())
+        .filter_map(|i| {
+            let g = &gas400[i];
+            let om = model.omega(g.r);
+            let ok =
+                g.r >= r_lo && g.r <= r_hi && g.t_s.is_finite() && om * g.t_s < TERMINAL_OMEGA_TS;
+            ok.then(|| {
+                let z = s.dust.pos[i][2];
+                Grain {
+                    r: g.r as f32,
+                    slip_z: (s.dust.vel[i][2] - g.vel[2]) as f32,
+                    support: (-g.t_s * g.acc_hydro[2]) as f32,
+                    garaud: slow_mode_vz(z, om, g.t_s) as f32,
+                    resolved: g.h < model.scale_height(g.r),
+                }
+            })
+        })
+        .collect();
+    let vz_vs_z = gas400
+        .iter()
+        .enumerate()
+        .filter(|(_, g)| g.r >= r_lo && g.r <= r_hi)
+        .map(|(i, _)| {
+            [
+                (s.dust.pos[i][2] / AU) as f32,
+                (s.dust.vel[i][2] / 1e5) as f32,
+            ]
+        })
+        .collect();
+    SettlingSamples {
+        t400_yr: s.time_yr - d.first.time_yr,
+        grains,
+        vz_vs_z,
+    }
 }
 
 /// The slow mode's settling velocity at height `z` (overdamped, `Omega
@@ -73,43 +133,21 @@ pub fn slow_mode_vz(z: f64, omega: f64, t_s: f64) -> f64 {
     -2.0 * omega * omega * t_s * z / (1.0 + root)
 }
 
-fn slope(g: &[&Grain], f: impl Fn(&Grain) -> f64, seed: u64) -> (f64, f64, f64) {
-    let x: Vec<f64> = g.iter().map(|p| f(p)).collect();
-    let y: Vec<f64> = g.iter().map(|p| p.slip_z).collect();
+fn slope(g: &[&Grain], f: impl Fn(&Grain) -> f32, seed: u64) -> (f64, f64, f64) {
+    let x: Vec<f64> = g.iter().map(|p| f64::from(f(p))).collect();
+    let y: Vec<f64> = g.iter().map(|p| f64::from(p.slip_z)).collect();
     lad_slope_interval(&x, &y, REPS, seed)
 }
 
 /// The settling checks and table.
 pub fn checks(cx: &Context) -> (Vec<Check>, Vec<SettlingRow>) {
-    let model = cx.model;
     let delta = tol("audit_settling_slope");
     let (mut checks, mut rows) = (Vec::new(), Vec::new());
-    let (r_lo, r_hi) = (DISK_RANGE.0 * AU, DISK_RANGE.1 * AU);
-    for (k, d) in cx.dust.iter().enumerate() {
-        let label = grain_label(d.size_cm / units::LENGTH_CM);
-        let s = &d.at400;
-        let t400 = s.time_yr - d.first.time_yr;
-        let gas = &cx.at400[k];
-        let grains: Vec<Grain> = (0..s.dust.len())
-            .filter_map(|i| {
-                let g = &gas[i];
-                let om = model.omega(g.r);
-                let ok = g.r >= r_lo
-                    && g.r <= r_hi
-                    && g.t_s.is_finite()
-                    && om * g.t_s < TERMINAL_OMEGA_TS;
-                ok.then(|| {
-                    let z = s.dust.pos[i][2];
-                    Grain {
-                        r: g.r,
-                        slip_z: s.dust.vel[i][2] - g.vel[2],
-                        support: -g.t_s * g.acc_hydro[2],
-                        garaud: slow_mode_vz(z, om, g.t_s),
-                        resolved: g.h < model.scale_height(g.r),
-                    }
-                })
-            })
-            .collect();
+    for d in cx.runs {
+        let label = d.label.clone();
+        let m = &d.settling;
+        let t400 = m.t400_yr;
+        let grains = &m.grains;
         let all: Vec<&Grain> = grains.iter().collect();
         let resolved: Vec<&Grain> = grains.iter().filter(|g| g.resolved).collect();
         let name = format!("settling_slope[{label}, 50-200 AU, h < H]");
@@ -153,7 +191,7 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<SettlingRow>) {
         for (b, &(lo, hi)) in R_BINS_AU.iter().enumerate() {
             let bin: Vec<&Grain> = grains
                 .iter()
-                .filter(|g| g.r >= lo * AU && g.r < hi * AU)
+                .filter(|g| f64::from(g.r) >= lo * AU && f64::from(g.r) < hi * AU)
                 .collect();
             if bin.len() < 10 {
                 continue;
@@ -173,14 +211,8 @@ pub fn checks(cx: &Context) -> (Vec<Check>, Vec<SettlingRow>) {
             });
         }
         // claim 20: v_z against z for 1 mm and 100 um
-        let (mut xd, mut yd) = (Vec::new(), Vec::new());
-        for (i, g) in gas.iter().enumerate() {
-            let r = g.r;
-            if r >= r_lo && r <= r_hi {
-                xd.push(s.dust.pos[i][2] / AU);
-                yd.push(s.dust.vel[i][2] / 1e5);
-            }
-        }
+        let xd: Vec<f64> = m.vz_vs_z.iter().map(|p| f64::from(p[0])).collect();
+        let yd: Vec<f64> = m.vz_vs_z.iter().map(|p| f64::from(p[1])).collect();
         if (d.size_cm - 0.01).abs() < 1e-9 {
             let (b, _) = super::slope_through_origin(&xd, &yd);
             checks.push(reported(

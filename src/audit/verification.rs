@@ -4,10 +4,11 @@
 //! And the engine's gravity and orbit integration on the grains that the
 //! drag leaves alone: their orbital energy about the model's star.
 
-use super::{check, not_assessable, tol, Check, Context, AU, YR};
-use crate::analytic::disk_model as dm;
+use super::snapshot_data::{PhaseData, SnapshotData};
+use super::{check, not_assessable, tol, Check, Context, DustRun, AU, YR};
+use crate::analytic::disk_model::{self as dm, PowerLawDisk};
 use crate::analytic::{drift, settling};
-use crate::config::study::grain_label;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// The reference checks.
@@ -64,88 +65,35 @@ pub fn checks(cx: &Context) -> Vec<Check> {
         "analytic_hand_calculation",
         (peak - 1.0).abs() < tol("analytic_hand_calculation"),
     ));
-    // the engine's equation of state against the paper's: the sound speed
-    // each gas particle of the relaxed disk carries against c_s(r) of the
-    // disk model at its cylindrical radius about the coordinate origin,
-    // where the EOS is centred (as Phantom's locally isothermal ieos = 3;
-    // the star starts there and moves by its reflex); the offset about the
-    // star itself is reported beside
-    let g = &cx.relaxed.gas;
-    if g.cs.len() == g.len() && !g.is_empty() {
-        let sp = cx.relaxed.star_pos;
-        let worst = |about_star: bool| {
-            (0..g.len())
-                .map(|i| {
-                    let [x, y, _] = g.pos[i];
-                    let r = if about_star {
-                        g.r(i)
-                    } else {
-                        ((x + sp[0]).powi(2) + (y + sp[1]).powi(2)).sqrt()
-                    };
-                    (g.cs[i] / model.sound_speed(r) - 1.0).abs()
-                })
-                .fold(0.0f64, f64::max)
-        };
-        let (w, w_star) = (worst(false), worst(true));
+    // the engine's equation of state against the paper's (measured on the
+    // relaxed gas: [`measure_eos`])
+    if let Some(e) = &cx.relaxed.eos {
         checks.push(check(
             "eos.sound_speed[relaxed gas]".into(),
             "the sound speed of every gas particle (the engine's EOS, as the snapshot carries it) against the disk model's c_s(r) = c0 (r / r0)^-q at its cylindrical radius about the origin, where the EOS is centred, max |ratio - 1|",
-            w,
+            e.worst_about_origin,
             format!(
-                "< {} (about the star, {:.3} AU from the origin: {w_star:.1e})",
+                "< {} (about the star, {:.3} AU from the origin: {:.1e})",
                 tol("audit_eos_sound_speed"),
-                (sp[0] * sp[0] + sp[1] * sp[1]).sqrt() / AU
+                e.star_offset_au,
+                e.worst_about_star
             ),
             "audit_eos_sound_speed",
-            w < tol("audit_eos_sound_speed"),
+            e.worst_about_origin < tol("audit_eos_sound_speed"),
         ));
     }
-    // the star's mass that the drag-free grains orbit: about a star of the
-    // model's mass M (plus what it accreted) a grain's energy E = v^2/2 -
-    // G M / r is conserved; about M (1 + eps) it is E' = v^2/2 - G M (1 +
-    // eps) / r that is, and the E computed with M = E' + eps G M / r changes
-    // by eps G M (1/r_1 - 1/r_0) between two snapshots. The LAD slope of
-    // the change on that over the grains measures eps: the engine's gravity,
-    // its star and its orbit integration judged against the disk model
-    for d in cx.dust {
-        let label = grain_label(d.size_cm / crate::units::LENGTH_CM);
-        let span = (d.last.time_yr - d.first.time_yr) * YR;
-        let m0 = model.star_mass + d.first.accreted_g;
-        let m1 = model.star_mass + d.last.accreted_g;
-        let at_end: BTreeMap<u64, usize> = (0..d.last.dust.len())
-            .map(|i| (d.last.dust.id[i], i))
-            .collect();
-        let first_gas = super::gas_at_grains(model, &d.first);
-        let (mut x, mut y) = (Vec::new(), Vec::new());
-        for (i, g) in first_gas.iter().enumerate() {
-            let drag_free = g.t_s > DRAG_FREE_TS_OVER_SPAN * span;
-            if !drag_free || d.first.dust.r(i) <= 20.0 * AU {
-                continue;
-            }
-            let Some(&j) = at_end.get(&d.first.dust.id[i]) else {
-                continue;
-            };
-            let r = |p: &super::snapshot_data::PhaseData, k: usize| {
-                let [a, b, c] = p.pos[k];
-                (a * a + b * b + c * c).sqrt()
-            };
-            let e0 = d.first.dust.specific_energy(i, m0);
-            let e1 = d.last.dust.specific_energy(j, m1);
-            x.push(
-                crate::units::G_CGS
-                    * model.star_mass
-                    * (1.0 / r(&d.last.dust, j) - 1.0 / r(&d.first.dust, i)),
-            );
-            y.push(e1 - e0);
-        }
-        if x.len() < 30 || span <= 0.0 {
+    // the star's mass that the drag-free grains orbit ([`measure_star_mass`])
+    for d in cx.runs {
+        let Some(m) = &d.star_mass else { continue };
+        let (x, y) = (&m.x, &m.y);
+        if x.len() < 30 {
             continue;
         }
         let (eps, lo, hi) =
-            super::stats::lad_slope_interval(&x, &y, 200, super::stats::seed_for(11, d.size_cm));
+            super::stats::lad_slope_interval(x, y, 200, super::stats::seed_for(11, d.size_cm));
         let t = tol("audit_star_mass");
         checks.push(check(
-            format!("star_mass[{label}, drag-free]"),
+            format!("star_mass[{}, drag-free]", d.label),
             "the star's mass the drag-free grains orbit (t_s > 1000 x the dust phase), relative to the model's, minus 1: LAD slope of each grain's change of E = v^2/2 - G M / r on G M (1/r_1 - 1/r_0), dust added to end",
             eps,
             format!("0 +- {t} (95% interval [{lo:.1e}, {hi:.1e}], {} grains)", x.len()),
@@ -159,3 +107,106 @@ pub fn checks(cx: &Context) -> Vec<Check> {
 /// The grains whose orbits the energy check judges: t_s over the dust
 /// phase at least this.
 pub const DRAG_FREE_TS_OVER_SPAN: f64 = 1000.0;
+
+/// The engine's sound speed against the model's over the relaxed gas.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EosSamples {
+    /// max |c_s / c_s,model(r) - 1|, r about the origin (where the EOS is
+    /// centred).
+    pub worst_about_origin: f64,
+    /// The same with r about the star.
+    pub worst_about_star: f64,
+    /// The star's distance from the origin, AU.
+    pub star_offset_au: f64,
+}
+
+/// Measure the EOS on the relaxed gas (None when the snapshot carries no
+/// sound speeds).
+pub fn measure_eos(model: &PowerLawDisk, relaxed: &SnapshotData) -> Option<EosSamples> {
+    // each gas particle of the relaxed disk against c_s(r) of the disk
+    // model at its cylindrical radius about the coordinate origin, where
+    // the EOS is centred (as Phantom's locally isothermal ieos = 3; the
+    // star starts there and moves by its reflex); the offset about the
+    // star itself is reported beside
+    let g = &relaxed.gas;
+    if g.cs.len() != g.len() || g.is_empty() {
+        return None;
+    }
+    let sp = relaxed.star_pos;
+    let worst = |about_star: bool| {
+        (0..g.len())
+            .map(|i| {
+                let [x, y, _] = g.pos[i];
+                let r = if about_star {
+                    g.r(i)
+                } else {
+                    ((x + sp[0]).powi(2) + (y + sp[1]).powi(2)).sqrt()
+                };
+                (g.cs[i] / model.sound_speed(r) - 1.0).abs()
+            })
+            .fold(0.0f64, f64::max)
+    };
+    Some(EosSamples {
+        worst_about_origin: worst(false),
+        worst_about_star: worst(true),
+        star_offset_au: (sp[0] * sp[0] + sp[1] * sp[1]).sqrt() / AU,
+    })
+}
+
+/// The drag-free grains' orbital energies: per grain `x = G M (1/r_1 -
+/// 1/r_0)`, `y = E_1 - E_0` (erg/g), dust added to end.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StarMassSamples {
+    /// G M (1/r_1 - 1/r_0).
+    pub x: Vec<f64>,
+    /// The change of E = v^2/2 - G M / r.
+    pub y: Vec<f64>,
+}
+
+/// Measure the drag-free grains of a dust run (`first_gas`: the gas at
+/// each grain of `d.first`). About a star of the model's mass M (plus what
+/// it accreted) a grain's energy E = v^2/2 - G M / r is conserved; about M
+/// (1 + eps) it is E' = v^2/2 - G M (1 + eps) / r that is, and the E
+/// computed with M = E' + eps G M / r changes by eps G M (1/r_1 - 1/r_0)
+/// between two snapshots. The LAD slope of the change on that over the
+/// grains measures eps: the engine's gravity, its star and its orbit
+/// integration judged against the disk model. None when the run has no
+/// drag-free grains.
+pub fn measure_star_mass(
+    model: &PowerLawDisk,
+    d: &DustRun,
+    first_gas: &[super::GasAtGrain],
+) -> Option<StarMassSamples> {
+    let span = (d.last.time_yr - d.first.time_yr) * YR;
+    if span <= 0.0 {
+        return None;
+    }
+    let m0 = model.star_mass + d.first.accreted_g;
+    let m1 = model.star_mass + d.last.accreted_g;
+    let at_end: BTreeMap<u64, usize> = (0..d.last.dust.len())
+        .map(|i| (d.last.dust.id[i], i))
+        .collect();
+    let r = |p: &PhaseData, k: usize| {
+        let [a, b, c] = p.pos[k];
+        (a * a + b * b + c * c).sqrt()
+    };
+    let (mut x, mut y) = (Vec::new(), Vec::new());
+    for (i, g) in first_gas.iter().enumerate() {
+        let drag_free = g.t_s > DRAG_FREE_TS_OVER_SPAN * span;
+        if !drag_free || d.first.dust.r(i) <= 20.0 * AU {
+            continue;
+        }
+        let Some(&j) = at_end.get(&d.first.dust.id[i]) else {
+            continue;
+        };
+        let e0 = d.first.dust.specific_energy(i, m0);
+        let e1 = d.last.dust.specific_energy(j, m1);
+        x.push(
+            crate::units::G_CGS
+                * model.star_mass
+                * (1.0 / r(&d.last.dust, j) - 1.0 / r(&d.first.dust, i)),
+        );
+        y.push(e1 - e0);
+    }
+    (!x.is_empty()).then_some(StarMassSamples { x, y })
+}

@@ -1,0 +1,179 @@
+//! The reduced results of a run: everything the audit's checks read of
+//! it, measured once from its snapshots ([`measure_run`],
+//! [`measure_relaxed`]) and kept as a small gzipped JSON file beside the
+//! report (`<reports>/<profile>/reduced/<run id>.audit.json.gz`). The
+//! checks are judged from these ([`super::judge`]) whether they were just
+//! measured or read back, so a study whose runs are gone is re-audited
+//! from its committed reductions to the same bytes.
+//!
+//! A reduction holds the per-grain samples the checks' statistics need
+//! (single precision, each formed in double first), the per-output drift
+//! samples and the claims' measured quantities; no raw snapshot.
+
+use super::{claims, coupling, drift, settling, verification, DustRun};
+use crate::analytic::disk_model::PowerLawDisk;
+use crate::pipeline::cache::Manifest;
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+/// The layout of the reductions; a reduction of another version is not
+/// read (rerun the audit from the runs to remake it).
+pub const REDUCTION_VERSION: u32 = 1;
+
+/// One dust run, reduced.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunReduction {
+    /// [`REDUCTION_VERSION`].
+    pub version: u32,
+    /// The run's manifest (provenance: config, commit, wall time).
+    pub manifest: Manifest,
+    /// Grain size label, `1 mm`.
+    pub label: String,
+    /// Grain radius, cm.
+    pub size_cm: f64,
+    /// Years of dust phase.
+    pub dust_yr: f64,
+    /// The coupling checks' samples.
+    pub coupling: coupling::CouplingSamples,
+    /// The settling checks' samples.
+    pub settling: settling::SettlingSamples,
+    /// The drift checks' samples.
+    pub drift: drift::DriftSamples,
+    /// The claims' measurements.
+    pub claims: claims::ClaimSamples,
+    /// The drag-free grains' orbital energies (None without such grains).
+    pub star_mass: Option<verification::StarMassSamples>,
+}
+
+/// The relaxed gas disk, reduced.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RelaxedReduction {
+    /// [`REDUCTION_VERSION`].
+    pub version: u32,
+    /// The relaxation's manifest.
+    pub manifest: Manifest,
+    /// Gas particles.
+    pub n_gas: usize,
+    /// The EOS check's measurement.
+    pub eos: Option<verification::EosSamples>,
+    /// Claims 4-6.
+    pub claims: claims::RelaxedClaims,
+    /// The gas disk's state per radial bin (the report's table).
+    pub state: Vec<super::disk_state::GasStateRow>,
+}
+
+/// Measure one dust run (`r_trust`: the inner edge of the disk the paper
+/// trusts at the study's resolution, cm).
+pub fn measure_run(
+    model: &PowerLawDisk,
+    d: &DustRun,
+    manifest: Manifest,
+    r_trust: f64,
+) -> Result<RunReduction, String> {
+    let first = super::gas_at_grains(model, &d.first);
+    let at400 = super::gas_at_grains(model, &d.at400);
+    let last = super::gas_at_grains(model, &d.last);
+    Ok(RunReduction {
+        version: REDUCTION_VERSION,
+        manifest,
+        label: d.label.clone(),
+        size_cm: d.size_cm,
+        dust_yr: d.dust_yr,
+        coupling: coupling::measure(model, d, &at400),
+        settling: settling::measure(model, d, &at400),
+        drift: drift::measure(model, d)?,
+        claims: claims::measure(model, d, &last, r_trust),
+        star_mass: verification::measure_star_mass(model, d, &first),
+    })
+}
+
+/// Measure the relaxed disk.
+pub fn measure_relaxed(
+    model: &PowerLawDisk,
+    relaxed: &super::snapshot_data::SnapshotData,
+    manifest: Manifest,
+) -> RelaxedReduction {
+    RelaxedReduction {
+        version: REDUCTION_VERSION,
+        manifest,
+        n_gas: relaxed.gas.len(),
+        eos: verification::measure_eos(model, relaxed),
+        claims: claims::measure_relaxed(model, relaxed),
+        state: super::disk_state::gas_state(model, relaxed),
+    }
+}
+
+/// The file of run `id`'s reduction of kind `kind` (`audit`, `figures`)
+/// in `dir`.
+pub fn path(dir: &Path, id: &str, kind: &str) -> PathBuf {
+    dir.join(format!("{id}.{kind}.json.gz"))
+}
+
+/// Write `value` as gzipped JSON to `path` (atomic; the same value gives
+/// the same bytes: no time stamp in the gzip header).
+pub fn write_gz<T: Serialize>(path: &Path, value: &T) -> Result<(), String> {
+    if let Some(d) = path.parent() {
+        std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
+    }
+    let json = serde_json::to_vec(value).map_err(|e| e.to_string())?;
+    let mut enc = flate2::GzBuilder::new()
+        .mtime(0)
+        .write(Vec::new(), flate2::Compression::best());
+    enc.write_all(&json).map_err(|e| e.to_string())?;
+    let bytes = enc.finish().map_err(|e| e.to_string())?;
+    crate::io::atomic::write_bytes(path, &bytes)
+}
+
+/// Read gzipped JSON written by [`write_gz`].
+pub fn read_gz<T: DeserializeOwned>(path: &Path) -> Result<T, String> {
+    let f = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut s = String::new();
+    flate2::read::GzDecoder::new(f)
+        .read_to_string(&mut s)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    serde_json::from_str(&s).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The version of a reduction file, read without its body's layout.
+pub fn version_of(path: &Path) -> Result<u32, String> {
+    #[derive(Deserialize)]
+    struct V {
+        version: u32,
+    }
+    Ok(read_gz::<V>(path)?.version)
+}
+
+/// serde for an f64 that may be NaN: JSON has no NaN, so it is written as
+/// null and read back as NaN.
+pub mod nan_as_null {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    /// Serialize.
+    pub fn serialize<S: Serializer>(x: &f64, s: S) -> Result<S::Ok, S::Error> {
+        if x.is_finite() {
+            s.serialize_f64(*x)
+        } else if x.is_nan() {
+            s.serialize_none()
+        } else {
+            s.serialize_str(if *x > 0.0 { "inf" } else { "-inf" })
+        }
+    }
+
+    /// Deserialize.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum F {
+            N(f64),
+            S(String),
+            Null(()),
+        }
+        Ok(match Option::<F>::deserialize(d)? {
+            Some(F::N(x)) => x,
+            Some(F::S(s)) if s == "inf" => f64::INFINITY,
+            Some(F::S(s)) if s == "-inf" => f64::NEG_INFINITY,
+            _ => f64::NAN,
+        })
+    }
+}
