@@ -2,18 +2,30 @@
 //! one style: DejaVu Sans (committed, `assets/fonts`), labelled axes with
 //! units, legends, colour bars. Lines go to PNG and SVG, maps to PNG. Every
 //! file is written beside its final name and renamed (atomic).
+//!
+//! Figs. 1-6 draw from [`RunFigures`], what [`measure`] took from a dust
+//! run's snapshots (storable: a redraw needs no snapshot); Figs. 7 and 8
+//! draw the audit's tables. Nothing off a frame is drawn on its edge:
+//! Figs. 4-6 cut a curve where it leaves the frame, and Fig. 6 counts the
+//! points it leaves out.
 
-use super::maps::{sigma_profile, Field};
-use super::RunData;
+#[path = "figure_data.rs"]
+mod figure_data;
+
+pub use figure_data::{measure, Grid, RhoZ, RunFigures, Series, VzScatter};
+
 use crate::analytic::disk_model::{self as dm, PowerLawDisk};
 use crate::analytic::drift;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::{Path, PathBuf};
 
 const AU: f64 = crate::units::AU_CM;
 const FONT: &str = "sans-serif";
+/// Map cells without dust (density zero or not finite), Figs. 1 and 2.
+const NO_DATA: RGBColor = RGBColor(190, 190, 190);
 
 /// Register the committed font (idempotent).
 pub fn register_font() {
@@ -104,7 +116,81 @@ fn palette(k: usize, n: usize) -> RGBColor {
     ViridisRGB.get_color(0.9 * t)
 }
 
-/// A log-density map: cells of `values` (log10, NaN = empty) on a grid.
+/// The pieces of the polyline `pts` inside `lo <= y <= hi`, each cut where
+/// it crosses the bound (interpolated in log10 where an axis is
+/// logarithmic); a point that is not finite (or not positive on a log
+/// axis) breaks the line.
+fn clip_y(
+    pts: &[(f64, f64)],
+    (lo, hi): (f64, f64),
+    log_x: bool,
+    log_y: bool,
+) -> Vec<Vec<(f64, f64)>> {
+    let fx = |x: f64| if log_x { x.log10() } else { x };
+    let fy = |y: f64| if log_y { y.log10() } else { y };
+    let gx = |u: f64| if log_x { 10f64.powf(u) } else { u };
+    let gy = |u: f64| if log_y { 10f64.powf(u) } else { u };
+    let ok = |(x, y): (f64, f64)| fx(x).is_finite() && fy(y).is_finite();
+    let (ulo, uhi) = (fy(lo), fy(hi));
+    let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut cur: Vec<(f64, f64)> = Vec::new();
+    let flush = |cur: &mut Vec<(f64, f64)>, out: &mut Vec<Vec<(f64, f64)>>| {
+        if cur.len() > 1 {
+            out.push(std::mem::take(cur));
+        }
+        cur.clear();
+    };
+    // whether `cur` ends at the start of the next segment
+    let mut open = false;
+    for w in pts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if !(ok(a) && ok(b)) {
+            flush(&mut cur, &mut out);
+            open = false;
+            continue;
+        }
+        let (ua, ub) = (fy(a.1), fy(b.1));
+        let (t0, t1) = if ua == ub {
+            if (ulo..=uhi).contains(&ua) {
+                (0.0, 1.0)
+            } else {
+                (1.0, 0.0)
+            }
+        } else {
+            let (s0, s1) = ((ulo - ua) / (ub - ua), (uhi - ua) / (ub - ua));
+            (s0.min(s1).max(0.0), s0.max(s1).min(1.0))
+        };
+        if t0 > t1 {
+            flush(&mut cur, &mut out);
+            open = false;
+            continue;
+        }
+        let at = |t: f64| {
+            if t == 0.0 {
+                a
+            } else if t == 1.0 {
+                b
+            } else {
+                let (xa, xb) = (fx(a.0), fx(b.0));
+                (gx(xa + t * (xb - xa)), gy(ua + t * (ub - ua)))
+            }
+        };
+        if !(open && t0 == 0.0) {
+            flush(&mut cur, &mut out);
+            cur.push(at(t0));
+        }
+        cur.push(at(t1));
+        open = t1 == 1.0;
+        if !open {
+            flush(&mut cur, &mut out);
+        }
+    }
+    flush(&mut cur, &mut out);
+    out
+}
+
+/// A log-density map: cells of `log_rho` (log10, not finite = no dust) on
+/// a grid.
 struct Map {
     nx: usize,
     ny: usize,
@@ -112,6 +198,23 @@ struct Map {
     y: (f64, f64),
     log_rho: Vec<f64>,
     title: String,
+}
+
+impl Map {
+    fn new(g: &Grid, title: String) -> Self {
+        Map {
+            nx: g.nx,
+            ny: g.ny,
+            x: (g.x0_au, g.x1_au),
+            y: (g.y0_au, g.y1_au),
+            log_rho: g
+                .values
+                .iter()
+                .map(|&v| if v > 0.0 { v.log10() } else { f64::NAN })
+                .collect(),
+            title,
+        }
+    }
 }
 
 fn draw_map<DB: DrawingBackend>(
@@ -147,7 +250,7 @@ fn draw_map<DB: DrawingBackend>(
                     let c = if v.is_finite() {
                         ViridisRGB.get_color_normalized(v as f32, range.0 as f32, range.1 as f32)
                     } else {
-                        RGBColor(20, 20, 30)
+                        NO_DATA
                     };
                     let x0 = m.x.0 + i as f64 * dx;
                     let y0 = m.y.0 + j as f64 * dy;
@@ -158,6 +261,16 @@ fn draw_map<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Width of the colour bar's column, px.
+const BAR_W: u32 = 140;
+/// Its tick labels and description, right of the bar, px.
+const BAR_LABELS: u32 = 72;
+/// Space between the panels and the bar, px.
+const BAR_GAP: u32 = 22;
+
+/// The colour bar of `range` (the lowest colour also below it), ticks and
+/// description on its right, away from the panels; under it the no-dust
+/// swatch.
 fn colour_bar<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     range: (f64, f64),
@@ -165,9 +278,10 @@ fn colour_bar<DB: DrawingBackend>(
 ) -> Res {
     let mut chart = ChartBuilder::on(area)
         .margin_top(40)
-        .margin_bottom(40)
-        .margin_right(10)
-        .y_label_area_size(60)
+        .margin_bottom(50)
+        .margin_left(BAR_GAP)
+        .margin_right(4)
+        .right_y_label_area_size(BAR_LABELS)
         .build_cartesian_2d(0.0..1.0, range.0..range.1)
         .map_err(err)?;
     chart
@@ -192,6 +306,19 @@ fn colour_bar<DB: DrawingBackend>(
             )
         }))
         .map_err(err)?;
+    let (w, h) = area.dim_in_pixel();
+    let (x0, x1) = (BAR_GAP as i32, (w - 4 - BAR_LABELS) as i32);
+    let (y0, y1) = (h as i32 - 34, h as i32 - 20);
+    area.draw(&Rectangle::new([(x0, y0), (x1, y1)], NO_DATA.filled()))
+        .map_err(err)?;
+    area.draw(&Rectangle::new([(x0, y0), (x1, y1)], BLACK))
+        .map_err(err)?;
+    area.draw(&Text::new(
+        "no dust",
+        (x1 + 6, (y0 + y1) / 2),
+        TextStyle::from((FONT, 12)).pos(Pos::new(HPos::Left, VPos::Center)),
+    ))
+    .map_err(err)?;
     Ok(())
 }
 
@@ -204,16 +331,16 @@ fn log_range(maps: &[Map], decades: f64) -> (f64, f64) {
     (hi - decades, hi)
 }
 
-fn draw_panels<DB: DrawingBackend>(
+fn fig_maps<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     maps: &[Map],
-    cols: usize,
     xl: &str,
     yl: &str,
     title: &str,
 ) -> Res {
+    let cols = 4;
     let root = root.titled(title, (FONT, 20)).map_err(err)?;
-    let (main, bar) = root.split_horizontally(root.dim_in_pixel().0 - 110);
+    let (main, bar) = root.split_horizontally(root.dim_in_pixel().0 - BAR_W);
     let rows = maps.len().div_ceil(cols);
     let range = log_range(maps, 5.0);
     for (m, a) in maps.iter().zip(main.split_evenly((rows, cols))) {
@@ -222,88 +349,22 @@ fn draw_panels<DB: DrawingBackend>(
     colour_bar(&bar, range, "log10 rho_d [g/cm^3]")
 }
 
-fn face_on_maps(runs: &[&RunData]) -> Vec<Map> {
-    let n = 140;
-    let half = 300.0;
-    runs.iter()
-        .map(|r| {
-            let f = Field::new(&r.last.dust);
-            let pts: Vec<[f64; 3]> = (0..n * n)
-                .map(|k| {
-                    let (i, j) = (k % n, k / n);
-                    let x = -half + (i as f64 + 0.5) * 2.0 * half / n as f64;
-                    let y = -half + (j as f64 + 0.5) * 2.0 * half / n as f64;
-                    [x * AU, y * AU, 0.0]
-                })
-                .collect();
-            let rho = f.on(&pts);
-            Map {
-                nx: n,
-                ny: n,
-                x: (-half, half),
-                y: (-half, half),
-                log_rho: rho
-                    .iter()
-                    .map(|&v| if v > 0.0 { v.log10() } else { f64::NAN })
-                    .collect(),
-                title: format!("{} at t + {:.0} yr", r.label, r.dust_yr),
-            }
-        })
-        .collect()
-}
-
-fn edge_on_maps(runs: &[&RunData]) -> Vec<Map> {
-    let (nr, nz) = (120, 60);
-    let (rmax, zmax) = (300.0, 75.0);
-    runs.iter()
-        .map(|r| {
-            let f = Field::new(&r.last.dust);
-            let rho: Vec<f64> = {
-                use rayon::prelude::*;
-                (0..nr * nz)
-                    .into_par_iter()
-                    .map(|k| {
-                        let (i, j) = (k % nr, k / nr);
-                        let rr = (i as f64 + 0.5) * rmax / nr as f64;
-                        let z = -zmax + (j as f64 + 0.5) * 2.0 * zmax / nz as f64;
-                        f.azimuthal(rr * AU, z * AU, 8)
-                    })
-                    .collect()
-            };
-            Map {
-                nx: nr,
-                ny: nz,
-                x: (0.0, rmax),
-                y: (-zmax, zmax),
-                log_rho: rho
-                    .iter()
-                    .map(|&v| if v > 0.0 { v.log10() } else { f64::NAN })
-                    .collect(),
-                title: format!("{} at t + {:.0} yr", r.label, r.dust_yr),
-            }
-        })
-        .collect()
-}
-
-fn fig_maps<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    maps: &[Map],
-    xl: &str,
-    yl: &str,
-    title: &str,
-) -> Res {
-    draw_panels(root, maps, 4, xl, yl, title)
+fn map_title(r: &RunFigures) -> String {
+    format!("{} at t + {:.0} yr", r.label, r.dust_yr)
 }
 
 /// Fig. 1: face-on dust density (midplane slice) at the end of the
-/// low-resolution runs, one panel per grain size.
-pub fn fig1(dir: &Path, low: &[&RunData]) -> Result<Vec<PathBuf>, String> {
-    let maps = face_on_maps(low);
+/// low-resolution runs, one panel per run.
+pub fn fig1(dir: &Path, low: &[&RunFigures]) -> Result<Vec<PathBuf>, String> {
+    let maps: Vec<Map> = low
+        .iter()
+        .map(|r| Map::new(&r.face_on_rho_d_g_cm3, map_title(r)))
+        .collect();
     let rows = maps.len().div_ceil(4) as u32;
     png_only!(
         dir,
         "fig1_face_on",
-        (1400, 60 + 330 * rows),
+        (1430, 60 + 330 * rows),
         fig_maps,
         &maps,
         "x [AU]",
@@ -313,13 +374,16 @@ pub fn fig1(dir: &Path, low: &[&RunData]) -> Result<Vec<PathBuf>, String> {
 }
 
 /// Fig. 2: the same, edge-on (azimuthal average in r-z).
-pub fn fig2(dir: &Path, low: &[&RunData]) -> Result<Vec<PathBuf>, String> {
-    let maps = edge_on_maps(low);
+pub fn fig2(dir: &Path, low: &[&RunFigures]) -> Result<Vec<PathBuf>, String> {
+    let maps: Vec<Map> = low
+        .iter()
+        .map(|r| Map::new(&r.edge_on_rho_d_g_cm3, map_title(r)))
+        .collect();
     let rows = maps.len().div_ceil(4) as u32;
     png_only!(
         dir,
         "fig2_edge_on",
-        (1400, 60 + 260 * rows),
+        (1430, 60 + 260 * rows),
         fig_maps,
         &maps,
         "r [AU]",
@@ -328,41 +392,80 @@ pub fn fig2(dir: &Path, low: &[&RunData]) -> Result<Vec<PathBuf>, String> {
     )
 }
 
-/// The mu(R, z) grid of one run and the contour at `level`.
-fn mu_contour(
-    model: &PowerLawDisk,
-    r: &RunData,
-    level: f64,
-) -> Result<Vec<Vec<(f64, f64)>>, String> {
-    let (nr, nz) = (100usize, 40usize);
-    let (r0, r1, z1) = (2.0, 200.0, 60.0);
-    let gas = Field::new(&r.last.gas);
-    let s = r.size_cm;
-    let vals: Vec<f64> = {
-        use rayon::prelude::*;
-        (0..nr * nz)
-            .into_par_iter()
-            .map(|k| {
-                let (i, j) = (k % nr, k / nr);
-                let rr = (r0 + (i as f64 + 0.5) * (r1 - r0) / nr as f64) * AU;
-                let z = (j as f64 + 0.5) * z1 / nz as f64 * AU;
-                let rho = gas.azimuthal(rr, z, 8).max(1e-30);
-                let cs = model.sound_speed(rr);
-                let (ts, _) = dm::t_stop_h2(s, 1.0, rho, cs);
-                1.0 / (model.omega(rr) * ts)
-            })
-            .collect()
+/// The contour lines of `g` at `level`, in the grid's units (AU), open
+/// where they leave the grid. The contour builder takes outside the grid
+/// as below the level, so a line that leaves the grid comes back along its
+/// edge (half a cell out, where nothing was sampled): the segments that
+/// touch that edge are dropped, and such a line ends at the outermost cell
+/// centres. Segments with a non-finite end are dropped too.
+pub fn open_contours(g: &Grid, level: f64) -> Result<Vec<Vec<(f64, f64)>>, String> {
+    let lines = contour::ContourBuilder::new(g.nx, g.ny, true)
+        .lines(&g.values, &[level])
+        .map_err(err)?;
+    // ring coordinates: cell (i, j) spans [i, i + 1] x [j, j + 1]
+    let (nx, ny) = (g.nx as f64, g.ny as f64);
+    let edge = |c: &contour::Pt| c.x == 0.0 || c.x == nx || c.y == 0.0 || c.y == ny;
+    let drop = |a: &contour::Pt, b: &contour::Pt| {
+        edge(a)
+            || edge(b)
+            || !(a.x.is_finite() && a.y.is_finite() && b.x.is_finite() && b.y.is_finite())
     };
-    let b = contour::ContourBuilder::new(nr, nz, true)
-        .x_origin(r0 + 0.5 * (r1 - r0) / nr as f64)
-        .x_step((r1 - r0) / nr as f64)
-        .y_origin(0.5 * z1 / nz as f64)
-        .y_step(z1 / nz as f64);
-    let lines = b.lines(&vals, &[level]).map_err(err)?;
+    let to_au = |c: &contour::Pt| {
+        (
+            g.x0_au + c.x * (g.x1_au - g.x0_au) / nx,
+            g.y0_au + c.y * (g.y1_au - g.y0_au) / ny,
+        )
+    };
+    // the builder repeats some points; one of each
+    let push = |cur: &mut Vec<(f64, f64)>, c: &contour::Pt| {
+        let q = to_au(c);
+        if cur.last() != Some(&q) {
+            cur.push(q);
+        }
+    };
     let mut out = Vec::new();
     for l in lines {
         for ls in &l.geometry().0 {
-            out.push(ls.0.iter().map(|c| (c.x, c.y)).collect());
+            let p = &ls.0;
+            let n = p.len();
+            if n < 2 {
+                continue;
+            }
+            let closed = p[0] == p[n - 1];
+            // segment k runs p[k] -> p[k + 1]; on a closed ring start after
+            // a dropped one, so that no kept run is split at the seam
+            let start = if closed {
+                match (0..n - 1).find(|&k| drop(&p[k], &p[k + 1])) {
+                    None => {
+                        let mut ring = Vec::with_capacity(n);
+                        p.iter().for_each(|c| push(&mut ring, c));
+                        out.push(ring);
+                        continue;
+                    }
+                    Some(k) => k + 1,
+                }
+            } else {
+                0
+            };
+            let mut cur: Vec<(f64, f64)> = Vec::new();
+            for s in 0..n - 1 {
+                let k = (start + s) % (n - 1);
+                let (a, b) = (&p[k], &p[k + 1]);
+                if drop(a, b) {
+                    if cur.len() > 1 {
+                        out.push(std::mem::take(&mut cur));
+                    }
+                    cur.clear();
+                    continue;
+                }
+                if cur.is_empty() {
+                    push(&mut cur, a);
+                }
+                push(&mut cur, b);
+            }
+            if cur.len() > 1 {
+                out.push(cur);
+            }
         }
     }
     Ok(out)
@@ -389,26 +492,25 @@ fn fig3_draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, sets: &[Contours
         .map_err(err)?;
     for (k, (label, lines)) in sets.iter().enumerate() {
         let c = palette(k, sets.len());
-        let mut first = true;
-        for l in lines {
-            let s = chart
-                .draw_series(LineSeries::new(l.iter().copied(), c.stroke_width(2)))
-                .map_err(err)?;
-            if first {
-                s.label(label.clone()).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
-                });
-                first = false;
-            }
-        }
+        chart
+            .draw_series(
+                lines
+                    .iter()
+                    .map(|l| PathElement::new(l.clone(), c.stroke_width(2))),
+            )
+            .map_err(err)?
+            .label(label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
     }
     legend!(chart);
     Ok(())
 }
 
 /// Fig. 3: mu = 1 contours (mu = 0.5 for 10 cm) from the gas density at the
-/// end of the high-resolution runs; inside a contour drag dominates.
-pub fn fig3(dir: &Path, model: &PowerLawDisk, high: &[&RunData]) -> Result<Vec<PathBuf>, String> {
+/// end of the high-resolution runs of 100 um to 10 cm; inside a contour
+/// drag dominates. A contour that leaves the grid (R 2-200 AU, z 0-60 AU)
+/// is drawn open, ending at the outermost cell centres.
+pub fn fig3(dir: &Path, high: &[&RunFigures]) -> Result<Vec<PathBuf>, String> {
     let mut sets = Vec::new();
     for r in high {
         let level = if (r.size_cm - 10.0).abs() < 1e-9 {
@@ -422,7 +524,7 @@ pub fn fig3(dir: &Path, model: &PowerLawDisk, high: &[&RunData]) -> Result<Vec<P
         {
             sets.push((
                 format!("{} (mu = {level})", r.label),
-                mu_contour(model, r, level)?,
+                open_contours(&r.mu, level)?,
             ));
         }
     }
@@ -460,13 +562,12 @@ fn log_lines<DB: DrawingBackend>(
         } else {
             palette(k - 1, curves.len() - 1)
         };
-        let pts: Vec<(f64, f64)> = pts
-            .iter()
-            .copied()
-            .filter(|p| p.1 > 0.0 && p.1.is_finite())
-            .collect();
         chart
-            .draw_series(LineSeries::new(pts, c.stroke_width(2)))
+            .draw_series(
+                clip_y(pts, y, true, true)
+                    .into_iter()
+                    .map(|p| PathElement::new(p, c.stroke_width(2))),
+            )
             .map_err(err)?
             .label(label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
@@ -482,12 +583,11 @@ fn fig4_draw<DB: DrawingBackend>(
 ) -> Res {
     let (a, b) = root.split_vertically(root.dim_in_pixel().1 / 2);
     let yr = |c: &[Curve]| {
-        let v: Vec<f64> = c
+        let hi = c
             .iter()
             .flat_map(|x| x.1.iter().map(|p| p.1))
-            .filter(|v| *v > 0.0)
-            .collect();
-        let hi = v.iter().copied().fold(0.0f64, f64::max);
+            .filter(|v| v.is_finite())
+            .fold(0.0f64, f64::max);
         (hi * 1e-4, hi * 2.0)
     };
     log_lines(
@@ -511,45 +611,25 @@ fn fig4_draw<DB: DrawingBackend>(
 }
 
 /// Fig. 4: Sigma(r) and midplane rho(r) at the end of the high-resolution
-/// runs, gas beside dust x100.
-pub fn fig4(dir: &Path, high: &[&RunData]) -> Result<Vec<PathBuf>, String> {
+/// runs, the first run's gas beside each run's dust x100; a curve below
+/// the frame (four decades under the highest value) is cut there.
+pub fn fig4(dir: &Path, high: &[&RunFigures]) -> Result<Vec<PathBuf>, String> {
     let Some(first) = high.first() else {
         return Ok(vec![]);
     };
-    let radii: Vec<f64> = (0..40)
-        .map(|k| 10f64.powf(k as f64 / 39.0 * (300f64).log10()))
-        .collect();
-    let mut sig = Vec::new();
-    let mut rho = Vec::new();
-    let (rc, sg) = sigma_profile(&first.last.gas, 1.0 * AU, 300.0 * AU, 30);
-    sig.push((
-        "gas".to_string(),
-        rc.iter().zip(&sg).map(|(r, s)| (r / AU, *s)).collect(),
-    ));
-    let gf = Field::new(&first.last.gas);
-    rho.push((
-        "gas".to_string(),
-        radii
-            .iter()
-            .map(|&r| (r, gf.azimuthal(r * AU, 0.0, 8)))
-            .collect(),
-    ));
+    let x100 = |s: &Series| -> Vec<(f64, f64)> {
+        s.points()
+            .into_iter()
+            .map(|(x, y)| (x, 100.0 * y))
+            .collect()
+    };
+    let mut sig = vec![("gas".to_string(), first.sigma_gas_g_cm2.points())];
+    let mut rho = vec![("gas".to_string(), first.rho_mid_gas_g_cm3.points())];
     for r in high {
-        let (rc, sd) = sigma_profile(&r.last.dust, 1.0 * AU, 300.0 * AU, 30);
-        sig.push((
-            format!("dust x100, {}", r.label),
-            rc.iter()
-                .zip(&sd)
-                .map(|(x, s)| (x / AU, 100.0 * s))
-                .collect(),
-        ));
-        let df = Field::new(&r.last.dust);
+        sig.push((format!("dust x100, {}", r.label), x100(&r.sigma_dust_g_cm2)));
         rho.push((
             format!("dust x100, {}", r.label),
-            radii
-                .iter()
-                .map(|&x| (x, 100.0 * df.azimuthal(x * AU, 0.0, 8)))
-                .collect(),
+            x100(&r.rho_mid_dust_g_cm3),
         ));
     }
     png_and_svg!(dir, "fig4_sigma_rho", (900, 900), fig4_draw, &sig, &rho)
@@ -595,7 +675,11 @@ fn lin_lines<DB: DrawingBackend>(
             palette(k, n)
         };
         chart
-            .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
+            .draw_series(
+                clip_y(pts, y, false, false)
+                    .into_iter()
+                    .map(|p| PathElement::new(p, c.stroke_width(2))),
+            )
             .map_err(err)?
             .label(label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
@@ -628,24 +712,23 @@ fn fig5_draw<DB: DrawingBackend>(
     )
 }
 
-/// Fig. 5: rho_d(z) at r = 150 AU for 100 um at successive times.
-pub fn fig5(dir: &Path, high: &[&RunData]) -> Result<Vec<PathBuf>, String> {
+/// Fig. 5: rho_d(z) at r = 150 AU for 100 um at every output.
+pub fn fig5(dir: &Path, high: &[&RunFigures]) -> Result<Vec<PathBuf>, String> {
     let Some(r) = high.iter().find(|r| (r.size_cm - 0.01).abs() < 1e-9) else {
         return Ok(vec![]);
     };
-    let mut curves = Vec::new();
-    let mut ymax = 0.0f64;
-    for (t, s) in &r.load_all()? {
-        let f = Field::new(&s.dust);
-        let pts: Vec<(f64, f64)> = (0..81)
-            .map(|k| {
-                let z = -50.0 + k as f64 * 100.0 / 80.0;
-                (z, f.azimuthal(150.0 * AU, z * AU, 16))
-            })
-            .collect();
-        ymax = pts.iter().map(|p| p.1).fold(ymax, f64::max);
-        curves.push((format!("t + {t:.0} yr"), pts));
-    }
+    let curves: Vec<Curve> = r
+        .rho_d_z_150au
+        .iter()
+        .map(|p| (format!("t + {:.0} yr", p.t_yr), p.rho_d_g_cm3.points()))
+        .collect();
+    let ymax = curves
+        .iter()
+        .flat_map(|c| c.1.iter().map(|p| p.1))
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, f64::max);
+    // no dust there: an empty frame of 1 g/cm^3
+    let ymax = if ymax > 0.0 { ymax } else { 1.0 / 1.1 };
     png_and_svg!(
         dir,
         "fig5_rho_z_150au",
@@ -656,20 +739,41 @@ pub fn fig5(dir: &Path, high: &[&RunData]) -> Result<Vec<PathBuf>, String> {
     )
 }
 
+/// Fig. 6's frame: |z| up to this, AU.
+const FIG6_Z_AU: f64 = 40.0;
+/// Its |v_z| at most, m/s.
+const FIG6_V_M_S: f64 = 400.0;
+
 fn fig6_draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, panels: &[Panel]) -> Res {
     let areas = root.split_evenly((1, panels.len().max(1)));
     for ((title, pts, line), a) in panels.iter().zip(areas) {
-        let vmax = pts
-            .iter()
-            .map(|p| p.1.abs())
-            .fold(1.0f64, f64::max)
-            .min(400.0);
+        // 5% above the largest |v_z| (none on the frame's edge), at most 400 m/s
+        let vmax = (1.05
+            * pts
+                .iter()
+                .map(|p| p.1.abs())
+                .filter(|v| v.is_finite())
+                .fold(1.0f64, f64::max))
+        .min(FIG6_V_M_S);
+        let (mut beyond_v, mut beyond_z, mut nan) = (0usize, 0usize, 0usize);
+        let mut shown = Vec::with_capacity(pts.len());
+        for &(z, v) in pts {
+            if z.is_nan() || v.is_nan() {
+                nan += 1;
+            } else if v.abs() > vmax {
+                beyond_v += 1;
+            } else if z.abs() > FIG6_Z_AU {
+                beyond_z += 1;
+            } else {
+                shown.push((z, v));
+            }
+        }
         let mut chart = ChartBuilder::on(&a)
             .caption(title, (FONT, 15))
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(56)
-            .build_cartesian_2d(-40.0..40.0, -vmax..vmax)
+            .build_cartesian_2d(-FIG6_Z_AU..FIG6_Z_AU, -vmax..vmax)
             .map_err(err)?;
         chart
             .configure_mesh()
@@ -681,61 +785,66 @@ fn fig6_draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, panels: &[Panel]
             .map_err(err)?;
         chart
             .draw_series(
-                pts.iter()
+                shown
+                    .iter()
                     .map(|&(z, v)| Circle::new((z, v), 2, RGBColor(70, 100, 170).filled())),
             )
             .map_err(err)?
             .label("dust particles, 130-170 AU")
             .legend(|(x, y)| Circle::new((x + 10, y), 3, RGBColor(70, 100, 170).filled()));
         chart
-            .draw_series(LineSeries::new(line.iter().copied(), RED.stroke_width(2)))
+            .draw_series(
+                clip_y(line, (-vmax, vmax), false, false)
+                    .into_iter()
+                    .map(|p| PathElement::new(p, RED.stroke_width(2))),
+            )
             .map_err(err)?
             .label("eq. 22: -z Omega / mu (simulated gas)")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED.stroke_width(2)));
         legend!(chart);
+        let plural = |n: usize| if n == 1 { "point" } else { "points" };
+        let notes: Vec<String> = [
+            (beyond_v, format!("beyond ±{vmax:.0} m/s")),
+            (beyond_z, format!("beyond ±{FIG6_Z_AU:.0} AU")),
+            (nan, "not finite".to_string()),
+        ]
+        .into_iter()
+        .filter(|(n, _)| *n > 0)
+        .map(|(n, w)| format!("{n} {} {w} not shown", plural(n)))
+        .collect();
+        let style = TextStyle::from((FONT, 12)).pos(Pos::new(HPos::Right, VPos::Top));
+        for (k, s) in notes.iter().enumerate() {
+            chart
+                .plotting_area()
+                .draw(
+                    &(EmptyElement::at((FIG6_Z_AU, vmax))
+                        + Text::new(s.clone(), (-8, 6 + 16 * k as i32), style.clone())),
+                )
+                .map_err(err)?;
+        }
     }
     Ok(())
 }
 
 /// Fig. 6: v_z against z for 1 mm and 100 um ~400 yr after the dust is
-/// added, beside eq. 22 with the simulated gas density and c_s(r).
-pub fn fig6(dir: &Path, model: &PowerLawDisk, runs: &[&RunData]) -> Result<Vec<PathBuf>, String> {
+/// added, beside eq. 22 with the simulated gas density and c_s(r); |v_z|
+/// up to 5% above the largest measured, at most 400 m/s, the points beyond
+/// (and beyond |z| = 40 AU) counted in the panel, not drawn.
+pub fn fig6(dir: &Path, runs: &[&RunFigures]) -> Result<Vec<PathBuf>, String> {
     let mut panels = Vec::new();
     for size in [0.1, 0.01] {
         let Some(r) = runs.iter().find(|r| (r.size_cm - size).abs() < 1e-9) else {
             continue;
         };
-        let s = &r.at400;
-        let mut pts = Vec::new();
-        for i in 0..s.dust.len() {
-            let rr = s.dust.r(i);
-            if (130.0 * AU..170.0 * AU).contains(&rr) {
-                pts.push((s.dust.pos[i][2] / AU, s.dust.vel[i][2] / 100.0));
-            }
-        }
-        let gas = Field::new(&s.gas);
-        let rc = 150.0 * AU;
-        let (om, cs) = (model.omega(rc), model.sound_speed(rc));
-        let line: Vec<(f64, f64)> = (0..81)
-            .map(|k| {
-                let z = -40.0 + k as f64;
-                let rho = gas.azimuthal(rc, z * AU, 16).max(1e-30);
-                let (ts, _) = dm::t_stop_h2(size, 1.0, rho, cs);
-                // terminal velocity, capped where Omega t_s > 1 (no terminal regime)
-                (
-                    z,
-                    crate::analytic::settling::terminal_vz(z * AU, om, ts.min(1.0 / om)) / 100.0,
-                )
-            })
-            .collect();
+        let s = &r.vz_z;
         panels.push((
-            format!(
-                "Fig. 6: {} at t + {:.0} yr",
-                r.label,
-                s.time_yr - r.first.time_yr
-            ),
-            pts,
-            line,
+            format!("Fig. 6: {} at t + {:.0} yr", r.label, s.t_yr),
+            s.z_au
+                .iter()
+                .copied()
+                .zip(s.vz_m_s.iter().copied())
+                .collect(),
+            s.eq22_m_s.points(),
         ));
     }
     png_and_svg!(dir, "fig6_vz_z", (1200, 520), fig6_draw, &panels)

@@ -20,6 +20,7 @@ mod dust_shear;
 mod dust_shock;
 mod dust_terminal;
 mod dust_wave;
+mod figure_data;
 mod force_direct;
 mod kernel;
 mod neighbours;
