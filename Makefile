@@ -35,29 +35,44 @@ pydeps:
 	    || { echo "pydeps: could not install h5py (pip install h5py)"; exit 1; }; \
 	fi
 
-# The paper's two matrices at PROFILE (quick by default: minutes on 2 cores;
-# PROFILE=paper for the paper's resolution) through the run cache RUNS; the
-# report audits both (report mode: printed, written, never fatal) and draws
-# the figures; the drift-peak study (3 mm, 3 cm, 300 um between the paper's
-# sizes) is run and audited; then every verification experiment.
+# The paper's two matrices at PROFILE (quick by default: minutes on 2 cores)
+# through the run cache RUNS; the report audits both (report mode: printed,
+# written, never fatal) and draws the figures; the drift-peak study (3 mm,
+# 3 cm, 300 um between the paper's sizes) is run and audited; then every
+# verification experiment.
+#
+# PROFILE=paper runs nothing: its runs take hours (start them with
+# `dustsph run experiments/paper/lowres.yaml --profile paper --runs DIR`,
+# they resume from their checkpoints). The runs done in RUNS are measured
+# and their reductions rewritten under reports/paper/reduced; every other
+# run is redrawn and re-audited from its committed reduction there, and the
+# report says which.
 PROFILE ?= quick
 RUNS ?= runs
+BIN = ./target/release/dustsph
 reproduce: deps
 	$(CARGO) build --release
-	./target/release/dustsph run experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS)
-	./target/release/dustsph run experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS)
+ifeq ($(PROFILE),paper)
+	@echo "reproduce: PROFILE=paper runs nothing; the runs done in $(RUNS) are measured, the others are read from $(OUT)/paper/reduced"
+	$(BIN) report --profile paper --runs $(RUNS) --reports $(OUT)
+	$(BIN) audit experiments/paper/drift_peak.yaml --profile paper --runs $(RUNS) --reports $(OUT) --report-only --no-run
+	@echo "reproduce: report in $(OUT)/paper/index.html (and report.md)"
+else
+	$(BIN) run experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS)
+	$(BIN) run experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS)
 	mkdir -p $(OUT)/$(PROFILE)
-	./target/release/dustsph status experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/$(PROFILE)/status_lowres.txt
-	./target/release/dustsph status experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/$(PROFILE)/status_highres.txt
-	./target/release/dustsph report --profile $(PROFILE) --runs $(RUNS) --reports $(OUT)
-	./target/release/dustsph run experiments/paper/drift_peak.yaml --profile $(PROFILE) --runs $(RUNS)
-	./target/release/dustsph audit experiments/paper/drift_peak.yaml --profile $(PROFILE) --runs $(RUNS) --reports $(OUT) --report-only
+	$(BIN) status experiments/paper/lowres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/$(PROFILE)/status_lowres.txt
+	$(BIN) status experiments/paper/highres.yaml --profile $(PROFILE) --runs $(RUNS) > $(OUT)/$(PROFILE)/status_highres.txt
+	$(BIN) report --profile $(PROFILE) --runs $(RUNS) --reports $(OUT)
+	$(BIN) run experiments/paper/drift_peak.yaml --profile $(PROFILE) --runs $(RUNS)
+	$(BIN) audit experiments/paper/drift_peak.yaml --profile $(PROFILE) --runs $(RUNS) --reports $(OUT) --report-only
 	mkdir -p $(OUT)/runs
 	@rm -f $(OUT)/verification.txt.tmp; for f in experiments/verification/*.yaml; do \
-	  echo "== $$f"; ./target/release/dustsph verify $$f > $(OUT)/line.tmp || exit 1; \
+	  echo "== $$f"; $(BIN) verify $$f > $(OUT)/line.tmp || exit 1; \
 	  cat $(OUT)/line.tmp; cat $(OUT)/line.tmp >> $(OUT)/verification.txt.tmp; \
 	done; rm -f $(OUT)/line.tmp; mv $(OUT)/verification.txt.tmp $(OUT)/verification.txt
 	@echo "reproduce: report in $(OUT)/$(PROFILE)/index.html (and report.md); verification errors in $(OUT)/verification.txt"
+endif
 
 # headless Chromium renders the smoke report in the test suite
 testdeps:

@@ -164,7 +164,7 @@ settling_vs_full_equation:
 
 settling_vs_terminal_velocity:
   value: 1.3e-1
-  source: "the terminal-velocity solution of physics.md, v_z = -Omega^2 t_s(z) z (Garaud et al. 2004), for the same grains; measured max 1.10e-1"
+  source: "the terminal-velocity solution (reference/paper_reading.md sect. 5.2), v_z = -Omega^2 t_s(z) z (Garaud et al. 2004), for the same grains; measured max 1.10e-1"
   reason: "the terminal solution is the Omega t_s -> 0 limit: at Omega t_s = 0.21 the slow root of s^2 + s/t_s + Omega^2 = 0 decays 4.7% faster than Omega^2 t_s (8% lower rms after 8.5 / Omega), and grains start from rest (7% higher rms at the first sample, while they accelerate over t_s(z)); the full-equation entry above holds the engine to 5%"
 block_orbit_angular_momentum:
   value: 1.0e-8
@@ -248,7 +248,7 @@ audit_claim4_rho_factor:
 audit_claim5_factor:
   value: 2.0
   source: "paper sect. 3.5, claim 5: unresolved (h > H) inside 6 AU (high res) and 20-40 AU (low res)"
-  reason: "reading.md sect. 4 shows h = 1.2 n^-1/3 gives 26 AU at 25 000 total but 2 AU at 160 000 against the paper's 6: the radius is sensitive to how particles are counted; a factor 2 either way"
+  reason: "reference/paper_reading.md sect. 2.5 shows h = 1.2 n^-1/3 gives 26 AU at 25 000 total but 2 AU at 160 000 against the paper's 6: the radius is sensitive to how particles are counted; a factor 2 either way"
 
 audit_claim6_decades:
   value: 1.0
@@ -325,7 +325,7 @@ audit_claim15_scatter:
   reason: "k = 3: indistinguishable means within the sampling noise of a second seed beyond what the gas itself did; a fixed 0.05 (before) was 0.0034 from failing at one profile and meant nothing at another"
 audit_claim17_factor:
   value: 3.0
-  source: "paper Fig. 4, claim 17: the midplane dust/gas volume density ratio rises from 1e-2 to ~10 (reading.md section 7; the OCR may say 1) at some radius; the audit's own SPH dust and gas densities at the grains within 0.2 H of the midplane, max over log-R bins, at the end of the 8000-yr dust phase at the paper's high resolution"
+  source: "paper Fig. 4, claim 17: the midplane dust/gas volume density ratio rises from 1e-2 to ~10 (reference/paper_reading.md claim 17 and sect. 2.24; the OCR may say 1) at some radius; the audit's own SPH dust and gas densities at the grains within 0.2 H of the midplane, max over log-R bins, at the end of the 8000-yr dust phase at the paper's high resolution"
   reason: "within a factor 3 of the paper's ~10 as read (the reading with 1 is reported beside in the expected column); assessed only at the paper's particle count, since the midplane density of a settled layer thinner than h is not resolved below it (it was >= 0.5, 20x below the paper's value)"
 audit_star_mass:
   value: 5.0e-3

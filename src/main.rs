@@ -328,7 +328,7 @@ fn audit_study(
         }
     }
     let out = reports.join(profile.unwrap_or("none"));
-    let a = audit_reduced(&study, &runs, &out)?;
+    let (a, _) = audit_reduced(&study, &runs, &out)?;
     print!("{}", a.table());
     let path = a.write_json(&study, &out)?;
     println!("audit written to {}", path.display());
@@ -347,7 +347,7 @@ fn audit_reduced(
     study: &Study,
     runs: &std::path::Path,
     out: &std::path::Path,
-) -> Result<dustsph::audit::Audit, String> {
+) -> Result<(dustsph::audit::Audit, dustsph::audit::StudyReduction), String> {
     let dir = out.join("reduced");
     let red = dustsph::audit::reduce(study, runs, Some(&dir))?;
     if !red.read_back.is_empty() {
@@ -361,12 +361,12 @@ fn audit_reduced(
     }
     if !red.missing.is_empty() {
         eprintln!(
-            "{}: neither run nor reduced (their checks are missing): {}",
+            "{}: neither run nor reduced (left out of the figures; their checks are missing): {}",
             study.file.display(),
             red.missing.join(", ")
         );
     }
-    dustsph::audit::judge(study, &red)
+    Ok((dustsph::audit::judge(study, &red)?, red))
 }
 
 fn main() -> ExitCode {
@@ -497,15 +497,27 @@ fn main() -> ExitCode {
             let l = Study::load(&low, profile.as_deref()).map_err(|e| e.to_string())?;
             let h = Study::load(&high, profile.as_deref()).map_err(|e| e.to_string())?;
             let out = reports.join(profile.as_deref().unwrap_or("none"));
-            let mut audits = Vec::new();
+            let dir = out.join("reduced");
+            let mut done = Vec::new();
             for s in [&l, &h] {
                 // report mode: a failed check goes into the report
-                let a = audit_reduced(s, &runs, &out)?;
+                let (a, red) = audit_reduced(s, &runs, &out)?;
                 print!("{}", a.table());
                 println!("audit written to {}", a.write_json(s, &out)?.display());
-                audits.push(a);
+                let figs = dustsph::report::figure_reductions(s, &runs, &dir)?;
+                done.push((a, red, figs));
             }
-            let files = dustsph::report::write(&l, &h, &runs, &out, &audits)?;
+            let res: Vec<dustsph::report::StudyResults> = [&l, &h]
+                .iter()
+                .zip(&done)
+                .map(|(s, (a, red, figs))| dustsph::report::StudyResults {
+                    study: s,
+                    audit: a,
+                    reduction: red,
+                    figures: figs,
+                })
+                .collect();
+            let files = dustsph::report::write(&res[0], &res[1], &runs, &out)?;
             for f in &files {
                 println!("{}", f.display());
             }

@@ -18,7 +18,7 @@ stages:
     description: the gas alone, 8000 yr (8 orbits at 100 AU)
     setup:
       kind: disk
-      n_gas: 25000               # ~25 000 SPH particles (reading.md sect. 4)
+      n_gas: 25000               # ~25 000 SPH particles (reference/paper_reading.md sect. 1.11, 2.5)
       r_in: 0.5 AU
       r_out: 300 AU
       sigma_index: 1.5           # Sigma ∝ r^-3/2

@@ -4,7 +4,7 @@
 # at 50 AU), 1 mm grains of 1 g/cm^3 laid on the gas (dust-to-gas 0.01).
 # Midplane Stokes number Omega t_s ~ 0.2 (Epstein). Compared with the
 # terminal-velocity settling dz/dt = -Omega^2 t_s(z) z of the same grains
-# (physics.md; src/verification/dust.rs), for grains starting at |z| < 1.5 H.
+# (reference/paper_reading.md sect. 5.2; src/verification/dust.rs), for grains starting at |z| < 1.5 H.
 name: settling
 description: 1 mm dust settling in a disk column at 50 AU vs terminal-velocity settling
 setup:

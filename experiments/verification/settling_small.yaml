@@ -5,7 +5,7 @@
 # also runs 1e-4 and 1e-5), i.e. dt / t_s = 70 to 1.3e4. The drag is then
 # far stiffer than the step, and the grains must settle at the terminal
 # velocity v_z = -Omega^2 t_s z relative to the gas (Garaud et al. 2004;
-# physics.md), which the report measures against tracer grains 1000 times
+# reference/paper_reading.md sect. 5.2), which the report measures against tracer grains 1000 times
 # smaller laid beside them (src/verification/dust.rs).
 name: settling_small
 description: 9.5 um grains (Omega t_s = 2e-3) settling at the disk's Omega dt vs terminal velocity

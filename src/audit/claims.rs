@@ -1,4 +1,4 @@
-//! The paper's claims (reading.md sect. 7, claims 3-22), each recomputed
+//! The paper's claims (reference/paper_reading.md sect. 4, claims 3-22), each recomputed
 //! from the snapshot's primitives: the gas density and velocity the audit
 //! interpolates at each grain, the model's c_s and Omega, the grain's size
 //! and density. No claim reads a diagnostic the engine wrote about itself

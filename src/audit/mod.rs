@@ -83,6 +83,16 @@ pub fn tol(name: &str) -> f64 {
         .value
 }
 
+/// A measured value for a table: four decimals, or four significant
+/// digits in exponent form when that would hide it (|x| < 1e-3, >= 1e6).
+pub fn fmt_measured(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && (x.abs() < 1e-3 || x.abs() >= 1e6) {
+        format!("{x:.3e}")
+    } else {
+        format!("{x:.4}")
+    }
+}
+
 /// Outcome of one check.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -496,7 +506,7 @@ impl Audit {
             s.push_str(&format!(
                 "{:<44} {:>12}  {:<34} {:<28} {}\n",
                 c.name,
-                c.measured.map_or("-".into(), |m| format!("{m:.4}")),
+                c.measured.map_or("-".into(), fmt_measured),
                 c.expected,
                 c.tolerance.as_deref().unwrap_or("-"),
                 c.status.word()
@@ -593,21 +603,15 @@ pub const DISK_RANGE: (f64, f64) = (50.0, 200.0);
 /// A study's reductions: each run measured from the run cache where it is
 /// done there, else read back from the reductions directory.
 pub struct StudyReduction {
-    /// The relaxed gas.
-    pub relaxed: RelaxedReduction,
+    /// The relaxed gas (None when the relaxation is neither done nor
+    /// reduced: then no dust run is either, and nothing is judged).
+    pub relaxed: Option<RelaxedReduction>,
     /// The dust runs, in the study's order.
     pub runs: Vec<RunReduction>,
     /// The dust runs neither done nor reduced: label.
     pub missing: Vec<String>,
     /// The runs read back from reductions rather than measured: label.
     pub read_back: Vec<String>,
-}
-
-/// A value through JSON and back: what is judged is what a reduction
-/// file holds, to the bit, whether it was just measured or read back.
-fn through_json<T: Serialize + serde::de::DeserializeOwned>(v: &T) -> Result<T, String> {
-    let j = serde_json::to_vec(v).map_err(|e| e.to_string())?;
-    serde_json::from_slice(&j).map_err(|e| e.to_string())
 }
 
 /// A run's reduction from `dir`, if there is one of this layout for it.
@@ -648,29 +652,23 @@ pub fn reduce(study: &Study, runs: &Path, dir: Option<&Path>) -> Result<StudyRed
             .manifest()?
             .filter(|m| m.state == State::Done))
     };
-    let relaxed: RelaxedReduction =
-        match done(&relax.id)? {
-            Some(m) => {
-                let snap = snapshot_data::read(&RunDir::new(runs, &relax.id).dir.join("final.h5"))?;
-                let r = through_json(&reduction::measure_relaxed(&model, &snap, m))?;
-                if let Some(dir) = dir {
-                    reduction::write_gz(&reduction::path(dir, &relax.id, "audit"), &r)?;
-                }
-                r
+    let relaxed: Option<RelaxedReduction> = match done(&relax.id)? {
+        Some(m) => {
+            let snap = snapshot_data::read(&RunDir::new(runs, &relax.id).dir.join("final.h5"))?;
+            let r = reduction::through_json(&reduction::measure_relaxed(&model, &snap, m))?;
+            if let Some(dir) = dir {
+                reduction::write_gz(&reduction::path(dir, &relax.id, "audit"), &r)?;
             }
-            None => {
+            Some(r)
+        }
+        None => {
+            let r = read_reduction(dir, &relax.id)?;
+            if r.is_some() {
                 read_back.push(relax.label());
-                read_reduction(dir, &relax.id)?.ok_or_else(|| {
-                    format!(
-                    "the relaxation {} ({}) is neither done in the run cache {} nor reduced in {}",
-                    relax.id,
-                    study.file.display(),
-                    runs.display(),
-                    dir.map_or("(no reductions directory)".into(), |d| d.display().to_string())
-                )
-                })?
             }
-        };
+            r
+        }
+    };
     let (mut out, mut missing) = (Vec::new(), Vec::new());
     for r in study
         .runs
@@ -680,7 +678,12 @@ pub fn reduce(study: &Study, runs: &Path, dir: Option<&Path>) -> Result<StudyRed
         let label = grain_label(r.experiment.add_dust.expect("dust").grains.size);
         match (done(&r.id)?, load_dust_run(r, runs)?) {
             (Some(m), Some(d)) => {
-                let red = through_json(&reduction::measure_run(&model, &d, m, r_trust(high))?)?;
+                let red = reduction::through_json(&reduction::measure_run(
+                    &model,
+                    &d,
+                    m,
+                    r_trust(high),
+                )?)?;
                 if let Some(dir) = dir {
                     reduction::write_gz(&reduction::path(dir, &r.id, "audit"), &red)?;
                 }
@@ -721,13 +724,6 @@ pub fn judge(study: &Study, red: &StudyReduction) -> Result<Audit, String> {
         SetupConfig::Disk { n_gas, .. } => n_gas,
         _ => 0,
     };
-    let cx = Context {
-        model: &model,
-        runs: &red.runs,
-        relaxed: &red.relaxed,
-        paper_n: n_gas >= PAPER_MIN_GAS,
-        high: study.name.contains("high"),
-    };
     let mut checks: Vec<Check> = red
         .missing
         .iter()
@@ -739,6 +735,33 @@ pub fn judge(study: &Study, red: &StudyReduction) -> Result<Audit, String> {
             )
         })
         .collect();
+    let Some(relaxed) = &red.relaxed else {
+        checks.insert(
+            0,
+            not_assessable(
+                "run[relax]".into(),
+                "the relaxed gas disk",
+                "neither done in the run cache nor reduced: nothing of this study is judged",
+            ),
+        );
+        return Ok(Audit {
+            file: study.file.display().to_string(),
+            profile: study.profile.clone(),
+            tolerances_sha256: tolerances_sha256(),
+            tolerances_changed_after: Vec::new(),
+            checks,
+            coupling: Vec::new(),
+            settling: Vec::new(),
+            drift: Vec::new(),
+        });
+    };
+    let cx = Context {
+        model: &model,
+        runs: &red.runs,
+        relaxed,
+        paper_n: n_gas >= PAPER_MIN_GAS,
+        high: study.name.contains("high"),
+    };
     checks.extend(verification::checks(&cx));
     let (coupling_checks, coupling_rows) = coupling::checks(&cx);
     checks.extend(coupling_checks);
@@ -750,8 +773,7 @@ pub fn judge(study: &Study, red: &StudyReduction) -> Result<Audit, String> {
     // pre-registration: the tolerances each run was made under
     let now = tolerances_sha256();
     let mut changed = Vec::new();
-    let manifests =
-        std::iter::once(&red.relaxed.manifest).chain(red.runs.iter().map(|r| &r.manifest));
+    let manifests = std::iter::once(&relaxed.manifest).chain(red.runs.iter().map(|r| &r.manifest));
     for m in manifests {
         if m.tolerances_sha256.as_deref().is_some_and(|h| h != now) {
             changed.push(match &m.point {

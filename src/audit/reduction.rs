@@ -84,7 +84,7 @@ pub fn measure_run(
         settling: settling::measure(model, d, &at400),
         drift: drift::measure(model, d)?,
         claims: claims::measure(model, d, &last, r_trust),
-        star_mass: verification::measure_star_mass(model, d, &first),
+        star_mass: verification::measure_star_mass(model, d, &first, &last),
     })
 }
 
@@ -102,6 +102,14 @@ pub fn measure_relaxed(
         claims: claims::measure_relaxed(model, relaxed),
         state: super::disk_state::gas_state(model, relaxed),
     }
+}
+
+/// A value through JSON and back: what is judged or drawn is what a
+/// reduction file holds, to the bit, whether it was just measured or read
+/// back.
+pub fn through_json<T: Serialize + DeserializeOwned>(v: &T) -> Result<T, String> {
+    let j = serde_json::to_vec(v).map_err(|e| e.to_string())?;
+    serde_json::from_slice(&j).map_err(|e| e.to_string())
 }
 
 /// The file of run `id`'s reduction of kind `kind` (`audit`, `figures`)

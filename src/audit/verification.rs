@@ -163,8 +163,9 @@ pub struct StarMassSamples {
     pub y: Vec<f64>,
 }
 
-/// Measure the drag-free grains of a dust run (`first_gas`: the gas at
-/// each grain of `d.first`). About a star of the model's mass M (plus what
+/// Measure the drag-free grains of a dust run (`first_gas`, `last_gas`:
+/// the gas at each grain of `d.first` and `d.last`; a grain is drag-free
+/// when its t_s exceeds [`DRAG_FREE_TS_OVER_SPAN`] dust phases at both). About a star of the model's mass M (plus what
 /// it accreted) a grain's energy E = v^2/2 - G M / r is conserved; about M
 /// (1 + eps) it is E' = v^2/2 - G M (1 + eps) / r that is, and the E
 /// computed with M = E' + eps G M / r changes by eps G M (1/r_1 - 1/r_0)
@@ -176,6 +177,7 @@ pub fn measure_star_mass(
     model: &PowerLawDisk,
     d: &DustRun,
     first_gas: &[super::GasAtGrain],
+    last_gas: &[super::GasAtGrain],
 ) -> Option<StarMassSamples> {
     let span = (d.last.time_yr - d.first.time_yr) * YR;
     if span <= 0.0 {
@@ -199,6 +201,12 @@ pub fn measure_star_mass(
         let Some(&j) = at_end.get(&d.first.dust.id[i]) else {
             continue;
         };
+        // drag-free at the end too: a grain above a thin layer of gas at
+        // the start may fall into the disk and lose energy to the drag
+        // (at 25 000 gas, 36 such 1 mm grains read eps = -0.39)
+        if last_gas[j].t_s <= DRAG_FREE_TS_OVER_SPAN * span {
+            continue;
+        }
         let e0 = d.first.dust.specific_energy(i, m0);
         let e1 = d.last.dust.specific_energy(j, m1);
         x.push(

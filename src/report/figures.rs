@@ -9,10 +9,7 @@
 //! Figs. 4-6 cut a curve where it leaves the frame, and Fig. 6 counts the
 //! points it leaves out.
 
-#[path = "figure_data.rs"]
-mod figure_data;
-
-pub use figure_data::{measure, Grid, RhoZ, RunFigures, Series, VzScatter};
+pub use super::figure_data::{measure, Grid, RhoZ, RunFigures, Series, VzScatter};
 
 use crate::analytic::disk_model::{self as dm, PowerLawDisk};
 use crate::analytic::drift;

@@ -428,7 +428,7 @@ pub struct SettlingResult {
     pub omega_dt: f64,
 }
 
-/// Terminal-velocity settling (physics.md, Garaud et al. 2004):
+/// Terminal-velocity settling (reference/paper_reading.md sect. 5.2, Garaud et al. 2004):
 /// `dz/dt = -Omega^2 t_s(z) z` with the Epstein `t_s(z) = t_s0 exp(z^2/2H^2)`,
 /// integrated by RK4 from `z0` for `t`.
 pub fn terminal_settling(z0: f64, t: f64, omega: f64, ts0: f64, h: f64) -> f64 {

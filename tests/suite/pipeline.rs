@@ -301,6 +301,61 @@ fn smoke_audit_passes_with_ten_assessable_checks_and_its_table_is_stable() {
     let _ = std::fs::remove_dir_all(&reports);
 }
 
+#[test]
+fn the_audit_from_the_reductions_alone_is_the_audit_from_the_runs_to_the_byte() {
+    let (runs, _) = smoke_matrix();
+    let dir = scratch("reduced");
+    let study = Study::load(&lowres(), Some("smoke")).unwrap();
+    let fresh = dustsph::audit::reduce(&study, runs, Some(&dir)).unwrap();
+    assert!(fresh.read_back.is_empty() && fresh.missing.is_empty());
+    let a = serde_json::to_string(&dustsph::audit::judge(&study, &fresh).unwrap()).unwrap();
+    let files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    // the relaxation and the eight dust runs, one file each
+    assert_eq!(files.len(), 9, "{files:?}");
+    let bytes: Vec<Vec<u8>> = files.iter().map(|f| std::fs::read(f).unwrap()).collect();
+    // no run cache: every run is read back from its reduction
+    let empty = scratch("no_runs");
+    let back = dustsph::audit::reduce(&study, &empty, Some(&dir)).unwrap();
+    assert_eq!(back.read_back.len(), 9, "{:?}", back.read_back);
+    let b = serde_json::to_string(&dustsph::audit::judge(&study, &back).unwrap()).unwrap();
+    assert_eq!(
+        a, b,
+        "the audit from the reductions differs from the audit from the runs"
+    );
+    // measuring again writes the same bytes
+    dustsph::audit::reduce(&study, runs, Some(&dir)).unwrap();
+    for (f, b0) in files.iter().zip(&bytes) {
+        assert_eq!(&std::fs::read(f).unwrap(), b0, "{} changed", f.display());
+    }
+    // a run neither in the cache nor reduced is named, and its checks are
+    // missing from the audit, not passed
+    let mm = study
+        .runs
+        .iter()
+        .find(|r| r.label().contains("1 mm"))
+        .unwrap();
+    std::fs::remove_file(dustsph::audit::reduction::path(&dir, &mm.id, "audit")).unwrap();
+    let part = dustsph::audit::reduce(&study, &empty, Some(&dir)).unwrap();
+    assert_eq!(part.missing, vec!["1 mm".to_string()]);
+    let c = dustsph::audit::judge(&study, &part).unwrap();
+    let named: Vec<&str> = c
+        .checks
+        .iter()
+        .map(|k| k.name.as_str())
+        .filter(|n| n.contains("[1 mm"))
+        .collect();
+    assert_eq!(named, vec!["run[1 mm]"], "{}", c.table());
+    assert!(matches!(
+        c.checks[0].status,
+        dustsph::audit::Status::NotAssessable(_)
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&empty);
+}
+
 /// The fraction of pixels unlike the corner pixel, and the distinct colours.
 fn ink(path: &Path) -> (f64, usize) {
     let img = image::open(path)
