@@ -345,8 +345,9 @@ fn the_audit_from_the_reductions_alone_is_the_audit_from_the_runs_to_the_byte() 
         .checks
         .iter()
         .map(|k| k.name.as_str())
-        .filter(|n| n.contains("[1 mm"))
+        .filter(|n| n.contains("[1 mm") && !n.starts_with("analytic."))
         .collect();
+    // (the analytic references are evaluated for 1 mm whatever was run)
     assert_eq!(named, vec!["run[1 mm]"], "{}", c.table());
     assert!(matches!(
         c.checks[0].status,
