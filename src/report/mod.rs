@@ -147,6 +147,9 @@ pub fn claim_numbers(name: &str) -> Vec<u32> {
 /// checks, cause of a failure.
 fn verdict_rows(audits: &[Audit], profile: &str) -> Vec<String> {
     let found = findings();
+    let missing_runs = audits
+        .iter()
+        .any(|a| a.checks.iter().any(|c| c.name.starts_with("run[")));
     (1..=25u32)
         .map(|n| {
             let mut checks = Vec::new();
@@ -168,6 +171,8 @@ fn verdict_rows(audits: &[Audit], profile: &str) -> Vec<String> {
                     Status::NotAssessable(w) => format!("n/a: {w}"),
                     _ => "n/a".into(),
                 }
+            } else if missing_runs {
+                "n/a: no check of it in these audits (some of the studies' runs are missing, see their `run[...]` rows; reference/paper_reading.md sect. 4 names its check, if it has one)".into()
             } else {
                 "n/a: no check (a setting or a qualitative statement; reference/paper_reading.md sect. 4)".into()
             };
