@@ -100,22 +100,22 @@ pub fn peak_st(points: &[(f64, f64)]) -> Option<f64> {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Sampled {
     /// Dust minus gas median radial velocity.
-    #[serde(with = "super::reduction::nan_as_null")]
+    #[serde(with = "super::reduction::num")]
     pub measured: f64,
     /// Its bootstrap standard error.
-    #[serde(with = "super::reduction::nan_as_null")]
+    #[serde(with = "super::reduction::num")]
     pub error: f64,
     /// Nakagawa with the gas's measured eta, median over the grains.
-    #[serde(with = "super::reduction::nan_as_null")]
+    #[serde(with = "super::reduction::num")]
     pub expected: f64,
     /// The same with the model's eta.
-    #[serde(with = "super::reduction::nan_as_null")]
+    #[serde(with = "super::reduction::num")]
     pub expected_model_eta: f64,
     /// Median St.
-    #[serde(with = "super::reduction::nan_as_null")]
+    #[serde(with = "super::reduction::num")]
     pub st: f64,
     /// eta_gas / eta_model.
-    #[serde(with = "super::reduction::nan_as_null")]
+    #[serde(with = "super::reduction::num")]
     pub eta_ratio: f64,
     /// Grains in the band.
     pub n: usize,

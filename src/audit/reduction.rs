@@ -152,36 +152,82 @@ pub fn version_of(path: &Path) -> Result<u32, String> {
     Ok(read_gz::<V>(path)?.version)
 }
 
-/// serde for an f64 that may be NaN: JSON has no NaN, so it is written as
-/// null and read back as NaN.
-pub mod nan_as_null {
-    use serde::{Deserialize, Deserializer, Serializer};
+/// One f64 through serde: finite as a number, else `"NaN"`, `"inf"`,
+/// `"-inf"`.
+pub struct Num(pub f64);
 
-    /// Serialize.
-    pub fn serialize<S: Serializer>(x: &f64, s: S) -> Result<S::Ok, S::Error> {
-        if x.is_finite() {
-            s.serialize_f64(*x)
-        } else if x.is_nan() {
-            s.serialize_none()
+impl Serialize for Num {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let v = self.0;
+        if v.is_finite() {
+            s.serialize_f64(v)
+        } else if v.is_nan() {
+            s.serialize_str("NaN")
+        } else if v > 0.0 {
+            s.serialize_str("inf")
         } else {
-            s.serialize_str(if *x > 0.0 { "inf" } else { "-inf" })
+            s.serialize_str("-inf")
         }
     }
+}
 
-    /// Deserialize.
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-        #[derive(Deserialize)]
-        #[serde(untagged)]
-        enum F {
-            N(f64),
-            S(String),
-            Null(()),
+impl<'de> Deserialize<'de> for Num {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl serde::de::Visitor<'_> for V {
+            type Value = Num;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a number or \"NaN\", \"inf\", \"-inf\"")
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<Num, E> {
+                Ok(Num(v))
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<Num, E> {
+                Ok(Num(v as f64))
+            }
+            fn visit_u64<E>(self, v: u64) -> Result<Num, E> {
+                Ok(Num(v as f64))
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Num, E> {
+                match v {
+                    "NaN" => Ok(Num(f64::NAN)),
+                    "inf" => Ok(Num(f64::INFINITY)),
+                    "-inf" => Ok(Num(f64::NEG_INFINITY)),
+                    _ => Err(E::invalid_value(serde::de::Unexpected::Str(v), &self)),
+                }
+            }
         }
-        Ok(match Option::<F>::deserialize(d)? {
-            Some(F::N(x)) => x,
-            Some(F::S(s)) if s == "inf" => f64::INFINITY,
-            Some(F::S(s)) if s == "-inf" => f64::NEG_INFINITY,
-            _ => f64::NAN,
-        })
+        d.deserialize_any(V)
+    }
+}
+
+/// `#[serde(with)]` for an f64 ([`Num`]).
+pub mod num {
+    use super::Num;
+    use serde::{Deserialize, Serialize};
+    /// Serialize.
+    pub fn serialize<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+        Num(*v).serialize(s)
+    }
+    /// Deserialize.
+    pub fn deserialize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        Ok(Num::deserialize(d)?.0)
+    }
+}
+
+/// `#[serde(with)]` for a `Vec<f64>` ([`Num`] each).
+pub mod nums {
+    use super::Num;
+    use serde::Deserialize;
+    /// Serialize.
+    pub fn serialize<S: serde::Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(v.iter().map(|&x| Num(x)))
+    }
+    /// Deserialize.
+    pub fn deserialize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+        Ok(Vec::<Num>::deserialize(d)?
+            .into_iter()
+            .map(|n| n.0)
+            .collect())
     }
 }

@@ -26,19 +26,19 @@ pub struct Grid {
     /// Cells along y.
     pub ny: usize,
     /// Left edge, AU.
-    #[serde(with = "num")]
+    #[serde(with = "crate::audit::reduction::num")]
     pub x0_au: f64,
     /// Right edge, AU.
-    #[serde(with = "num")]
+    #[serde(with = "crate::audit::reduction::num")]
     pub x1_au: f64,
     /// Bottom edge, AU.
-    #[serde(with = "num")]
+    #[serde(with = "crate::audit::reduction::num")]
     pub y0_au: f64,
     /// Top edge, AU.
-    #[serde(with = "num")]
+    #[serde(with = "crate::audit::reduction::num")]
     pub y1_au: f64,
     /// `nx * ny` values, cell (i, j) at `j * nx + i`.
-    #[serde(with = "nums")]
+    #[serde(with = "crate::audit::reduction::nums")]
     pub values: Vec<f64>,
 }
 
@@ -77,10 +77,10 @@ impl Grid {
 #[serde(deny_unknown_fields)]
 pub struct Series {
     /// Abscissae.
-    #[serde(with = "nums")]
+    #[serde(with = "crate::audit::reduction::nums")]
     pub x: Vec<f64>,
     /// Ordinates.
-    #[serde(with = "nums")]
+    #[serde(with = "crate::audit::reduction::nums")]
     pub y: Vec<f64>,
 }
 
@@ -96,7 +96,7 @@ impl Series {
 #[serde(deny_unknown_fields)]
 pub struct RhoZ {
     /// Years after the dust was added.
-    #[serde(with = "num")]
+    #[serde(with = "crate::audit::reduction::num")]
     pub t_yr: f64,
     /// x: z, AU; y: azimuthally averaged rho_d, g/cm^3.
     pub rho_d_g_cm3: Series,
@@ -108,13 +108,13 @@ pub struct RhoZ {
 #[serde(deny_unknown_fields)]
 pub struct VzScatter {
     /// Years after the dust was added.
-    #[serde(with = "num")]
+    #[serde(with = "crate::audit::reduction::num")]
     pub t_yr: f64,
     /// Each grain's height, AU.
-    #[serde(with = "nums")]
+    #[serde(with = "crate::audit::reduction::nums")]
     pub z_au: Vec<f64>,
     /// Each grain's v_z, m/s.
-    #[serde(with = "nums")]
+    #[serde(with = "crate::audit::reduction::nums")]
     pub vz_m_s: Vec<f64>,
     /// x: z, AU; y: the terminal v_z = -z Omega^2 t_s (eq. 22) at R = 150 AU,
     /// m/s, with t_s from eq. 19 at the simulated gas density and the
@@ -131,10 +131,10 @@ pub struct RunFigures {
     /// `1 mm`.
     pub label: String,
     /// Grain radius, cm.
-    #[serde(with = "num")]
+    #[serde(with = "crate::audit::reduction::num")]
     pub size_cm: f64,
     /// Years of dust phase at the last output.
-    #[serde(with = "num")]
+    #[serde(with = "crate::audit::reduction::num")]
     pub dust_yr: f64,
     /// Fig. 1: rho_d in the midplane (z = 0) at the last output, g/cm^3, on
     /// x, y in AU.
@@ -265,81 +265,5 @@ fn vz_scatter(model: &PowerLawDisk, run: &DustRun) -> VzScatter {
         z_au,
         vz_m_s,
         eq22_m_s: Series { x: z, y: v },
-    }
-}
-
-/// One f64 through serde: finite as a number, else `"NaN"`, `"inf"`,
-/// `"-inf"`.
-struct Num(f64);
-
-impl Serialize for Num {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let v = self.0;
-        if v.is_finite() {
-            s.serialize_f64(v)
-        } else if v.is_nan() {
-            s.serialize_str("NaN")
-        } else if v > 0.0 {
-            s.serialize_str("inf")
-        } else {
-            s.serialize_str("-inf")
-        }
-    }
-}
-
-impl<'de> Deserialize<'de> for Num {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl serde::de::Visitor<'_> for V {
-            type Value = Num;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a number or \"NaN\", \"inf\", \"-inf\"")
-            }
-            fn visit_f64<E>(self, v: f64) -> Result<Num, E> {
-                Ok(Num(v))
-            }
-            fn visit_i64<E>(self, v: i64) -> Result<Num, E> {
-                Ok(Num(v as f64))
-            }
-            fn visit_u64<E>(self, v: u64) -> Result<Num, E> {
-                Ok(Num(v as f64))
-            }
-            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Num, E> {
-                match v {
-                    "NaN" => Ok(Num(f64::NAN)),
-                    "inf" => Ok(Num(f64::INFINITY)),
-                    "-inf" => Ok(Num(f64::NEG_INFINITY)),
-                    _ => Err(E::invalid_value(serde::de::Unexpected::Str(v), &self)),
-                }
-            }
-        }
-        d.deserialize_any(V)
-    }
-}
-
-/// `#[serde(with)]` for an f64 ([`Num`]).
-mod num {
-    use super::Num;
-    use serde::{Deserialize, Serialize};
-    pub fn serialize<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
-        Num(*v).serialize(s)
-    }
-    pub fn deserialize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-        Ok(Num::deserialize(d)?.0)
-    }
-}
-
-/// `#[serde(with)]` for a `Vec<f64>` ([`Num`] each).
-mod nums {
-    use super::Num;
-    use serde::Deserialize;
-    pub fn serialize<S: serde::Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
-        s.collect_seq(v.iter().map(|&x| Num(x)))
-    }
-    pub fn deserialize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
-        Ok(Vec::<Num>::deserialize(d)?
-            .into_iter()
-            .map(|n| n.0)
-            .collect())
     }
 }

@@ -572,3 +572,28 @@ pub fn write(
     files.push(hp);
     Ok(files)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::claim_numbers;
+
+    #[test]
+    fn a_check_name_gives_the_claims_it_is_about() {
+        assert_eq!(claim_numbers("claim4.rho_gas_max"), vec![4]);
+        assert_eq!(claim_numbers("claim11-13"), vec![11, 12, 13]);
+        assert_eq!(claim_numbers("claim20.vz_vs_z[1 mm]"), vec![20]);
+        assert!(claim_numbers("coupling_rate[1 mm, 20-300 AU]").is_empty());
+        assert!(claim_numbers("claims").is_empty());
+    }
+
+    #[test]
+    fn the_findings_file_parses_and_names_known_studies() {
+        for f in super::findings() {
+            assert!(
+                ["lowres", "highres", "drift_peak"].contains(&f.study.as_str()),
+                "{f:?}"
+            );
+            assert!(!f.cause.is_empty() && !f.measured_by.is_empty(), "{f:?}");
+        }
+    }
+}
