@@ -173,6 +173,17 @@ pub(crate) fn not_assessable(name: String, what: &str, why: &str) -> Check {
     }
 }
 
+/// The checks pooled over every size of a study (judged only when none is
+/// missing).
+pub const POOLED: [&str; 6] = [
+    "claim3.",
+    "claim4.epstein_fraction",
+    "unbound[",
+    "claim17.",
+    "drift_peak_st[",
+    "claim18.",
+];
+
 /// The paper's particle count, below which the resolution claims are not
 /// assessed.
 pub const PAPER_MIN_GAS: usize = 25_000;
@@ -655,7 +666,7 @@ pub fn reduce(study: &Study, runs: &Path, dir: Option<&Path>) -> Result<StudyRed
     let relaxed: Option<RelaxedReduction> = match done(&relax.id)? {
         Some(m) => {
             let snap = snapshot_data::read(&RunDir::new(runs, &relax.id).dir.join("final.h5"))?;
-            let r = reduction::through_json(&reduction::measure_relaxed(&model, &snap, m))?;
+            let r = reduction::through_encoding(&reduction::measure_relaxed(&model, &snap, m))?;
             if let Some(dir) = dir {
                 reduction::write_gz(&reduction::path(dir, &relax.id, "audit"), &r)?;
             }
@@ -678,7 +689,7 @@ pub fn reduce(study: &Study, runs: &Path, dir: Option<&Path>) -> Result<StudyRed
         let label = grain_label(r.experiment.add_dust.expect("dust").grains.size);
         match (done(&r.id)?, load_dust_run(r, runs)?) {
             (Some(m), Some(d)) => {
-                let red = reduction::through_json(&reduction::measure_run(
+                let red = reduction::through_encoding(&reduction::measure_run(
                     &model,
                     &d,
                     m,
@@ -770,6 +781,22 @@ pub fn judge(study: &Study, red: &StudyReduction) -> Result<Audit, String> {
     let (drift_checks, drift_rows) = drift::checks(&cx);
     checks.extend(drift_checks);
     checks.extend(claims::checks(&cx));
+    // a check pooled over the sizes (a maximum, a fraction, a peak) is not
+    // judged on a matrix with sizes missing: its value is reported
+    if !red.missing.is_empty() {
+        let why = format!(
+            "pooled over the study's sizes, and {} of them are missing ({})",
+            red.missing.len(),
+            red.missing.join(", ")
+        );
+        for c in &mut checks {
+            if POOLED.iter().any(|p| c.name.starts_with(p))
+                && !matches!(c.status, Status::NotAssessable(_))
+            {
+                c.status = Status::NotAssessable(why.clone());
+            }
+        }
+    }
     // pre-registration: the tolerances each run was made under
     let now = tolerances_sha256();
     let mut changed = Vec::new();

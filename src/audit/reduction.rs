@@ -1,7 +1,8 @@
 //! The reduced results of a run: everything the audit's checks read of
 //! it, measured once from its snapshots ([`measure_run`],
-//! [`measure_relaxed`]) and kept as a small gzipped JSON file beside the
-//! report (`<reports>/<profile>/reduced/<run id>.audit.json.gz`). The
+//! [`measure_relaxed`]) and kept as a small gzipped CBOR file beside the
+//! report (`<reports>/<profile>/reduced/<run id>.audit.cbor.gz`: CBOR,
+//! which carries f32 and f64 exactly, NaN and infinities included). The
 //! checks are judged from these ([`super::judge`]) whether they were just
 //! measured or read back, so a study whose runs are gone is re-audited
 //! from its committed reductions to the same bytes.
@@ -19,7 +20,7 @@ use std::path::{Path, PathBuf};
 
 /// The layout of the reductions; a reduction of another version is not
 /// read (rerun the audit from the runs to remake it).
-pub const REDUCTION_VERSION: u32 = 1;
+pub const REDUCTION_VERSION: u32 = 2;
 
 /// One dust run, reduced.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -28,6 +29,9 @@ pub struct RunReduction {
     pub version: u32,
     /// The run's manifest (provenance: config, commit, wall time).
     pub manifest: Manifest,
+    /// The commit of the code that measured it (`git describe`): a
+    /// reduction read back was measured by this code, whatever judges it.
+    pub measured_at: String,
     /// Grain size label, `1 mm`.
     pub label: String,
     /// Grain radius, cm.
@@ -53,6 +57,8 @@ pub struct RelaxedReduction {
     pub version: u32,
     /// The relaxation's manifest.
     pub manifest: Manifest,
+    /// The commit of the code that measured it.
+    pub measured_at: String,
     /// Gas particles.
     pub n_gas: usize,
     /// The EOS check's measurement.
@@ -77,6 +83,7 @@ pub fn measure_run(
     Ok(RunReduction {
         version: REDUCTION_VERSION,
         manifest,
+        measured_at: crate::pipeline::cache::current_commit(),
         label: d.label.clone(),
         size_cm: d.size_cm,
         dust_yr: d.dust_yr,
@@ -97,6 +104,7 @@ pub fn measure_relaxed(
     RelaxedReduction {
         version: REDUCTION_VERSION,
         manifest,
+        measured_at: crate::pipeline::cache::current_commit(),
         n_gas: relaxed.gas.len(),
         eos: verification::measure_eos(model, relaxed),
         claims: claims::measure_relaxed(model, relaxed),
@@ -104,27 +112,32 @@ pub fn measure_relaxed(
     }
 }
 
-/// A value through JSON and back: what is judged or drawn is what a
-/// reduction file holds, to the bit, whether it was just measured or read
-/// back.
-pub fn through_json<T: Serialize + DeserializeOwned>(v: &T) -> Result<T, String> {
-    let j = serde_json::to_vec(v).map_err(|e| e.to_string())?;
-    serde_json::from_slice(&j).map_err(|e| e.to_string())
+fn to_cbor<T: Serialize>(v: &T) -> Result<Vec<u8>, String> {
+    let mut b = Vec::new();
+    ciborium::into_writer(v, &mut b).map_err(|e| format!("encoding a reduction: {e}"))?;
+    Ok(b)
+}
+
+/// A value through its encoding and back: what is judged or drawn is what
+/// a reduction file holds, to the bit, whether it was just measured or
+/// read back.
+pub fn through_encoding<T: Serialize + DeserializeOwned>(v: &T) -> Result<T, String> {
+    ciborium::from_reader(&to_cbor(v)?[..]).map_err(|e| format!("decoding a reduction: {e}"))
 }
 
 /// The file of run `id`'s reduction of kind `kind` (`audit`, `figures`)
 /// in `dir`.
 pub fn path(dir: &Path, id: &str, kind: &str) -> PathBuf {
-    dir.join(format!("{id}.{kind}.json.gz"))
+    dir.join(format!("{id}.{kind}.cbor.gz"))
 }
 
-/// Write `value` as gzipped JSON to `path` (atomic; the same value gives
+/// Write `value` as gzipped CBOR to `path` (atomic; the same value gives
 /// the same bytes: no time stamp in the gzip header).
 pub fn write_gz<T: Serialize>(path: &Path, value: &T) -> Result<(), String> {
     if let Some(d) = path.parent() {
         std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
     }
-    let json = serde_json::to_vec(value).map_err(|e| e.to_string())?;
+    let json = to_cbor(value)?;
     let mut enc = flate2::GzBuilder::new()
         .mtime(0)
         .write(Vec::new(), flate2::Compression::best());
@@ -133,14 +146,14 @@ pub fn write_gz<T: Serialize>(path: &Path, value: &T) -> Result<(), String> {
     crate::io::atomic::write_bytes(path, &bytes)
 }
 
-/// Read gzipped JSON written by [`write_gz`].
+/// Read gzipped CBOR written by [`write_gz`].
 pub fn read_gz<T: DeserializeOwned>(path: &Path) -> Result<T, String> {
     let f = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut s = String::new();
+    let mut b = Vec::new();
     flate2::read::GzDecoder::new(f)
-        .read_to_string(&mut s)
+        .read_to_end(&mut b)
         .map_err(|e| format!("{}: {e}", path.display()))?;
-    serde_json::from_str(&s).map_err(|e| format!("{}: {e}", path.display()))
+    ciborium::from_reader(&b[..]).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// The version of a reduction file, read without its body's layout.
@@ -229,5 +242,34 @@ pub mod nums {
             .into_iter()
             .map(|n| n.0)
             .collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn non_finite_samples_survive_the_encoding_bit_for_bit() {
+        let g = settling::Grain {
+            r: f32::NAN,
+            slip_z: f32::INFINITY,
+            support: -0.0,
+            garaud: f32::MIN_POSITIVE,
+            resolved: true,
+        };
+        let back = through_encoding(&g).unwrap();
+        assert_eq!(back.r.to_bits(), g.r.to_bits());
+        assert_eq!(back.slip_z, f32::INFINITY);
+        assert_eq!(back.support.to_bits(), (-0.0f32).to_bits());
+        assert_eq!(back.garaud, f32::MIN_POSITIVE);
+        let m = verification::StarMassSamples {
+            x: vec![f64::NAN, 1.0 / 3.0, f64::NEG_INFINITY],
+            y: vec![1e-300, -2.5e300, 0.1 + 0.2],
+        };
+        let b = through_encoding(&m).unwrap();
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&b.x), bits(&m.x));
+        assert_eq!(bits(&b.y), bits(&m.y));
     }
 }

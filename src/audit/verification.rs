@@ -94,7 +94,7 @@ pub fn checks(cx: &Context) -> Vec<Check> {
         let t = tol("audit_star_mass");
         checks.push(check(
             format!("star_mass[{}, drag-free]", d.label),
-            "the star's mass the drag-free grains orbit (t_s > 1000 x the dust phase), relative to the model's, minus 1: LAD slope of each grain's change of E = v^2/2 - G M / r on G M (1/r_1 - 1/r_0), dust added to end",
+            "the star's mass the drag-free grains orbit (t_s > 1000 x the dust phase at its start and at its end), relative to the model's, minus 1: LAD slope of each grain's change of E = v^2/2 - G M / r on G M (1/r_1 - 1/r_0), dust added to end",
             eps,
             format!("0 +- {t} (95% interval [{lo:.1e}, {hi:.1e}], {} grains)", x.len()),
             "audit_star_mass",
@@ -204,7 +204,7 @@ pub fn measure_star_mass(
         // drag-free at the end too: a grain above a thin layer of gas at
         // the start may fall into the disk and lose energy to the drag
         // (at 25 000 gas, 36 such 1 mm grains read eps = -0.39)
-        if last_gas[j].t_s <= DRAG_FREE_TS_OVER_SPAN * span {
+        if !(last_gas[j].t_s > DRAG_FREE_TS_OVER_SPAN * span) {
             continue;
         }
         let e0 = d.first.dust.specific_energy(i, m0);

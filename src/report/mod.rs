@@ -231,7 +231,7 @@ fn gas_state_rows(study: &str, red: &audit::StudyReduction) -> Vec<String> {
         .collect()
 }
 
-/// One dust run's figure data in a reduction file (`<id>.figures.json.gz`).
+/// One dust run's figure data in a reduction file (`<id>.figures.cbor.gz`).
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct FigureReduction {
     /// [`audit::reduction::REDUCTION_VERSION`].
@@ -259,7 +259,7 @@ pub fn figure_reductions(
         let p = red::path(dir, &r.id, "figures");
         match audit::load_dust_run(r, runs)? {
             Some(d) => {
-                let f = red::through_json(&FigureReduction {
+                let f = red::through_encoding(&FigureReduction {
                     version: REDUCTION_VERSION,
                     figures: figures::measure(&model, &d)?,
                 })?;
@@ -397,9 +397,9 @@ pub fn write(
         let manifests = red
             .relaxed
             .iter()
-            .map(|r| &r.manifest)
-            .chain(red.runs.iter().map(|r| &r.manifest));
-        for m in manifests {
+            .map(|r| (&r.manifest, &r.measured_at))
+            .chain(red.runs.iter().map(|r| (&r.manifest, &r.measured_at)));
+        for (m, measured_at) in manifests {
             if !seen.insert(m.id.clone()) {
                 continue;
             }
@@ -416,9 +416,9 @@ pub fn write(
                 m.wall_s,
                 m.commit,
                 if read_back.contains(&label) {
-                    "committed reduction"
+                    format!("committed reduction, measured at {measured_at}")
                 } else {
-                    "run cache"
+                    "run cache".to_string()
                 }
             ));
         }
