@@ -330,7 +330,7 @@ audit_claim17_factor:
 audit_star_mass:
   value: 5.0e-3
   source: "the star's mass the drag-free grains (t_s > 1000 x the dust phase, outside 20 AU) orbit, relative to the disk model's: LAD slope of each grain's change of E = v^2/2 - G M / r about the model's star (with what it accreted) between the dust's addition and the end, on G M (1/r_1 - 1/r_0), bootstrap interval; unmutated mutation profile: -1.6e-3 [-2.1e-3, -5e-4] (10 m, 269 grains), -2.2e-3 [-5.1e-3, 2.3e-3] (1 m); the engine's star x 1.01 reads +8.2e-3"
-  reason: "the star takes the gas's impulses, so the star-centred frame is not inertial at ~1e-3 (the measured offset); 5e-3 admits it and fails a star 1% heavier inside the engine's gravity (the mutation matrix's star_mass_x1p01)"
+  reason: "the star takes the gas's impulses, so the star-centred frame is not inertial at ~1e-3 (the measured offset); 5e-3 admits it and fails a star 1% heavier inside the engine's gravity (the mutation matrix's star_mass_x1p01). Judged on the whole 95% interval lying within +-5e-3, and only where its half-width is below 5e-3 (else reported): at 25 000 gas the 10 cm run's 234 drag-free grains read -6.0e-3 [-1.2e-2, 1.1e-2], an interval that decides nothing (grains drag-free at both ends of the dust phase since issue 22)"
 audit_eos_sound_speed:
   value: 1.0e-6
   source: "the relaxed gas's SoundSpeed (the engine's locally isothermal EOS at each particle) against the disk model's c_s(r) = c0 (r/r0)^-q at the particle's cylindrical radius about the star (src/analytic/disk_model.rs), about the coordinate origin where the engine's EOS is centred (as Phantom's ieos = 3); measured 2.2e-16 on the mutation profile's relaxed disk (about the star, which moved 0.04 AU in the relaxation: 8.3e-3 at 0.8 AU)"

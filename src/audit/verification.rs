@@ -92,14 +92,34 @@ pub fn checks(cx: &Context) -> Vec<Check> {
         let (eps, lo, hi) =
             super::stats::lad_slope_interval(x, y, 200, super::stats::seed_for(11, d.size_cm));
         let t = tol("audit_star_mass");
-        checks.push(check(
-            format!("star_mass[{}, drag-free]", d.label),
-            "the star's mass the drag-free grains orbit (t_s > 1000 x the dust phase at its start and at its end), relative to the model's, minus 1: LAD slope of each grain's change of E = v^2/2 - G M / r on G M (1/r_1 - 1/r_0), dust added to end",
-            eps,
-            format!("0 +- {t} (95% interval [{lo:.1e}, {hi:.1e}], {} grains)", x.len()),
-            "audit_star_mass",
-            eps.abs() < t,
-        ));
+        let name = format!("star_mass[{}, drag-free]", d.label);
+        let what = "the star's mass the drag-free grains orbit (t_s > 1000 x the dust phase at its start and at its end), relative to the model's, minus 1: LAD slope of each grain's change of E = v^2/2 - G M / r on G M (1/r_1 - 1/r_0), dust added to end";
+        let expected = format!(
+            "0 +- {t}, whole 95% interval [{lo:.1e}, {hi:.1e}] ({} grains)",
+            x.len()
+        );
+        // judged only where the measurement resolves the tolerance: an
+        // interval wider than it decides nothing either way
+        checks.push(if 0.5 * (hi - lo) > t {
+            Check {
+                expected,
+                ..super::reported(
+                    name,
+                    what,
+                    "the 95% interval is wider than the tolerance: too few drag-free grains to resolve it",
+                    eps,
+                )
+            }
+        } else {
+            check(
+                name,
+                what,
+                eps,
+                expected,
+                "audit_star_mass",
+                lo >= -t && hi <= t,
+            )
+        });
     }
     checks
 }
@@ -204,7 +224,8 @@ pub fn measure_star_mass(
         // drag-free at the end too: a grain above a thin layer of gas at
         // the start may fall into the disk and lose energy to the drag
         // (at 25 000 gas, 36 such 1 mm grains read eps = -0.39)
-        if !(last_gas[j].t_s > DRAG_FREE_TS_OVER_SPAN * span) {
+        let drag_free_at_end = last_gas[j].t_s > DRAG_FREE_TS_OVER_SPAN * span;
+        if !drag_free_at_end {
             continue;
         }
         let e0 = d.first.dust.specific_energy(i, m0);

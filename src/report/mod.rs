@@ -141,6 +141,37 @@ pub fn claim_numbers(name: &str) -> Vec<u32> {
     }
 }
 
+/// The claims no check is about (settings, or statements without a
+/// number: reference/paper_reading.md sect. 4).
+const NO_CHECK: [u32; 5] = [1, 2, 23, 24, 25];
+
+/// The failed checks that are about no claim, with their measured causes:
+/// Markdown rows (study: check, cause).
+fn other_failures(audits: &[Audit], profile: &str) -> Vec<String> {
+    let found = findings();
+    let mut rows = Vec::new();
+    for a in audits {
+        let st = study_of(a);
+        for c in &a.checks {
+            if c.status == Status::Fail && claim_numbers(&c.name).is_empty() {
+                let cause = found
+                    .iter()
+                    .find(|f| c.name.starts_with(&f.check) && f.study == st && f.profile == profile)
+                    .map_or("cause not yet measured".to_string(), |f| {
+                        format!("{} (measured by {})", f.cause, f.measured_by)
+                    });
+                rows.push(format!(
+                    "| {st} | {} | {} | {} |",
+                    c.name,
+                    c.measured.map_or("-".into(), fmt_measured),
+                    cause.replace('|', "/")
+                ));
+            }
+        }
+    }
+    rows
+}
+
 /// The verdict on each of the paper's 25 claims over the audits: FAIL if a
 /// check of it failed, pass if one passed and none failed, else not
 /// assessable with the checks' reason. Markdown rows: claim, verdict,
@@ -171,6 +202,8 @@ fn verdict_rows(audits: &[Audit], profile: &str) -> Vec<String> {
                     Status::NotAssessable(w) => format!("n/a: {w}"),
                     _ => "n/a".into(),
                 }
+            } else if NO_CHECK.contains(&n) {
+                "n/a: no check (a setting or a qualitative statement; reference/paper_reading.md sect. 4)".into()
             } else if missing_runs {
                 "n/a: no check of it in these audits (some of the studies' runs are missing, see their `run[...]` rows; reference/paper_reading.md sect. 4 names its check, if it has one)".into()
             } else {
@@ -472,6 +505,18 @@ pub fn write(
     }
     md.push('\n');
     html.push_str("</table>");
+    let other = other_failures(audits, &profile);
+    if !other.is_empty() {
+        md.push_str("**The failed checks about no claim**, with their measured causes:\n\n| study | check | measured | cause |\n| --- | --- | --- | --- |\n");
+        html.push_str("<p><b>The failed checks about no claim</b>, with their measured causes:</p><table><tr><th>study</th><th>check</th><th>measured</th><th>cause</th></tr>");
+        for r in &other {
+            md.push_str(r);
+            md.push('\n');
+            html.push_str(&html_row(r));
+        }
+        md.push('\n');
+        html.push_str("</table>");
+    }
     // the relaxed gas disk
     md.push_str("## The gas disk after the relaxation\n\nPer radial bin, about the star: the particles' velocity dispersion over the model's c_s (the SPH noise the paper calls \"velocity dispersion\"), the layer's rms z and the median h over the model's H, and the rotation's lag `1 - <v_phi / v_K(R, z)>`.\n\n| study | R [AU] | gas | sigma_vR/c_s | sigma_vz/c_s | z_rms/H | h/H | lag |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n");
     html.push_str("<h2>The gas disk after the relaxation</h2><table><tr><th>study</th><th>R [AU]</th><th>gas</th><th>sigma_vR/c_s</th><th>sigma_vz/c_s</th><th>z_rms/H</th><th>h/H</th><th>lag</th></tr>");
