@@ -74,6 +74,16 @@ fn audit_rows(a: &Audit, prefixes: &[&str]) -> Vec<String> {
         .collect()
 }
 
+/// Markdown table rows appended to the Markdown and, as HTML rows, to the
+/// HTML.
+fn push_rows(md: &mut String, html: &mut String, rows: &[String]) {
+    for r in rows {
+        md.push_str(r);
+        md.push('\n');
+        html.push_str(&html_row(r));
+    }
+}
+
 /// A markdown table row as an HTML row (a failed check in red).
 fn html_row(md_row: &str) -> String {
     let mut h = String::from("<tr>");
@@ -141,6 +151,15 @@ pub fn claim_numbers(name: &str) -> Vec<u32> {
     }
 }
 
+/// The measured cause of a failed check of study `st` at `profile`, in
+/// words (with what measured it), if `reference/findings.yaml` has one.
+fn cause_of(found: &[Finding], c: &audit::Check, st: &str, profile: &str) -> Option<String> {
+    found
+        .iter()
+        .find(|f| c.name.starts_with(&f.check) && f.study == st && f.profile == profile)
+        .map(|f| format!("{} (measured by {})", f.cause, f.measured_by))
+}
+
 /// The claims no check is about (settings, or statements without a
 /// number: reference/paper_reading.md sect. 4).
 const NO_CHECK: [u32; 5] = [1, 2, 23, 24, 25];
@@ -154,12 +173,8 @@ fn other_failures(audits: &[Audit], profile: &str) -> Vec<String> {
         let st = study_of(a);
         for c in &a.checks {
             if c.status == Status::Fail && claim_numbers(&c.name).is_empty() {
-                let cause = found
-                    .iter()
-                    .find(|f| c.name.starts_with(&f.check) && f.study == st && f.profile == profile)
-                    .map_or("cause not yet measured".to_string(), |f| {
-                        format!("{} (measured by {})", f.cause, f.measured_by)
-                    });
+                let cause = cause_of(&found, c, &st, profile)
+                    .unwrap_or_else(|| "cause not yet measured".to_string());
                 rows.push(format!(
                     "| {st} | {} | {} | {} |",
                     c.name,
@@ -226,12 +241,9 @@ fn verdict_rows(audits: &[Audit], profile: &str) -> Vec<String> {
             let causes: Vec<String> = failed
                 .iter()
                 .map(|(st, c)| {
-                    found
-                        .iter()
-                        .find(|f| c.name.starts_with(&f.check) && &f.study == st && f.profile == profile)
-                        .map_or(format!("{}: cause not yet measured", c.name), |f| {
-                            format!("{}: {} (measured by {})", c.name, f.cause, f.measured_by)
-                        })
+                    let cause = cause_of(&found, c, st, profile)
+                        .unwrap_or_else(|| "cause not yet measured".to_string());
+                    format!("{}: {cause}", c.name)
                 })
                 .collect();
             format!(
@@ -498,22 +510,14 @@ pub fn write(
     let vrows = verdict_rows(audits, &profile);
     md.push_str("## The paper's claims\n\nEach claim of `reference/paper_reading.md` sect. 4 with the verdict of its checks over both studies: FAIL if one failed, pass if one passed and none failed, else not assessable with why; a failure's measured cause from `reference/findings.yaml`.\n\n| claim | verdict | checks | cause of a failure |\n| --- | --- | --- | --- |\n");
     html.push_str("<h2>The paper's claims</h2><table><tr><th>claim</th><th>verdict</th><th>checks</th><th>cause of a failure</th></tr>");
-    for r in &vrows {
-        md.push_str(r);
-        md.push('\n');
-        html.push_str(&html_row(r));
-    }
+    push_rows(&mut md, &mut html, &vrows);
     md.push('\n');
     html.push_str("</table>");
     let other = other_failures(audits, &profile);
     if !other.is_empty() {
         md.push_str("**The failed checks about no claim**, with their measured causes:\n\n| study | check | measured | cause |\n| --- | --- | --- | --- |\n");
         html.push_str("<p><b>The failed checks about no claim</b>, with their measured causes:</p><table><tr><th>study</th><th>check</th><th>measured</th><th>cause</th></tr>");
-        for r in &other {
-            md.push_str(r);
-            md.push('\n');
-            html.push_str(&html_row(r));
-        }
+        push_rows(&mut md, &mut html, &other);
         md.push('\n');
         html.push_str("</table>");
     }
@@ -521,11 +525,7 @@ pub fn write(
     md.push_str("## The gas disk after the relaxation\n\nPer radial bin, about the star: the particles' velocity dispersion over the model's c_s (the SPH noise the paper calls \"velocity dispersion\"), the layer's rms z and the median h over the model's H, and the rotation's lag `1 - <v_phi / v_K(R, z)>`.\n\n| study | R [AU] | gas | sigma_vR/c_s | sigma_vz/c_s | z_rms/H | h/H | lag |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n");
     html.push_str("<h2>The gas disk after the relaxation</h2><table><tr><th>study</th><th>R [AU]</th><th>gas</th><th>sigma_vR/c_s</th><th>sigma_vz/c_s</th><th>z_rms/H</th><th>h/H</th><th>lag</th></tr>");
     for (st, red) in [(low, low_reduction), (high, high_s.reduction)] {
-        for r in gas_state_rows(&st.name, red) {
-            md.push_str(&r);
-            md.push('\n');
-            html.push_str(&html_row(&r));
-        }
+        push_rows(&mut md, &mut html, &gas_state_rows(&st.name, red));
     }
     md.push('\n');
     html.push_str("</table>");
