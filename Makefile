@@ -19,20 +19,24 @@ deps:
 	fi
 	@command -v $(CARGO) >/dev/null 2>&1 || { echo "deps: cargo not found: install the Rust toolchain (rustup) first"; exit 1; }
 
-# Python for the test that reads a snapshot with h5py: pip first (user, then
-# past PEP 668), apt's python3-h5py as the fallback.
+# Python for the tests that read snapshots as users do: h5py, yt, pynbody
+# and sarracen (which needs scikit-learn). pip first (user, then past PEP
+# 668); apt's python3-h5py is the fallback for h5py alone.
+PYMODULES = h5py yt pynbody sarracen sklearn
 pydeps:
-	@if python3 -c 'import h5py' 2>/dev/null; then \
-	  echo "pydeps: h5py found"; \
+	@missing=""; for m in $(PYMODULES); do python3 -c "import $$m" 2>/dev/null || missing="$$missing $$m"; done; \
+	if [ -z "$$missing" ]; then \
+	  echo "pydeps: $(PYMODULES) found"; \
 	else \
+	  pkgs=$$(echo $$missing | sed 's/sklearn/scikit-learn/'); \
 	  if ! python3 -m pip --version >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then \
 	    $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-pip; \
 	  fi; \
-	  echo "pydeps: installing h5py through pip"; \
-	  python3 -m pip install --quiet --user h5py 2>/dev/null \
-	    || python3 -m pip install --quiet --user --break-system-packages h5py 2>/dev/null \
-	    || { command -v apt-get >/dev/null 2>&1 && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-h5py; } \
-	    || { echo "pydeps: could not install h5py (pip install h5py)"; exit 1; }; \
+	  echo "pydeps: installing $$pkgs through pip"; \
+	  python3 -m pip install --quiet --user $$pkgs 2>/dev/null \
+	    || python3 -m pip install --quiet --user --break-system-packages $$pkgs 2>/dev/null \
+	    || { command -v apt-get >/dev/null 2>&1 && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-h5py python3-sklearn && python3 -m pip install --quiet --user --break-system-packages yt pynbody sarracen; } \
+	    || { echo "pydeps: could not install $$pkgs (pip install $$pkgs)"; exit 1; }; \
 	fi
 
 # The paper's two matrices at PROFILE (quick by default: minutes on 2 cores)
@@ -74,16 +78,19 @@ else
 	@echo "reproduce: report in $(OUT)/$(PROFILE)/index.html (and report.md); verification errors in $(OUT)/verification.txt"
 endif
 
-# headless Chromium renders the smoke report in the test suite
+# headless Chromium renders the smoke report in the test suite; splash
+# (Daniel Price's SPH plotter, Debian's package) renders the Phantom export
 testdeps:
-	@if command -v chromium >/dev/null 2>&1 || command -v chromium-browser >/dev/null 2>&1; then \
-	  echo "testdeps: chromium found"; \
-	elif command -v apt-get >/dev/null 2>&1; then \
-	  echo "testdeps: installing chromium through apt"; \
-	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium; \
-	else \
-	  echo "testdeps: chromium missing and apt-get is missing: install chromium"; exit 1; \
-	fi
+	@for c in chromium splash; do \
+	  if command -v $$c >/dev/null 2>&1 || { [ $$c = chromium ] && command -v chromium-browser >/dev/null 2>&1; }; then \
+	    echo "testdeps: $$c found"; \
+	  elif command -v apt-get >/dev/null 2>&1; then \
+	    echo "testdeps: installing $$c through apt"; \
+	    $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$c || exit 1; \
+	  else \
+	    echo "testdeps: $$c missing and apt-get is missing: install $$c"; exit 1; \
+	  fi; \
+	done
 
 test: deps pydeps testdeps
 	$(CARGO) fmt --check

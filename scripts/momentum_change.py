@@ -5,8 +5,9 @@ import h5py, numpy as np, sys
 def state(fn):
     f = h5py.File(fn,'r')
     tot = np.zeros(3); s=0.0; L=np.zeros(3); mx=np.zeros(3); M=0.0
-    for g in f:
-        if g.startswith('PartType'):
+    # gas and dust; the star (also PartType4) from /Star, with its accreted spin
+    for g in ('PartType0', 'PartType3'):
+        if g in f:
             m = f[g]['Masses'][:]; v = f[g]['Velocities'][:]; x = f[g]['Coordinates'][:]
             tot += (m[:,None]*v).sum(0); s += (m*np.linalg.norm(v,axis=1)).sum()
             L += (m[:,None]*np.cross(x,v)).sum(0); mx += (m[:,None]*x).sum(0); M += m.sum()

@@ -4,9 +4,19 @@
 //! - `/Header` attributes: `Time`, `NumPart_ThisFile`, `NumPart_Total`,
 //!   `NumPart_Total_HighWord`, `MassTable`, `BoxSize`, `NumFilesPerSnapshot`,
 //!   `Redshift`, `Omega0`, `OmegaLambda`, `HubbleParam`, `Flag_*`.
-//! - `/Units`: the code units in cgs (SWIFT's names).
+//! - `/Units`: the code units in cgs, under SWIFT's names (`Unit length in
+//!   cgs (U_L)`, ...) and GADGET's (`UnitLength_in_cm`, `UnitMass_in_g`,
+//!   `UnitVelocity_in_cm_per_s`, `UnitTime_in_s`, which pynbody reads).
 //! - `/PartType0` gas, `/PartType3` dust: one dataset per [`SCHEMA`] row,
 //!   each with `Unit`, `CGSConversionFactor` and `Description` attributes.
+//! - `/PartType4`: the central star as one particle (GADGET's star type:
+//!   `Coordinates`, `Velocities`, `Masses`, `ParticleIDs` = [`STAR_ID`]), so
+//!   that yt and pynbody list it beside the gas and dust; `/Star` stays the
+//!   complete record and the one [`read`] uses.
+//!
+//! `SmoothingLength` is h, with the cubic spline's support at 2h (the
+//! convention of Monaghan and Phantom). GADGET's readers, yt's included,
+//! take the stored value as the support radius: give them 2h.
 //! - `/Provenance`: the resolved config, git commit and dirty flag, crate
 //!   version, seed, command line and thread count.
 //! - `/Star`: the central star and what it accreted.
@@ -37,6 +47,12 @@ impl Provenance {
         }
     }
 }
+
+/// `ParticleIDs` of the star in `/PartType4`: no gas or dust particle has it.
+pub const STAR_ID: u64 = u64::MAX;
+
+/// GADGET part type of the star.
+pub const STAR_PART_TYPE: usize = 4;
 
 /// GADGET part type of a phase.
 pub fn part_type(phase: Phase) -> usize {
@@ -86,6 +102,9 @@ fn write_file(
         let t = part_type(p.phase[i]);
         counts[t] += 1;
         idx[t].push(i);
+    }
+    if sim.star.is_some() {
+        counts[STAR_PART_TYPE] = 1;
     }
     let header = f.create_group("Header")?;
     attr_f64(&header, "Time", sim.time)?;
@@ -145,6 +164,10 @@ fn write_file(
     attr_f64(&u, "Unit time in cgs (U_t)", units::time_s())?;
     attr_f64(&u, "Unit current in cgs (U_I)", 1.0)?;
     attr_f64(&u, "Unit temperature in cgs (U_T)", 1.0)?;
+    attr_f64(&u, "UnitLength_in_cm", units::LENGTH_CM)?;
+    attr_f64(&u, "UnitMass_in_g", units::MASS_G)?;
+    attr_f64(&u, "UnitVelocity_in_cm_per_s", units::velocity_cm_s())?;
+    attr_f64(&u, "UnitTime_in_s", units::time_s())?;
 
     for t in [0usize, 3] {
         if counts[t] == 0 {
@@ -162,13 +185,12 @@ fn write_file(
                     g.new_dataset_builder().with_data(&arr).create(field.name)?
                 }
             };
-            attr_str(&ds, "Unit", field.unit)?;
-            attr_f64(&ds, "CGSConversionFactor", (field.cgs)())?;
-            attr_str(&ds, "Description", field.description)?;
+            describe(&ds, field.unit, (field.cgs)(), field.description)?;
         }
     }
 
     if let Some(s) = sim.star {
+        write_star_particle(&f, &s)?;
         let g = f.create_group("Star")?;
         attr_arr(&g, "Position", s.pos.as_slice())?;
         attr_arr(&g, "Velocity", s.vel.as_slice())?;
@@ -206,6 +228,82 @@ fn write_file(
         .create("Step")?
         .write_scalar(&sim.step)?;
     f.close()?;
+    Ok(())
+}
+
+/// A code unit in the EAGLE/GADGET notation that pynbody parses from a
+/// dataset's `VarDescription` (`U_M U_L^-3 [g cm^-3]`: powers of the
+/// `/Units` group's base units, then the cgs unit in brackets).
+pub fn var_description(unit: &str) -> &'static str {
+    match unit {
+        "100 AU" => "U_L [cm]",
+        "Msun" => "U_M [g]",
+        "1000/(2 pi) yr" => "U_T [s]",
+        "100 AU / (1000/(2 pi) yr)" => "U_V [cm s^-1]",
+        "100 AU / (1000/(2 pi) yr)^2" => "U_V U_T^-1 [cm s^-2]",
+        "Msun / (100 AU)^3" => "U_M U_L^-3 [g cm^-3]",
+        "(100 AU)^-3" => "U_L^-3 [cm^-3]",
+        "dimensionless" => "",
+        other => panic!("the snapshot unit `{other}` has no VarDescription: add it"),
+    }
+}
+
+/// A dataset's attributes: its unit (text and the factor to cgs; the
+/// same as `VarDescription` for pynbody), what it is, and the cosmological scale exponents, zero (EAGLE's
+/// `aexp-scale-exponent`, `h-scale-exponent`: pynbody reads them, and
+/// without them assumes comoving h^-1 units because the header has
+/// `HubbleParam`).
+fn describe(ds: &hdf5::Dataset, unit: &str, cgs: f64, what: &str) -> hdf5::Result<()> {
+    attr_str(ds, "Unit", unit)?;
+    attr_str(ds, "VarDescription", var_description(unit))?;
+    attr_f64(ds, "CGSConversionFactor", cgs)?;
+    attr_str(ds, "Description", what)?;
+    attr_f64(ds, "aexp-scale-exponent", 0.0)?;
+    attr_f64(ds, "h-scale-exponent", 0.0)
+}
+
+/// The star as the one particle of `/PartType4`, with the units and
+/// descriptions of the gas's datasets.
+fn write_star_particle(f: &hdf5::File, s: &crate::simulation::Star) -> hdf5::Result<()> {
+    let g = f.create_group(&format!("PartType{STAR_PART_TYPE}"))?;
+    let row = |v: &crate::particles::Vec3| {
+        ndarray::Array2::from_shape_vec((1, 3), v.iter().copied().collect()).expect("1 x 3")
+    };
+    let ds = g
+        .new_dataset_builder()
+        .with_data(&row(&s.pos))
+        .create("Coordinates")?;
+    describe(
+        &ds,
+        "100 AU",
+        units::LENGTH_CM,
+        "Position of the central star",
+    )?;
+    let ds = g
+        .new_dataset_builder()
+        .with_data(&row(&s.vel))
+        .create("Velocities")?;
+    describe(
+        &ds,
+        "100 AU / (1000/(2 pi) yr)",
+        units::velocity_cm_s(),
+        "Velocity of the central star",
+    )?;
+    let ds = g
+        .new_dataset_builder()
+        .with_data(&[s.mass])
+        .create("Masses")?;
+    describe(&ds, "Msun", units::MASS_G, "Mass of the central star")?;
+    let ds = g
+        .new_dataset_builder()
+        .with_data(&[STAR_ID])
+        .create("ParticleIDs")?;
+    describe(
+        &ds,
+        "dimensionless",
+        1.0,
+        "The star's id (u64::MAX: no gas or dust particle has it)",
+    )?;
     Ok(())
 }
 
@@ -392,4 +490,39 @@ pub fn read(path: &Path) -> Result<Loaded, String> {
         })
     };
     go().map_err(|e| format!("{}: {e}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_schema_unit_has_a_var_description_of_its_cgs_factor() {
+        // pynbody checks the VarDescription's powers of U_L, U_M, U_V, U_T
+        // against CGSConversionFactor; the same check here
+        let base = |name: &str| match name {
+            "U_L" => units::LENGTH_CM,
+            "U_M" => units::MASS_G,
+            "U_V" => units::velocity_cm_s(),
+            "U_T" => units::time_s(),
+            other => panic!("unknown base unit {other}"),
+        };
+        for field in SCHEMA {
+            let d = var_description(field.unit);
+            let expr = d.split('[').next().unwrap();
+            let factor: f64 = expr
+                .split_whitespace()
+                .map(|t| match t.split_once('^') {
+                    Some((b, p)) => base(b).powi(p.parse().unwrap()),
+                    None => base(t),
+                })
+                .product();
+            let cgs = (field.cgs)();
+            assert!(
+                (factor / cgs - 1.0).abs() < 1e-12,
+                "{}: {d} gives {factor:e}, CGSConversionFactor {cgs:e}",
+                field.name
+            );
+        }
+    }
 }

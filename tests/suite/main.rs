@@ -27,6 +27,7 @@ mod neighbours;
 mod orbit;
 mod passive_dust;
 mod pipeline;
+mod readers;
 mod restart;
 mod robustness;
 mod shock_tube;

@@ -52,7 +52,7 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// The smoke matrix, run once per test binary: (cache, first call's output).
-fn smoke_matrix() -> &'static (PathBuf, String) {
+pub(crate) fn smoke_matrix() -> &'static (PathBuf, String) {
     static M: OnceLock<(PathBuf, String)> = OnceLock::new();
     M.get_or_init(|| {
         let runs = scratch("smoke");
@@ -508,7 +508,7 @@ fn scale_dust_dataset(path: &Path, name: &str, by: [f64; 3]) {
 
 /// The snapshot of the smoke run of `size` nearest `t_yr` after the dust
 /// was added, in the cache `runs`.
-fn smoke_output(runs: &Path, size: &str, t_yr: f64) -> PathBuf {
+pub(crate) fn smoke_output(runs: &Path, size: &str, t_yr: f64) -> PathBuf {
     let study = Study::load(&lowres(), Some("smoke")).unwrap();
     let run = study
         .runs
