@@ -112,7 +112,8 @@ impl ColumnKernel {
     /// F(q), linear between the table's points.
     pub fn f(&self, q: f64) -> f64 {
         let x = q / CubicSpline::SUPPORT_Q * Self::N as f64;
-        if !(x < Self::N as f64) {
+        // beyond the support, and NaN
+        if x.is_nan() || x >= Self::N as f64 {
             return 0.0;
         }
         let k = x as usize;
