@@ -192,3 +192,71 @@ fn pynbody_lists_the_dust_as_a_family_of_its_own_and_its_profiles_match() {
         );
     }
 }
+
+/// The fenced blocks of the README's "Reading the output" section, in
+/// order: (language, code).
+fn readme_recipes() -> Vec<(String, String)> {
+    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let start = text
+        .find("\n## Reading the output\n")
+        .expect("README has a \"Reading the output\" section");
+    let rest = &text[start + 1..];
+    let section = &rest[..rest[3..].find("\n## ").map_or(rest.len(), |k| k + 3)];
+    let mut blocks = vec![];
+    let mut lines = section.lines();
+    while let Some(l) = lines.next() {
+        if let Some(lang) = l.strip_prefix("```").filter(|s| !s.is_empty()) {
+            let code: Vec<&str> = lines.by_ref().take_while(|l| *l != "```").collect();
+            blocks.push((lang.to_string(), code.join("\n") + "\n"));
+        }
+    }
+    blocks
+}
+
+#[test]
+fn every_recipe_in_the_readme_reading_the_output_section_runs_as_written() {
+    let recipes = readme_recipes();
+    let langs: Vec<&str> = recipes.iter().map(|(l, _)| l.as_str()).collect();
+    assert!(
+        langs.iter().filter(|l| **l == "python").count() >= 3,
+        "the h5py, yt and pynbody recipes at least: {langs:?}"
+    );
+    // the directory the recipes speak of: the snapshot and pynbody's config
+    let dir = scratch("recipes");
+    std::fs::copy(disk_snapshot(), dir.join("snapshot.h5")).unwrap();
+    std::fs::copy(
+        root().join("scripts/readers/config.ini"),
+        dir.join("config.ini"),
+    )
+    .unwrap();
+    let bin_dir = Path::new(env!("CARGO_BIN_EXE_dustsph")).parent().unwrap();
+    let path = format!(
+        "{}:{}",
+        bin_dir.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    for (k, (lang, code)) in recipes.iter().enumerate() {
+        let (prog, file) = match lang.as_str() {
+            "python" => ("python3", format!("recipe{k}.py")),
+            "sh" | "bash" => ("bash", format!("recipe{k}.sh")),
+            other => panic!("recipe {k} in a language the test cannot run: {other}"),
+        };
+        std::fs::write(dir.join(&file), code).unwrap();
+        let o = Command::new(prog)
+            .current_dir(&dir)
+            .env("PATH", &path)
+            .arg(&file)
+            .output()
+            .unwrap();
+        let out = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            o.status.success(),
+            "README recipe {k} ({lang}) failed:\n{code}\n{out}{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        eprintln!("recipe {k} ({lang}): {}", out.lines().next().unwrap_or(""));
+    }
+    // the yt recipe drew its map
+    assert!(dir.join("gas_surface_density.png").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
