@@ -335,3 +335,18 @@ audit_eos_sound_speed:
   value: 1.0e-6
   source: "the relaxed gas's SoundSpeed (the engine's locally isothermal EOS at each particle) against the disk model's c_s(r) = c0 (r/r0)^-q at the particle's cylindrical radius about the star (src/analytic/disk_model.rs), about the coordinate origin where the engine's EOS is centred (as Phantom's ieos = 3); measured 2.2e-16 on the mutation profile's relaxed disk (about the star, which moved 0.04 AU in the relaxation: 8.3e-3 at 0.8 AU)"
   reason: "the same formula evaluated twice: round-off, with six decades of room; an exponent q off by 10% moves it by > 0.1 over the disk"
+
+phantom_export_h_single:
+  value: 2.4e-7
+  source: "exact up to single precision: Phantom stores h as real*4 (write_fulldump_fortran, use_kind=4); the dump's h is hfact (m / rho_own)^(1/3) rounded to f32 (scripts/phantom_export_check.py recomputes it from the snapshot)"
+  reason: "two f32 ulps (2 x 2^-23 relative): the rounding itself is half an ulp, and a last-bit difference between Rust's and numpy's cube root can move it by one; a wrong hfact or the raw h is off by > 1e-2"
+
+phantom_export_density_rebuilt:
+  value: 1.0e-6
+  source: "exact up to single precision: sarracen's calc_density, m (hfact / h)^3 with the f32 h of the dump, against the snapshot's own-phase Density"
+  reason: "three times the f32 rounding of h (3 x 6e-8) plus margin; dustsph's raw h would give ~1.8-2x (measured on the smoke 1 mm run: median 1.96 gas, 1.77 dust)"
+
+phantom_export_sigma_map:
+  value: 5.0e-2
+  source: "issue 23 item 3: the sarracen surface density map (column projection of rho) of the exported relaxed smoke disk against dustsph's SPH map (report::maps::Field integrated over z), median over 8 logarithmic annuli 20-250 AU"
+  reason: "the issue's bar; the two maps smooth with different h (the dump's own-phase h against dustsph's raw h) and sample differently (pixels against polar points), a few per cent at 1000 particles; a wrong umass/udist or mass is off by orders of magnitude, a lost type by ~100%"

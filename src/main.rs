@@ -119,7 +119,7 @@ enum Command {
         #[arg(long, default_value = "reports")]
         reports: PathBuf,
     },
-    /// Export a study for a batch system.
+    /// Export a study for a batch system, or a snapshot for Phantom's tools.
     Export {
         #[command(subcommand)]
         target: ExportTarget,
@@ -233,6 +233,20 @@ enum ExportTarget {
         /// Write the script here (default: standard output).
         #[arg(long, short)]
         output: Option<PathBuf>,
+    },
+    /// A snapshot as a Phantom binary full dump (splash, sarracen, plonk):
+    /// gas itype 1, one dust itype per grain size (7, 8, ...), the star as a
+    /// sink particle, code units 100 AU, 1 Msun, G = 1 (udist, umass,
+    /// utime). Phantom rebuilds density as m (hfact/h)^3, so the h written
+    /// is hfact (m / rho_own)^(1/3) with hfact = eta: the particle's own-phase
+    /// SPH density, not dustsph's h (which counts gas and dust neighbours).
+    /// Each type must have one particle mass.
+    Phantom {
+        /// HDF5 snapshot (open domain).
+        snapshot: PathBuf,
+        /// The dump to write.
+        #[arg(long, short)]
+        output: PathBuf,
     },
 }
 
@@ -485,6 +499,12 @@ fn main() -> ExitCode {
                     }
                 }
             }),
+        Command::Export {
+            target: ExportTarget::Phantom { snapshot, output },
+        } => dustsph::io::phantom::export(&snapshot, &output).map(|e| {
+            print!("{}", e.summary());
+            println!("written {}", output.display());
+        }),
         Command::Audit { .. } => unreachable!("handled above"),
         Command::Report {
             low,

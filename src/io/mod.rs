@@ -1,7 +1,8 @@
-//! Input and output: the snapshot schema (one table) and HDF5 snapshots in
-//! the GADGET/SWIFT layout.
+//! Input and output: the snapshot schema (one table), HDF5 snapshots in
+//! the GADGET/SWIFT layout, and their export as Phantom dumps.
 
 pub mod atomic;
 pub mod checkpoint;
+pub mod phantom;
 pub mod schema;
 pub mod snapshot;

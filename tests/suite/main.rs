@@ -20,6 +20,7 @@ mod dust_shear;
 mod dust_shock;
 mod dust_terminal;
 mod dust_wave;
+mod export_phantom;
 mod figure_data;
 mod force_direct;
 mod kernel;

@@ -52,7 +52,7 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// The smoke matrix, run once per test binary: (cache, first call's output).
-fn smoke_matrix() -> &'static (PathBuf, String) {
+pub(crate) fn smoke_matrix() -> &'static (PathBuf, String) {
     static M: OnceLock<(PathBuf, String)> = OnceLock::new();
     M.get_or_init(|| {
         let runs = scratch("smoke");
