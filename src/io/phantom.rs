@@ -25,8 +25,10 @@
 //!    `ndustsmall` (0), `idust` (7); int*8 `nparttot`, `ntypes`,
 //!    `npartoftype` (as Phantom repeats them); int*4 `iexternalforce` (0:
 //!    the star is a sink particle); real `time`, `hfact`, `massoftype`
-//!    (`ntypes` values), and with dust `grainsize` and `graindens` (one
-//!    per dust species); real*8 `udist`, `umass`, `utime` (cgs).
+//!    (`ntypes` values), `gamma` (1: isothermal), and with dust
+//!    `grainsize` and `graindens` (one per dust species); real*8 `udist`,
+//!    `umass`, `utime` (cgs). Not written: Phantom's run parameters
+//!    (`dtmax`, `rhozero`, `tolh`, `C_cour`, `alpha`, ..., `umagfd`).
 //! 4. The record `nblockarrays` = 2 (one MPI block: the particles and the
 //!    sink particles), the two block headers (int*8 length, then eight
 //!    int*4 counts of arrays per type), then each block's arrays as a tag
@@ -65,7 +67,17 @@
 //! measures it). The dump therefore holds, per particle, the h that gives
 //! the own-phase SPH density back: `h = hfact (m / rho_own)^(1/3)` with
 //! `hfact = eta` (`physics.eta` of the snapshot's config), so that the
-//! densities and density maps of splash and sarracen are dustsph's.
+//! densities and density maps of splash and sarracen are dustsph's. (A
+//! dustsph dust density is that of all the dust: in a snapshot with several
+//! grain sizes each dust type's rebuilt density is the total dust density,
+//! as in the snapshot.) The surface density map hardly depends on the
+//! choice: sarracen's column map of the exported smoke disks is dustsph's
+//! SPH map to 3e-4 (relaxed gas, where both h agree) and 1.1% median, 2.3%
+//! worst annulus over 20-250 AU (gas of the 1 mm run, whose dump h is
+//! larger). A midplane slice does depend on it, through the kernel width:
+//! the larger h smooths the thin disk's vertical profile more, and the
+//! slice is 7-17% below dustsph's raw-h map at the smoke resolution (1000
+//! gas particles, h comparable to the scale height).
 //!
 //! The snapshot is read with [`crate::io::snapshot::read`] (open domains
 //! only) plus its `Density` datasets; the dump is written atomically
@@ -203,18 +215,11 @@ fn median_min_max(mut v: Vec<f64>) -> (f64, f64, f64) {
 /// Build the dump's contents from particles read back from a snapshot,
 /// their own-phase SPH densities `rho_own` (in particle order), the
 /// snapshot's eta and time.
-pub fn from_loaded(
-    l: &snapshot::Loaded,
-    rho_own: &[f64],
-    eta: f64,
-) -> Result<Export, String> {
+pub fn from_loaded(l: &snapshot::Loaded, rho_own: &[f64], eta: f64) -> Result<Export, String> {
     let p = &l.particles;
     let n = p.len();
     if rho_own.len() != n {
-        return Err(format!(
-            "{} densities for {n} particles",
-            rho_own.len()
-        ));
+        return Err(format!("{} densities for {n} particles", rho_own.len()));
     }
     if !(eta.is_finite() && eta > 0.0) {
         return Err(format!("eta = {eta}: not a positive number"));
@@ -362,9 +367,9 @@ fn snapshot_eta(f: &hdf5::File) -> Result<f64, String> {
     for t in [0usize, 3] {
         if let Ok(g) = f.group(&format!("PartType{t}")) {
             let read = |name: &str| -> Result<Vec<f64>, String> {
-                g.dataset(name)
-                    .and_then(|d| d.read_raw())
-                    .map_err(|e| format!("no physics.eta in Provenance/Config, and PartType{t}/{name}: {e}"))
+                g.dataset(name).and_then(|d| d.read_raw()).map_err(|e| {
+                    format!("no physics.eta in Provenance/Config, and PartType{t}/{name}: {e}")
+                })
             };
             let (h, n) = (read("SmoothingLength")?, read("NumberDensity")?);
             v.extend(h.iter().zip(&n).map(|(h, n)| h * n.cbrt()));
@@ -512,6 +517,7 @@ pub fn encode(e: &Export) -> Vec<u8> {
     hr.add("time", &[e.time]);
     hr.add("hfact", &[e.hfact]);
     hr.add("massoftype", &e.massoftype);
+    hr.add("gamma", &[1.0]);
     if nd > 0 {
         let gs: Vec<f64> = e.species.iter().map(|s| s.grain_size).collect();
         let gd: Vec<f64> = e.species.iter().map(|s| s.grain_density).collect();

@@ -36,7 +36,11 @@ fn export_cli(snap: &Path, dump: &Path) -> String {
 }
 
 /// scripts/phantom_export_check.py on a dump and its snapshot: its JSON.
-fn sarracen_check(dump: &Path, snap: &Path, annuli: Option<(f64, f64, usize)>) -> serde_json::Value {
+fn sarracen_check(
+    dump: &Path,
+    snap: &Path,
+    annuli: Option<(f64, f64, usize)>,
+) -> serde_json::Value {
     let mut c = Command::new("python3");
     c.arg(root().join("scripts/phantom_export_check.py"))
         .arg(dump)
@@ -94,8 +98,14 @@ fn sarracen_reads_back_positions_velocities_masses_h_types_sink_and_units() {
     }
     // h is hfact (m / rho_own)^(1/3) to single precision, so that the
     // density sarracen rebuilds, m (hfact / h)^3, is the snapshot's Density
-    assert!(f(&j["max_error"]["h"]) <= tol("phantom_export_h_single"), "{j}");
-    assert!(f(&j["max_error"]["rho"]) <= tol("phantom_export_density_rebuilt"), "{j}");
+    assert!(
+        f(&j["max_error"]["h"]) <= tol("phantom_export_h_single"),
+        "{j}"
+    );
+    assert!(
+        f(&j["max_error"]["rho"]) <= tol("phantom_export_density_rebuilt"),
+        "{j}"
+    );
     // gas itype 1, the one grain size itype 7
     let n_gas = l.particles.count(dustsph::particles::Phase::Gas);
     let n_dust = l.particles.len() - n_gas;
@@ -146,7 +156,12 @@ fn sarracen_reads_back_positions_velocities_masses_h_types_sink_and_units() {
 /// dustsph's own surface density map of the gas (SPH interpolation,
 /// `report::maps::Field`, integrated over z), averaged over logarithmic
 /// annuli about the star, cgs.
-fn dustsph_sigma_map(gas: &dustsph::audit::snapshot_data::PhaseData, r_lo: f64, r_hi: f64, n: usize) -> Vec<f64> {
+fn dustsph_sigma_map(
+    gas: &dustsph::audit::snapshot_data::PhaseData,
+    r_lo: f64,
+    r_hi: f64,
+    n: usize,
+) -> Vec<f64> {
     let field = dustsph::report::maps::Field::new(gas);
     let h_max = gas.h.iter().cloned().fold(0.0, f64::max);
     let z_max = gas.pos.iter().map(|p| p[2].abs()).fold(0.0, f64::max) + 2.0 * h_max;
@@ -199,9 +214,19 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 #[test]
 fn sarracen_surface_density_map_of_the_relaxed_disk_is_dustsphs_beyond_20_au() {
-    let snap = smoke_final("relax", None);
+    // the relaxed gas disk, and the gas of the 1 mm run 400 yr after the
+    // dust was added (where the dump's h is not dustsph's raw h)
     let dir = scratch("map");
-    let dump = dir.join("relax_00000");
+    for (stage, point) in [("relax", None), ("dust", Some("grain_size = 1 mm"))] {
+        let snap = smoke_final(stage, point);
+        eprintln!("{stage} {point:?}:");
+        sigma_map_agrees(&snap, &dir.join(format!("{stage}_00000")));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+fn sigma_map_agrees(snap: &Path, dump: &Path) {
+    let (snap, dump) = (snap.to_path_buf(), dump.to_path_buf());
     export_cli(&snap, &dump);
     let (r_lo, r_hi, n) = (20.0, 250.0, 8);
     let j = sarracen_check(&dump, &snap, Some((r_lo, r_hi, n)));
@@ -211,8 +236,14 @@ fn sarracen_surface_density_map_of_the_relaxed_disk_is_dustsphs_beyond_20_au() {
     let (_, binned) = dustsph::report::maps::sigma_profile(&data.gas, r_lo * au, r_hi * au, n);
     let theirs: Vec<f64> = j["sigma_cgs"].as_array().unwrap().iter().map(f).collect();
     let dev: Vec<f64> = theirs.iter().zip(&ours).map(|(t, o)| t / o - 1.0).collect();
-    let dev_binned: Vec<f64> = theirs.iter().zip(&binned).map(|(t, o)| t / o - 1.0).collect();
-    eprintln!("annuli {r_lo}-{r_hi} AU, {n} logarithmic: Sigma sarracen / dustsph map - 1 = {dev:+.4?}");
+    let dev_binned: Vec<f64> = theirs
+        .iter()
+        .zip(&binned)
+        .map(|(t, o)| t / o - 1.0)
+        .collect();
+    eprintln!(
+        "annuli {r_lo}-{r_hi} AU, {n} logarithmic: Sigma sarracen / dustsph map - 1 = {dev:+.4?}"
+    );
     eprintln!("  sarracen / dustsph sigma_profile (binned masses) - 1 = {dev_binned:+.4?}");
     let mid_ours: Vec<f64> = {
         let field = dustsph::report::maps::Field::new(&data.gas);
@@ -225,8 +256,12 @@ fn sarracen_surface_density_map_of_the_relaxed_disk_is_dustsphs_beyond_20_au() {
             .collect()
     };
     let mid: Vec<f64> = j["rho_mid_cgs"].as_array().unwrap().iter().map(f).collect();
-    let dev_mid: Vec<f64> = mid.iter().zip(&mid_ours).map(|(t, o)| t / o - 1.0).collect();
-    eprintln!("  midplane density, sarracen slice / dustsph map (raw h) - 1 = {dev_mid:+.4?} (not judged: the dump's h is larger)");
+    let dev_mid: Vec<f64> = mid
+        .iter()
+        .zip(&mid_ours)
+        .map(|(t, o)| t / o - 1.0)
+        .collect();
+    eprintln!("  midplane density, sarracen slice / dustsph map (raw h) - 1 = {dev_mid:+.4?} (not judged: the dump's h is larger where there is dust)");
     let med = median(dev.iter().map(|d| d.abs()).collect());
     let worst = dev.iter().map(|d| d.abs()).fold(0.0, f64::max);
     eprintln!("  median |dev| {med:.4}, worst annulus {worst:.4}");
@@ -234,7 +269,6 @@ fn sarracen_surface_density_map_of_the_relaxed_disk_is_dustsphs_beyond_20_au() {
         med <= tol("phantom_export_sigma_map"),
         "median |Sigma_sarracen / Sigma_dustsph - 1| = {med} over {dev:?}"
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A small disk with two grain sizes (1 mm from the experiment, 1 cm laid
@@ -245,7 +279,7 @@ fn two_size_snapshot(dir: &Path) -> PathBuf {
         *n_gas = 400;
     }
     let mut sim = dustsph::runner::build(&e).unwrap();
-    let mut second = e.add_dust.clone().unwrap();
+    let mut second = e.add_dust.unwrap();
     second.grains.size = dustsph::units::cm_to_code(1.0);
     dustsph::runner::add_dust(&mut sim.particles, &second);
     sim.initialise().unwrap();
@@ -269,13 +303,23 @@ fn two_grain_sizes_are_dust_types_7_and_8_with_their_grainsize_list() {
     assert_eq!(j["wrong_type"].as_u64(), Some(0), "{j}");
     let p = &j["params"];
     assert_eq!(f(&p["ndustlarge"]), 2.0);
+    assert_eq!(f(&p["udist"]), dustsph::units::LENGTH_CM);
+    assert_eq!(f(&p["umass"]), dustsph::units::MASS_G);
+    assert_eq!(f(&p["utime"]), dustsph::units::time_s());
+    assert_eq!(j["sink"]["m"].as_f64(), Some(1.0), "{j}");
     let gs: Vec<f64> = p["grainsize"].as_array().unwrap().iter().map(f).collect();
     let gd: Vec<f64> = p["graindens"].as_array().unwrap().iter().map(f).collect();
     assert_eq!(gs.len(), 2);
     let cm = |s: f64| s * f(&p["udist"]);
-    assert!(rel(cm(gs[0]), 0.1) < 1e-12 && rel(cm(gs[1]), 1.0) < 1e-12, "{gs:?}");
+    assert!(
+        rel(cm(gs[0]), 0.1) < 1e-12 && rel(cm(gs[1]), 1.0) < 1e-12,
+        "{gs:?}"
+    );
     assert_eq!(gd[0], gd[1]);
-    assert!(f(&j["max_error"]["rho"]) <= tol("phantom_export_density_rebuilt"), "{j}");
+    assert!(
+        f(&j["max_error"]["rho"]) <= tol("phantom_export_density_rebuilt"),
+        "{j}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -285,7 +329,7 @@ fn a_particle_type_without_one_mass_is_refused() {
     let snap = two_size_snapshot(&dir);
     let mut l = snapshot::read(&snap).unwrap();
     let rho = vec![1.0; l.particles.len()];
-    assert!(phantom::from_loaded(&l, &rho, 1.2).is_ok());
+    phantom::from_loaded(&l, &rho, 1.2).unwrap();
     let i = l.particles.len() - 1;
     l.particles.mass[i] *= 1.5;
     let err = phantom::from_loaded(&l, &rho, 1.2).unwrap_err();
@@ -313,7 +357,18 @@ fn splash_renders_the_dump_to_a_png_that_shows_the_disk() {
     // non-interactive: x, y, render column 6 (density), to a PNG device
     let o = Command::new(splash)
         .current_dir(&dir)
-        .args(["-phantom", "disk_00000", "-x", "1", "-y", "2", "-r", "6", "-dev", "out.png"])
+        .args([
+            "-phantom",
+            "disk_00000",
+            "-x",
+            "1",
+            "-y",
+            "2",
+            "-r",
+            "6",
+            "-dev",
+            "out.png",
+        ])
         .stdin(std::process::Stdio::null())
         .output()
         .unwrap();
@@ -342,7 +397,11 @@ fn splash_renders_the_dump_to_a_png_that_shows_the_disk() {
         }
     }
     eprintln!("{} distinct colours in the frame", colours.len());
-    assert!(colours.len() > 50, "{} colours: blank render?", colours.len());
+    assert!(
+        colours.len() > 50,
+        "{} colours: blank render?",
+        colours.len()
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
