@@ -343,3 +343,18 @@ readers.midplane_density:
   value: 1.0e-3
   source: "yt's SPH slice of the gas density in the star's midplane (120 x 120 pixels over 400 AU; h redefined as 2h, ds.use_sph_normalization = False) against dustsph's own interpolation sum_j m_j W(|x - x_j|, h_j) (report::maps::Field) at the same pixel centres beyond 20 AU; median of |yt / dustsph - 1|. Measured 2.3e-9"
   reason: "the same sum with the same cubic spline once yt is given the support radius. Fails the wrong conventions: yt reading the stored h as its support radius (--raw-h) is off by 0.62; yt's default Shepard normalisation (dividing by sum_j m_j / rho_j W) by 0.13"
+
+phantom_export_h_single:
+  value: 2.4e-7
+  source: "exact up to single precision: Phantom stores h as real*4 (write_fulldump_fortran, use_kind=4); the dump's h is hfact (m / rho_own)^(1/3) rounded to f32 (scripts/phantom_export_check.py recomputes it from the snapshot)"
+  reason: "two f32 ulps (2 x 2^-23 relative): the rounding itself is half an ulp, and a last-bit difference between Rust's and numpy's cube root can move it by one; a wrong hfact or the raw h is off by > 1e-2"
+
+phantom_export_density_rebuilt:
+  value: 1.0e-6
+  source: "exact up to single precision: sarracen's calc_density, m (hfact / h)^3 with the f32 h of the dump, against the snapshot's own-phase Density"
+  reason: "three times the f32 rounding of h (3 x 6e-8) plus margin; dustsph's raw h would give ~1.8-2x (measured on the smoke 1 mm run: median 1.96 gas, 1.77 dust)"
+
+phantom_export_sigma_map:
+  value: 5.0e-2
+  source: "issue 23 item 3: the sarracen surface density map (column projection of rho) of the exported relaxed smoke disk against dustsph's SPH map (report::maps::Field integrated over z), median over 8 logarithmic annuli 20-250 AU"
+  reason: "the issue's bar, kept though far above what is measured (relaxed smoke disk: median 3e-4, worst annulus 7e-4; gas of the 1 mm smoke run, also judged: median 1.1e-2, worst 2.3e-2; the maps differ by their sampling, pixels against polar points and z quadrature, and where there is dust by their h, the dump's own-phase h against dustsph's raw h); a wrong umass or udist is off by orders of magnitude, a lost gas particle type by 100%. Against the mass-binned sigma_profile instead the same map differs by up to 20% per annulus at 1000 particles (particle noise), so the map, not the binning, is the reference"
