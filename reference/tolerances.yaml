@@ -335,11 +335,11 @@ audit_eos_sound_speed:
   value: 1.0e-6
   source: "the relaxed gas's SoundSpeed (the engine's locally isothermal EOS at each particle) against the disk model's c_s(r) = c0 (r/r0)^-q at the particle's cylindrical radius about the star (src/analytic/disk_model.rs), about the coordinate origin where the engine's EOS is centred (as Phantom's ieos = 3); measured 2.2e-16 on the mutation profile's relaxed disk (about the star, which moved 0.04 AU in the relaxation: 8.3e-3 at 0.8 AU)"
   reason: "the same formula evaluated twice: round-off, with six decades of room; an exponent q off by 10% moves it by > 0.1 over the disk"
-readers.surface_density:
+readers_surface_density:
   value: 1.0e-3
   source: "the surface density of the gas and of the dust in 12 logarithmic annuli over 20-250 AU of the smoke study's relaxed disk with 1 mm grains (400 yr after they were added), the median over the annuli of |reader / dustsph - 1|: yt's SPH projection (800 x 800 pixels over 600 AU about the star; the gas's h redefined as the support 2h, the dust loaded as a stream dataset with 2h), averaged over the pixels of each annulus, against dustsph's own projection on the same pixels (report::maps::surface_density_map, the column-integrated cubic spline); pynbody's 2D profile (pynbody.analysis.profile) against dustsph's mass over area (report::maps::sigma_profile). Measured: yt 1.0e-5 (gas and dust), pynbody 1.7e-14"
   reason: "the issue's bar is 5%; the two sides make the same sum, so 1e-3 leaves a factor 100 over yt's kernel table and single precision. At 5% the check could not fail on the wrong smoothing-length convention: yt reading the stored h as its support radius (scripts/readers/yt_maps.py --raw-h) is off by 2.9e-2 (gas) and 2.5e-2 (dust), and fails this. Against plain mass over area yt's projection differs by 7.3e-2 at the smoke disk's 1000 gas (the kernel spreads mass over h ~ the annulus width): that is smoothing, not a reader's error, and is printed beside"
-readers.midplane_density:
+readers_midplane_density:
   value: 1.0e-3
   source: "yt's SPH slice of the gas density in the star's midplane (120 x 120 pixels over 400 AU; h redefined as 2h, ds.use_sph_normalization = False) against dustsph's own interpolation sum_j m_j W(|x - x_j|, h_j) (report::maps::Field) at the same pixel centres beyond 20 AU; median of |yt / dustsph - 1|. Measured 2.3e-9"
   reason: "the same sum with the same cubic spline once yt is given the support radius. Fails the wrong conventions: yt reading the stored h as its support radius (--raw-h) is off by 0.62; yt's default Shepard normalisation (dividing by sum_j m_j / rho_j W) by 0.13"

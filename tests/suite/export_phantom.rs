@@ -1,5 +1,5 @@
 //! `dustsph export phantom` (issue 23): the dump reads back through
-//! sarracen (scripts/phantom_export_check.py) with dustsph's particles,
+//! sarracen (scripts/readers/phantom_export_check.py) with dustsph's particles,
 //! units, dust types and star; its density map is dustsph's; each grain
 //! size is one Phantom dust type; a type without one mass is refused; and
 //! splash draws it.
@@ -35,14 +35,14 @@ fn export_cli(snap: &Path, dump: &Path) -> String {
     text
 }
 
-/// scripts/phantom_export_check.py on a dump and its snapshot: its JSON.
+/// scripts/readers/phantom_export_check.py on a dump and its snapshot: its JSON.
 fn sarracen_check(
     dump: &Path,
     snap: &Path,
     annuli: Option<(f64, f64, usize)>,
 ) -> serde_json::Value {
     let mut c = Command::new("python3");
-    c.arg(root().join("scripts/phantom_export_check.py"))
+    c.arg(root().join("scripts/readers/phantom_export_check.py"))
         .arg(dump)
         .arg(snap);
     if let Some((a, b, n)) = annuli {

@@ -125,7 +125,7 @@ fn yt_surface_densities_and_midplane_slice_match_dustsph_maps() {
     let edges = floats(&yt, "edges_au");
     let width_cm = yt["projection_width_au"].as_f64().unwrap() * units::AU_CM;
     let n = yt["projection_pixels"].as_u64().unwrap() as usize;
-    let t = tol("readers.surface_density");
+    let t = tol("readers_surface_density");
     for (phase, key) in [(&ours.gas, "sigma_gas"), (&ours.dust, "sigma_dust")] {
         // dustsph's projection on yt's pixels, averaged over the same pixels
         let map = surface_density_map(phase, [0.0, 0.0], width_cm, n);
@@ -158,7 +158,7 @@ fn yt_surface_densities_and_midplane_slice_match_dustsph_maps() {
         .collect();
     let n = devs.len();
     let dev = median(devs);
-    let t = tol("readers.midplane_density");
+    let t = tol("readers_midplane_density");
     eprintln!("yt midplane slice: median |ratio - 1| {dev:.2e} over {n} pixels");
     assert!(
         dev < t,
@@ -182,7 +182,7 @@ fn pynbody_lists_the_dust_as_a_family_of_its_own_and_its_profiles_match() {
     let ours_g = star.mass * units::MASS_G;
     assert!((m / ours_g - 1.0).abs() < 1e-12, "star {m} g vs {ours_g} g");
     let edges = floats(&pb, "edges_au");
-    let t = tol("readers.surface_density");
+    let t = tol("readers_surface_density");
     for (phase, key) in [(&ours.gas, "sigma_gas"), (&ours.dust, "sigma_dust")] {
         let (dev, ratios) = sigma_deviation(phase, &edges, &floats(&pb, key));
         eprintln!("pynbody {key}: median |ratio - 1| {dev:.2e}; ratios {ratios:.4?}");
@@ -218,8 +218,8 @@ fn every_recipe_in_the_readme_reading_the_output_section_runs_as_written() {
     let recipes = readme_recipes();
     let langs: Vec<&str> = recipes.iter().map(|(l, _)| l.as_str()).collect();
     assert!(
-        langs.iter().filter(|l| **l == "python").count() >= 3,
-        "the h5py, yt and pynbody recipes at least: {langs:?}"
+        langs.iter().filter(|l| **l == "python").count() >= 4,
+        "the h5py, yt, pynbody and sarracen recipes at least: {langs:?}"
     );
     // the directory the recipes speak of: the snapshot and pynbody's config
     let dir = scratch("recipes");
@@ -256,7 +256,13 @@ fn every_recipe_in_the_readme_reading_the_output_section_runs_as_written() {
         );
         eprintln!("recipe {k} ({lang}): {}", out.lines().next().unwrap_or(""));
     }
-    // the yt recipe drew its map
-    assert!(dir.join("gas_surface_density.png").exists());
+    // the yt, sarracen and splash recipes drew their maps
+    for png in [
+        "gas_surface_density.png",
+        "gas_sarracen.png",
+        "disk_splash.png",
+    ] {
+        assert!(dir.join(png).exists(), "{png} not drawn");
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
