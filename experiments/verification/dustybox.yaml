@@ -10,14 +10,14 @@ description: DUSTYBOX, dust-to-gas 1, back-reaction on, t_s/dt = 10
 setup:
   kind: dusty_box
   cells: 5
-  rho_gas: 1.0
+  rho_gas: 1.0 code
   dust_to_gas: 1.0
-  v_gas: [0.0, 0.0, 0.0]
-  v_dust: [1.0e-3, 0.0, 0.0]
+  v_gas: [0.0 code, 0.0 code, 0.0 code]
+  v_dust: [1.0e-3 code, 0.0 code, 0.0 code]
 physics:
   eos: { kind: isothermal, sound_speed: 1.0e-3 code }
   drag:
-    law: { kind: constant_k, k: 0.5 }
+    law: { kind: constant_k, k: 0.5 code }
     back_reaction: true
     scheme: monaghan1997
     # sub-steps of at most t_s/200 (one implicit step per half step errs 4e-3 here)

@@ -11,14 +11,14 @@ setup:
   kind: dusty_shock
   resolution: 32
   cross_section: 12
-  rho_left: 1.0
+  rho_left: 1.0 code
   dust_to_gas: 1.0
 physics:
   eos: { kind: isothermal, sound_speed: 1.0 code }
   viscosity: { alpha: 1.0, beta: 2.0 }
   h_from: own_phase
   drag:
-    law: { kind: constant_k, k: 1000.0 }
+    law: { kind: constant_k, k: 1000.0 code }
     back_reaction: true
     scheme: monaghan1997
     subcycles: { kind: fixed, count: 1 }

@@ -11,7 +11,7 @@ setup:
   cells_per_wavelength: 32
   cross_section: 6
   amplitude: 1.0e-4
-  rho_gas: 1.0
+  rho_gas: 1.0 code
   dust_to_gas: 1.0
 physics:
   eos: { kind: isothermal, sound_speed: 1.0 code }
@@ -22,7 +22,7 @@ physics:
   # stiffness is 1.31 x the continuum (phase speed 14% fast); own_phase: 1.06.
   h_from: own_phase
   drag:
-    law: { kind: constant_k, k: 1.0 }
+    law: { kind: constant_k, k: 1.0 code }
     back_reaction: true
     scheme: monaghan1997
     subcycles: { kind: auto, max_dt_over_ts: 0.01 }

@@ -7,7 +7,7 @@ setup:
   kind: shock_tube
   resolution: 64
   cross_section: 12
-  rho_left: 1.0
+  rho_left: 1.0 code
 physics:
   eos: { kind: isothermal, sound_speed: 1.0 code }
   viscosity: { alpha: 1.0, beta: 2.0 }

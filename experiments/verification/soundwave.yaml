@@ -9,7 +9,7 @@ setup:
   lattice: cubic
   cross_section: 8
   amplitude: 1.0e-3
-  density: 1.0
+  density: 1.0 code
 physics:
   eos: { kind: isothermal, sound_speed: 1.0 code }
   viscosity: { alpha: 0.1, beta: 0.0 }

@@ -185,9 +185,201 @@ pub const RENAMED_KEYS: [(&str, &str, &str); 5] = [
     ("cross_section_cm2", "cross_section", "2e-15 cm2"),
 ];
 
+/// serde-saphyr's error as the project's: a bare-number key given a string
+/// (`eta: 1.2 code`) is an [`ConfigError::Invalid`] naming the file with the
+/// line and column, the key path, the value and what the key takes; any
+/// other error is a [`ConfigError::Parse`] with [`parse_message`].
+pub fn parse_error(e: &serde_saphyr::Error, text: &str, path: &Path) -> ConfigError {
+    type_error(e, text, path).unwrap_or_else(|| ConfigError::Parse {
+        file: path.to_path_buf(),
+        message: parse_message(e, text),
+    })
+}
+
+/// What a key of serde-saphyr's type name takes, for a message.
+fn bare_type_allowed(type_name: &str) -> Option<&'static str> {
+    match type_name {
+        "floating point" | "f64" | "f32" => {
+            Some("a dimensionless number, without a unit (e.g. `0.3` or `1.0e-4`)")
+        }
+        "u8" | "u16" | "u32" | "u64" | "usize" | "i8" | "i16" | "i32" | "i64" | "isize"
+        | "integer" => Some("a whole number, without a unit (e.g. `64`)"),
+        "bool" | "boolean" | "a boolean" => Some("`true` or `false`"),
+        _ => None,
+    }
+}
+
+/// A scalar of a bare-number type given text it cannot read, as an
+/// `Invalid` error; None for every other error.
+fn type_error(e: &serde_saphyr::Error, text: &str, path: &Path) -> Option<ConfigError> {
+    let m = e.to_string();
+    let first = m.lines().next()?;
+    let reported = e.location().map(|l| (l.line() as usize, l.column() as usize));
+    let lines: Vec<&str> = text.lines().collect();
+    // a field of an internally tagged enum, buffered: `invalid type:
+    // string "1e-3 code", expected f64`, at the enclosing map
+    let (allowed, value, at) = if let Some(r) = first.split("invalid type: string \"").nth(1) {
+        let (value, type_name) = r.split_once("\", expected ")?;
+        let allowed = bare_type_allowed(type_name.trim())?;
+        let at = find_value(&lines, value, reported.map(|r| r.0))?;
+        (allowed, value.to_string(), at)
+    } else {
+        // a plain field: `invalid floating point` at the value itself
+        let type_name = first.rsplit(": invalid ").next().filter(|_| first.contains(": invalid "))?;
+        let allowed = bare_type_allowed(type_name.trim())?;
+        let (l, c) = reported.filter(|(l, c)| *l >= 1 && *c >= 1)?;
+        let at = (l - 1, c - 1);
+        (allowed, scalar_at(lines.get(at.0)?, at.1)?, at)
+    };
+    let key = key_path_at(&lines, at.0, at.1)?;
+    Some(ConfigError::Invalid {
+        file: PathBuf::from(format!("{}:{}:{}", path.display(), at.0 + 1, at.1 + 1)),
+        key,
+        value: format!("`{value}`"),
+        allowed: allowed.into(),
+    })
+}
+
+/// The plain scalar that starts at byte `c` of `line`: up to a comment, or
+/// inside a flow collection up to its next `,`, `}` or `]`.
+fn scalar_at(line: &str, c: usize) -> Option<String> {
+    let code = line.split(" #").next().unwrap_or(line);
+    let rest = code.get(c..)?;
+    let in_flow = code[..c].contains(['{', '[']);
+    let end = if in_flow {
+        rest.find([',', '}', ']']).unwrap_or(rest.len())
+    } else {
+        rest.len()
+    };
+    let v = rest[..end].trim();
+    (!v.is_empty()).then(|| v.to_string())
+}
+
+/// Line and byte column (0-based) of `value` where it is the whole value
+/// of a key (right after `key:`, or an element of `key: [..]`; a number
+/// may be written otherwise, `1.0` for serde's `1`), looked for first on
+/// the line serde reported (1-based), then from the top.
+fn find_value(lines: &[&str], value: &str, reported: Option<usize>) -> Option<(usize, usize)> {
+    let same = |s: &str| {
+        s == value
+            || matches!((s.parse::<f64>(), value.parse::<f64>()), (Ok(a), Ok(b)) if a == b)
+    };
+    let order = reported
+        .filter(|r| (1..=lines.len()).contains(r))
+        .map(|r| r - 1)
+        .into_iter()
+        .chain(0..lines.len());
+    for i in order {
+        let code = lines[i].split('#').next().unwrap_or("");
+        for (c, ch) in code.char_indices() {
+            if ch.is_whitespace() {
+                continue;
+            }
+            let before = code[..c].trim_end();
+            let is_value = (before.ends_with(':') && before.len() < code[..c].len())
+                || ((before.ends_with('[') || before.ends_with(','))
+                    && (before.contains(": [") || before.contains(":[")));
+            if is_value
+                && scalar_at(code, c).is_some_and(|s| same(&s))
+                && key_path_at(lines, i, c).is_some()
+            {
+                return Some((i, c));
+            }
+        }
+    }
+    None
+}
+
+/// The dotted key path (`stages.relax.physics.eos.c0`,
+/// `setup.v_dust[0]`) of the value at byte `c` of line `i` (0-based): the
+/// keys of the block mappings that enclose the line, by indentation, then
+/// those of the flow collections open before the value on the line.
+pub fn key_path_at(lines: &[&str], i: usize, c: usize) -> Option<String> {
+    let line = lines.get(i)?;
+    let head = line.get(..c)?;
+    // the flow part, left to right: each open collection's segment, and the
+    // last key (or the sequence index) at each depth
+    let mut open: Vec<String> = Vec::new();
+    let mut last: Vec<Option<String>> = vec![None];
+    let mut seq: Vec<Option<usize>> = vec![None];
+    let mut word = String::new();
+    let mut chars = head.chars().peekable();
+    while let Some(ch) = chars.next() {
+        match ch {
+            ':' if chars.peek().is_none_or(|n| n.is_whitespace()) => {
+                let k = word.trim().trim_start_matches("- ").trim().to_string();
+                *last.last_mut()? = Some(k);
+                word.clear();
+            }
+            '{' | '[' => {
+                let seg = match (seq.last()?, last.last()?) {
+                    (Some(k), _) => format!("[{k}]"),
+                    (None, Some(key)) => key.clone(),
+                    (None, None) => return None,
+                };
+                open.push(seg);
+                last.push(None);
+                seq.push((ch == '[').then_some(0));
+                word.clear();
+            }
+            '}' | ']' => {
+                open.pop();
+                last.pop();
+                seq.pop();
+                word.clear();
+                if last.is_empty() {
+                    return None;
+                }
+            }
+            ',' => {
+                if let Some(Some(k)) = seq.last_mut() {
+                    *k += 1;
+                }
+                *last.last_mut()? = None;
+                word.clear();
+            }
+            _ => word.push(ch),
+        }
+    }
+    let leaf = match (seq.last()?, last.last()?) {
+        (Some(k), _) => format!("[{k}]"),
+        (None, Some(key)) => key.clone(),
+        (None, None) => return None,
+    };
+    // the block part: each line above with less indentation and a `key:`
+    let indent = |l: &str| l.len() - l.trim_start().len();
+    let mut parents: Vec<String> = Vec::new();
+    let mut depth = indent(line);
+    for l in lines[..i].iter().rev() {
+        let code = l.split('#').next().unwrap_or("");
+        if code.trim().is_empty() || indent(code) >= depth {
+            continue;
+        }
+        let t = code.trim_start().trim_start_matches("- ");
+        let key = t.split_once(':').map(|(k, _)| k.trim())?;
+        parents.push(key.to_string());
+        depth = indent(code);
+        if depth == 0 {
+            break;
+        }
+    }
+    let mut path: Vec<String> = parents.into_iter().rev().collect();
+    path.extend(open);
+    path.push(leaf);
+    let mut s = String::new();
+    for seg in path {
+        if !s.is_empty() && !seg.starts_with('[') {
+            s.push('.');
+        }
+        s.push_str(&seg);
+    }
+    Some(s)
+}
+
 /// serde-saphyr's message, with a hint for a renamed key, and the line
-/// and key of a value whose error serde reports at its enclosing map (the
-/// fields of an internally tagged enum, e.g. `setup: { kind: disk, .. }`).
+/// and key path of a value with a unit error (also where serde reports it
+/// at its enclosing map: the fields of an internally tagged enum, e.g.
+/// `setup: { kind: disk, .. }`).
 pub fn parse_message(e: &impl fmt::Display, text: &str) -> String {
     let mut m = e.to_string();
     if let Some(rest) = m.strip_prefix("error: ") {
@@ -204,40 +396,15 @@ pub fn parse_message(e: &impl fmt::Display, text: &str) -> String {
             .and_then(|r| r.split_whitespace().next())
             .and_then(|n| n.parse::<usize>().ok());
         let lines: Vec<&str> = text.lines().collect();
-        let order: Vec<usize> = reported
-            .filter(|r| (1..=lines.len()).contains(r))
-            .map(|r| r - 1)
-            .into_iter()
-            .chain(0..lines.len())
-            .collect();
-        for i in order {
-            let code = lines[i].split('#').next().unwrap_or("");
-            let Some(c) = code.find(v) else { continue };
-            // a value: right after `key:`, or an element of `key: [..]`
-            let before = code[..c].trim_end();
-            let key_end = if before.ends_with(':') {
-                Some(before.len() - 1)
-            } else if before.ends_with('[') || before.ends_with(',') {
-                before.rfind(": [").or_else(|| before.rfind(":["))
-            } else {
-                None
-            };
-            let Some(k_end) = key_end else { continue };
-            let key = code[..k_end]
-                .rsplit([',', '{', '[', ' '])
-                .next()
-                .unwrap_or("")
-                .trim();
-            if key.is_empty() {
-                continue;
-            }
+        let v = v.to_string();
+        if let Some((i, c)) = find_value(&lines, &v, reported) {
+            let key = key_path_at(&lines, i, c).unwrap_or_default();
             if let Some(r) = m.strip_prefix("line ") {
                 if let Some((_, rest)) = r.split_once(": ") {
                     m = rest.to_string();
                 }
             }
             m = format!("line {} column {}: key `{key}`: {m}", i + 1, c + 1);
-            break;
         }
     }
     for (old, new, example) in RENAMED_KEYS {
@@ -293,10 +460,8 @@ impl Experiment {
 
     /// Parse and validate YAML text; `path` names it in errors.
     pub fn from_yaml(text: &str, path: &Path) -> Result<Self, ConfigError> {
-        let e: Experiment = serde_saphyr::from_str(text).map_err(|e| ConfigError::Parse {
-            file: path.to_path_buf(),
-            message: parse_message(&e, text),
-        })?;
+        let e: Experiment =
+            serde_saphyr::from_str(text).map_err(|e| parse_error(&e, text, path))?;
         e.validate(path).map_err(|e| e.located(text))?;
         Ok(e)
     }

@@ -115,7 +115,8 @@ impl SigmaReading {
 pub enum DragLawConfig {
     /// A constant drag coefficient K per unit volume (the test problems).
     ConstantK {
-        /// K, code units (density / time).
+        /// K, a density over a time, e.g. `0.5 code`.
+        #[serde(with = "quantity::drag_coefficient_g_cm3_s")]
         k: f64,
         /// How t_s is reported: `paper` rho_d/K, `thermal`
         /// rho_g rho_d / (K (rho_g + rho_d)).
@@ -224,7 +225,8 @@ fn d_h_from() -> HFrom {
 pub struct UniformFieldConfig {
     /// Which phase feels it.
     pub phase: crate::particles::Phase,
-    /// The acceleration, code units.
+    /// The acceleration, e.g. `[0 code, 0 code, -1e-2 code]`.
+    #[serde(with = "quantity::acceleration3_cm_s2")]
     pub acceleration: [f64; 3],
 }
 

@@ -6,6 +6,8 @@
 //! parse time, so the engine only ever sees code units. `code` is a unit of
 //! every dimension (`t_end: 100.5 code`). A bare number, an unknown unit or
 //! a unit of another dimension is an error that lists the units allowed.
+//! A vector is a list of three quantities: `v_dust: [0.1 km/s, 0 km/s,
+//! 0 km/s]`.
 //!
 //! Fields use `#[serde(with = "quantity::<dimension>_<display unit>")]`:
 //! the dimension decides what is accepted, the display unit how the value
@@ -35,6 +37,11 @@ pub enum Dimension {
     Velocity,
     /// Area (a collision cross-section).
     Area,
+    /// Acceleration (a uniform field).
+    Acceleration,
+    /// Drag coefficient K per unit volume: density over time (the force
+    /// per unit volume is K times the velocity difference).
+    DragCoefficient,
 }
 
 impl Dimension {
@@ -48,6 +55,8 @@ impl Dimension {
             Dimension::SurfaceDensity => "surface density",
             Dimension::Velocity => "velocity",
             Dimension::Area => "area",
+            Dimension::Acceleration => "acceleration",
+            Dimension::DragCoefficient => "drag coefficient (density / time)",
         }
     }
 
@@ -98,6 +107,16 @@ impl Dimension {
                 ("code", 1.0),
             ],
             Dimension::Area => vec![("cm2", 1.0 / (l * l)), ("m2", 1e4 / (l * l)), ("code", 1.0)],
+            Dimension::Acceleration => vec![
+                ("cm/s2", t * t / l),
+                ("m/s2", 100.0 * t * t / l),
+                ("code", 1.0),
+            ],
+            Dimension::DragCoefficient => vec![
+                ("g/cm3/s", t * l * l * l / m),
+                ("kg/m3/s", 1e-3 * t * l * l * l / m),
+                ("code", 1.0),
+            ],
         }
     }
 
@@ -123,7 +142,17 @@ impl Dimension {
     pub fn of_unit(unit: &str) -> Option<Dimension> {
         use Dimension::*;
         // every unit but `code` belongs to one dimension
-        [Time, Length, Mass, Density, SurfaceDensity, Velocity, Area]
+        [
+            Time,
+            Length,
+            Mass,
+            Density,
+            SurfaceDensity,
+            Velocity,
+            Area,
+            Acceleration,
+            DragCoefficient,
+        ]
             .into_iter()
             .find(|d| unit != "code" && d.unit(unit).is_some())
     }
@@ -196,6 +225,8 @@ fn example(dim: Dimension) -> &'static str {
         Dimension::SurfaceDensity => "1.2 g/cm2",
         Dimension::Velocity => "1 km/s",
         Dimension::Area => "2e-15 cm2",
+        Dimension::Acceleration => "1e-3 cm/s2",
+        Dimension::DragCoefficient => "1 code",
     }
 }
 
@@ -306,6 +337,64 @@ quantity_field!(
 quantity_field!(
     /// An area, written in cm2.
     area_cm2, Dimension::Area, "cm2");
+quantity_field!(
+    /// An acceleration, written in cm/s2.
+    acceleration_cm_s2, Dimension::Acceleration, "cm/s2");
+quantity_field!(
+    /// A drag coefficient K (density / time), written in g/cm3/s.
+    drag_coefficient_g_cm3_s, Dimension::DragCoefficient, "g/cm3/s");
+
+fn ser3<S: Serializer>(v: &[f64; 3], s: S, dim: Dimension, unit: &str) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeSeq;
+    let mut q = s.serialize_seq(Some(3))?;
+    for x in v {
+        q.serialize_element(&format(*x, dim, unit))?;
+    }
+    q.end()
+}
+
+fn three<E: serde::de::Error>(v: Vec<f64>, dim: Dimension) -> Result<[f64; 3], E> {
+    match v.as_slice() {
+        [x, y, z] => Ok([*x, *y, *z]),
+        _ => Err(E::custom(format!(
+            "a vector needs 3 components, e.g. `[{e}, {e}, {e}]`, not {n}",
+            e = example(dim),
+            n = v.len()
+        ))),
+    }
+}
+
+/// A velocity vector, `[0.1 km/s, 0 km/s, 0 km/s]`, written in km/s.
+pub mod velocity3_km_s {
+    use super::*;
+    /// Write in the current style.
+    pub fn serialize<S: Serializer>(v: &[f64; 3], s: S) -> Result<S::Ok, S::Error> {
+        ser3(v, s, Dimension::Velocity, "km/s")
+    }
+    /// Read three `<number> <unit>` into code units.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
+        #[derive(Deserialize)]
+        struct V(#[serde(with = "super::velocity_km_s")] f64);
+        let v: Vec<V> = Vec::deserialize(d)?;
+        three(v.into_iter().map(|x| x.0).collect(), Dimension::Velocity)
+    }
+}
+
+/// An acceleration vector, `[0 cm/s2, 0 cm/s2, -1e-3 code]`, written in cm/s2.
+pub mod acceleration3_cm_s2 {
+    use super::*;
+    /// Write in the current style.
+    pub fn serialize<S: Serializer>(v: &[f64; 3], s: S) -> Result<S::Ok, S::Error> {
+        ser3(v, s, Dimension::Acceleration, "cm/s2")
+    }
+    /// Read three `<number> <unit>` into code units.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
+        #[derive(Deserialize)]
+        struct A(#[serde(with = "super::acceleration_cm_s2")] f64);
+        let v: Vec<A> = Vec::deserialize(d)?;
+        three(v.into_iter().map(|x| x.0).collect(), Dimension::Acceleration)
+    }
+}
 
 /// A list of times (output schedules).
 pub mod time_list {

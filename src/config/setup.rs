@@ -69,7 +69,8 @@ pub enum SetupConfig {
         cross_section: usize,
         /// Relative density amplitude.
         amplitude: f64,
-        /// Background density.
+        /// Background density, e.g. `1 code`.
+        #[serde(with = "quantity::density_g_cm3")]
         density: f64,
     },
     /// Isothermal shock tube (see [`crate::setup::shocktube`]).
@@ -78,7 +79,8 @@ pub enum SetupConfig {
         resolution: usize,
         /// Left-state lattice cells across y and z (even).
         cross_section: usize,
-        /// Left density; the right density is 1/8 of it.
+        /// Left density, e.g. `1 code`; the right density is 1/8 of it.
+        #[serde(with = "quantity::density_g_cm3")]
         rho_left: f64,
         /// Lattice type (default bcc).
         #[serde(default = "d_lattice")]
@@ -89,15 +91,16 @@ pub enum SetupConfig {
     DustyBox {
         /// Lattice cells per side, per phase.
         cells: usize,
-        /// Gas density.
+        /// Gas density, e.g. `1 code`.
+        #[serde(with = "quantity::density_g_cm3")]
         rho_gas: f64,
         /// Dust-to-gas mass ratio.
         dust_to_gas: f64,
-        /// Gas velocity.
-        #[serde(default)]
+        /// Gas velocity, e.g. `[0 code, 0 code, 0 code]` (default zero).
+        #[serde(default, with = "quantity::velocity3_km_s")]
         v_gas: [f64; 3],
-        /// Dust velocity.
-        #[serde(default)]
+        /// Dust velocity, e.g. `[1e-3 code, 0 code, 0 code]` (default zero).
+        #[serde(default, with = "quantity::velocity3_km_s")]
         v_dust: [f64; 3],
         /// Shift the dust lattice by half a cell (default true).
         #[serde(default = "d_true")]
@@ -115,7 +118,8 @@ pub enum SetupConfig {
         cross_section: usize,
         /// Relative gas density amplitude.
         amplitude: f64,
-        /// Gas density.
+        /// Gas density, e.g. `1 code`.
+        #[serde(with = "quantity::density_g_cm3")]
         rho_gas: f64,
         /// Dust-to-gas ratio.
         dust_to_gas: f64,
@@ -126,7 +130,8 @@ pub enum SetupConfig {
         resolution: usize,
         /// Left-state lattice cells across y and z (even).
         cross_section: usize,
-        /// Left gas density; the right one is 1/8 of it.
+        /// Left gas density, e.g. `1 code`; the right one is 1/8 of it.
+        #[serde(with = "quantity::density_g_cm3")]
         rho_left: f64,
         /// Dust-to-gas ratio.
         dust_to_gas: f64,

@@ -17,7 +17,7 @@
 
 use super::quantity::{self, Dimension};
 use super::{
-    parse_message, AddDustConfig, ConfigError, Experiment, GrainConfig, IntegratorConfig,
+    AddDustConfig, ConfigError, Experiment, GrainConfig, IntegratorConfig,
     OutputsConfig, PhysicsConfig, SetupConfig,
 };
 use serde::{Deserialize, Serialize};
@@ -312,10 +312,8 @@ impl Study {
                 slurm: SlurmResources::default(),
             });
         }
-        let f: StudyFile = serde_saphyr::from_str(text).map_err(|e| ConfigError::Parse {
-            file: path.to_path_buf(),
-            message: parse_message(&e, text),
-        })?;
+        let f: StudyFile =
+            serde_saphyr::from_str(text).map_err(|e| super::parse_error(&e, text, path))?;
         f.resolve(path, profile).map_err(|e| e.located(text))
     }
 

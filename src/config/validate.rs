@@ -132,7 +132,7 @@ impl Experiment {
                 c.count("setup.cells_per_wavelength", cells_per_wavelength, 4, 4096)?;
                 c.count("setup.cross_section", cross_section, 6, 4096)?;
                 c.range("setup.amplitude", amplitude, 0.0, 0.5, true)?;
-                c.range("setup.density", density, 0.0, inf, true)?;
+                c.positive("setup.density", density, Dimension::Density, "g/cm3")?;
             }
             SetupConfig::ShockTube {
                 resolution,
@@ -156,7 +156,7 @@ impl Experiment {
                         "an even integer",
                     ));
                 }
-                c.range("setup.rho_left", rho_left, 0.0, inf, true)?;
+                c.positive("setup.rho_left", rho_left, Dimension::Density, "g/cm3")?;
             }
             SetupConfig::DustyBox {
                 cells,
@@ -168,11 +168,12 @@ impl Experiment {
                 ..
             } => {
                 c.count("setup.cells", cells, 5, 1024)?;
-                c.range("setup.rho_gas", rho_gas, 0.0, inf, true)?;
+                c.positive("setup.rho_gas", rho_gas, Dimension::Density, "g/cm3")?;
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
                 for k in 0..3 {
-                    c.range(&format!("setup.v_gas[{k}]"), v_gas[k], -inf, inf, false)?;
-                    c.range(&format!("setup.v_dust[{k}]"), v_dust[k], -inf, inf, false)?;
+                    let v = Dimension::Velocity;
+                    c.qrange(&format!("setup.v_gas[{k}]"), v_gas[k], -inf, inf, false, v, "km/s")?;
+                    c.qrange(&format!("setup.v_dust[{k}]"), v_dust[k], -inf, inf, false, v, "km/s")?;
                 }
                 if let Some(g) = grains {
                     c.grains("setup.grains", &g)?;
@@ -188,7 +189,7 @@ impl Experiment {
                 c.count("setup.cells_per_wavelength", cells_per_wavelength, 8, 4096)?;
                 c.count("setup.cross_section", cross_section, 6, 4096)?;
                 c.range("setup.amplitude", amplitude, 0.0, 0.1, true)?;
-                c.range("setup.rho_gas", rho_gas, 0.0, inf, true)?;
+                c.positive("setup.rho_gas", rho_gas, Dimension::Density, "g/cm3")?;
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
                 if !matches!(self.physics.eos, EosConfig::Isothermal { .. }) {
                     return Err(c.fail(
@@ -228,7 +229,7 @@ impl Experiment {
                         "even integers",
                     ));
                 }
-                c.range("setup.rho_left", rho_left, 0.0, inf, true)?;
+                c.positive("setup.rho_left", rho_left, Dimension::Density, "g/cm3")?;
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
             }
             SetupConfig::SettlingColumn {
@@ -354,7 +355,15 @@ impl Experiment {
         if let Some(d) = p.drag {
             match d.law {
                 DragLawConfig::ConstantK { k, .. } => {
-                    c.range("physics.drag.law.k", k, 0.0, inf, false)?
+                    c.qrange(
+                    "physics.drag.law.k",
+                    k,
+                    0.0,
+                    inf,
+                    false,
+                    Dimension::DragCoefficient,
+                    "g/cm3/s",
+                )?
                 }
                 DragLawConfig::Physical {
                     mean_molecular_weight,
@@ -458,12 +467,14 @@ impl Experiment {
         }
         if let Some(u) = p.uniform_field {
             for (k, a) in u.acceleration.iter().enumerate() {
-                c.range(
+                c.qrange(
                     &format!("physics.uniform_field.acceleration[{k}]"),
                     *a,
                     -inf,
                     inf,
                     false,
+                    Dimension::Acceleration,
+                    "cm/s2",
                 )?;
             }
         }

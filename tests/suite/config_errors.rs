@@ -3,7 +3,7 @@ use dustsph::config::Experiment;
 use std::path::Path;
 
 const GOOD: &str = "name: x
-setup: { kind: sound_wave, cells_per_wavelength: 16, cross_section: 8, amplitude: 1.0e-3, density: 1.0 }
+setup: { kind: sound_wave, cells_per_wavelength: 16, cross_section: 8, amplitude: 1.0e-3, density: 1.0 code }
 physics:
   eos: { kind: isothermal, sound_speed: 1.0 code }
 integrator: { t_end: 0.1 code }
