@@ -629,6 +629,22 @@ pub fn run_with(
     std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
     let mut sim = build_in(exp, opts.runs.as_deref()).map_err(|e| e.to_string())?;
     let t_start = sim.time;
+    // a run from a snapshot starts at the snapshot's time: only now is it
+    // known whether its outputs fall within the run
+    if let Some((key, t)) = exp
+        .outputs
+        .as_ref()
+        .and_then(|o| o.beyond(exp.integrator.t_end - t_start))
+    {
+        use crate::config::quantity::{format, Dimension::Time};
+        return Err(format!(
+            "outputs.{key} = {} is after the end of the run: it starts at t = {} and \
+             ends at integrator.t_end = {} (outputs are counted from the start)",
+            format(t, Time, "yr"),
+            format(t_start, Time, "yr"),
+            format(exp.integrator.t_end, Time, "yr"),
+        ));
+    }
     let names = opts.naming;
     let ckpt = out.join(names.file(exp, "checkpoint"));
     let resuming = opts.resume && ckpt.exists();

@@ -214,7 +214,9 @@ fn bare_type_allowed(type_name: &str) -> Option<&'static str> {
 fn type_error(e: &serde_saphyr::Error, text: &str, path: &Path) -> Option<ConfigError> {
     let m = e.to_string();
     let first = m.lines().next()?;
-    let reported = e.location().map(|l| (l.line() as usize, l.column() as usize));
+    let reported = e
+        .location()
+        .map(|l| (l.line() as usize, l.column() as usize));
     let lines: Vec<&str> = text.lines().collect();
     // a field of an internally tagged enum, buffered: `invalid type:
     // string "1e-3 code", expected f64`, at the enclosing map
@@ -225,7 +227,10 @@ fn type_error(e: &serde_saphyr::Error, text: &str, path: &Path) -> Option<Config
         (allowed, value.to_string(), at)
     } else {
         // a plain field: `invalid floating point` at the value itself
-        let type_name = first.rsplit(": invalid ").next().filter(|_| first.contains(": invalid "))?;
+        let type_name = first
+            .rsplit(": invalid ")
+            .next()
+            .filter(|_| first.contains(": invalid "))?;
         let allowed = bare_type_allowed(type_name.trim())?;
         let (l, c) = reported.filter(|(l, c)| *l >= 1 && *c >= 1)?;
         let at = (l - 1, c - 1);
@@ -261,8 +266,7 @@ fn scalar_at(line: &str, c: usize) -> Option<String> {
 /// the line serde reported (1-based), then from the top.
 fn find_value(lines: &[&str], value: &str, reported: Option<usize>) -> Option<(usize, usize)> {
     let same = |s: &str| {
-        s == value
-            || matches!((s.parse::<f64>(), value.parse::<f64>()), (Ok(a), Ok(b)) if a == b)
+        s == value || matches!((s.parse::<f64>(), value.parse::<f64>()), (Ok(a), Ok(b)) if a == b)
     };
     let order = reported
         .filter(|r| (1..=lines.len()).contains(r))

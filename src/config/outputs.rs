@@ -26,6 +26,20 @@ pub struct OutputsConfig {
 }
 
 impl OutputsConfig {
+    /// The first entry that falls after the end of a run `span_code` long
+    /// (counted from its start), with its value: an `at[k]` later than the
+    /// end, or an `every` longer than the run (it would write nothing).
+    /// None when every entry is within the run (the end itself included:
+    /// the final snapshot is written anyway).
+    pub fn beyond(&self, span_code: f64) -> Option<(String, f64)> {
+        let slack = 1e-9 * span_code.abs();
+        let late = |t: f64| t > span_code + slack;
+        if let Some((k, &t)) = self.at.iter().enumerate().find(|(_, &t)| late(t)) {
+            return Some((format!("at[{k}]"), t));
+        }
+        self.every.filter(|&e| late(e)).map(|e| ("every".into(), e))
+    }
+
     /// The output times after `t_start` and before `t_end` (absolute,
     /// sorted, without duplicates; the final snapshot is written anyway).
     pub fn times(&self, t_start: f64, t_end: f64) -> Vec<f64> {

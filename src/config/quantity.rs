@@ -153,8 +153,8 @@ impl Dimension {
             Acceleration,
             DragCoefficient,
         ]
-            .into_iter()
-            .find(|d| unit != "code" && d.unit(unit).is_some())
+        .into_iter()
+        .find(|d| unit != "code" && d.unit(unit).is_some())
     }
 }
 
@@ -392,7 +392,10 @@ pub mod acceleration3_cm_s2 {
         #[derive(Deserialize)]
         struct A(#[serde(with = "super::acceleration_cm_s2")] f64);
         let v: Vec<A> = Vec::deserialize(d)?;
-        three(v.into_iter().map(|x| x.0).collect(), Dimension::Acceleration)
+        three(
+            v.into_iter().map(|x| x.0).collect(),
+            Dimension::Acceleration,
+        )
     }
 }
 

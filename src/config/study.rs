@@ -17,8 +17,8 @@
 
 use super::quantity::{self, Dimension};
 use super::{
-    AddDustConfig, ConfigError, Experiment, GrainConfig, IntegratorConfig,
-    OutputsConfig, PhysicsConfig, SetupConfig,
+    AddDustConfig, ConfigError, Experiment, GrainConfig, IntegratorConfig, OutputsConfig,
+    PhysicsConfig, SetupConfig,
 };
 use serde::{Deserialize, Serialize};
 use serde_saphyr::Spanned;
@@ -601,6 +601,27 @@ impl StudyFile {
                     add_dust,
                     outputs: ov.outputs.clone().or(st.outputs.clone()),
                 };
+                let outputs_key = match ov.outputs {
+                    Some(_) => format!("profiles.{pname}.stages.{name}.outputs"),
+                    None => format!("stages.{name}.outputs"),
+                };
+                if let Some((k, t)) = e
+                    .outputs
+                    .as_ref()
+                    .and_then(|o| o.beyond(integrator.t_end - t_start))
+                {
+                    return Err(invalid(
+                        file,
+                        &format!("{outputs_key}.{k}"),
+                        quantity::format(t, Dimension::Time, "yr"),
+                        format!(
+                            "a time within the stage: at most its duration, {} \
+                             (outputs are counted from the stage's start, t = {})",
+                            quantity::format(integrator.t_end - t_start, Dimension::Time, "yr"),
+                            quantity::format(t_start, Dimension::Time, "yr")
+                        ),
+                    ));
+                }
                 let at = |m: ConfigError| {
                     m.map_invalid(|f, k, v, a| (f, format!("stages.{name}.{k}"), v, a))
                 };

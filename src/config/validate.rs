@@ -172,8 +172,24 @@ impl Experiment {
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
                 for k in 0..3 {
                     let v = Dimension::Velocity;
-                    c.qrange(&format!("setup.v_gas[{k}]"), v_gas[k], -inf, inf, false, v, "km/s")?;
-                    c.qrange(&format!("setup.v_dust[{k}]"), v_dust[k], -inf, inf, false, v, "km/s")?;
+                    c.qrange(
+                        &format!("setup.v_gas[{k}]"),
+                        v_gas[k],
+                        -inf,
+                        inf,
+                        false,
+                        v,
+                        "km/s",
+                    )?;
+                    c.qrange(
+                        &format!("setup.v_dust[{k}]"),
+                        v_dust[k],
+                        -inf,
+                        inf,
+                        false,
+                        v,
+                        "km/s",
+                    )?;
                 }
                 if let Some(g) = grains {
                     c.grains("setup.grains", &g)?;
@@ -354,8 +370,7 @@ impl Experiment {
         c.range("physics.h_tolerance", p.h_tolerance, 0.0, 0.1, true)?;
         if let Some(d) = p.drag {
             match d.law {
-                DragLawConfig::ConstantK { k, .. } => {
-                    c.qrange(
+                DragLawConfig::ConstantK { k, .. } => c.qrange(
                     "physics.drag.law.k",
                     k,
                     0.0,
@@ -363,8 +378,7 @@ impl Experiment {
                     false,
                     Dimension::DragCoefficient,
                     "g/cm3/s",
-                )?
-                }
+                )?,
                 DragLawConfig::Physical {
                     mean_molecular_weight,
                     cross_section,
@@ -424,6 +438,20 @@ impl Experiment {
             }
             for (k, t) in o.at.iter().enumerate() {
                 c.positive(&format!("outputs.at[{k}]"), *t, Dimension::Time, "yr")?;
+            }
+            // a run from a setup starts at t = 0 (from a snapshot, at the
+            // snapshot's time: checked when it starts, or by the study)
+            let from_zero = !matches!(self.setup, SetupConfig::Snapshot { .. });
+            if let Some((k, t)) = o.beyond(self.integrator.t_end).filter(|_| from_zero) {
+                return Err(c.fail(
+                    &format!("outputs.{k}"),
+                    quantity::format(t, Dimension::Time, "yr"),
+                    &format!(
+                        "a time within the run: at most its end, integrator.t_end = {} \
+                         (outputs are counted from the start, t = 0)",
+                        quantity::format(self.integrator.t_end, Dimension::Time, "yr")
+                    ),
+                ));
             }
         }
         if let Some(a) = self.add_dust {
