@@ -116,7 +116,7 @@ pub enum DragLawConfig {
     /// A constant drag coefficient K per unit volume (the test problems).
     ConstantK {
         /// K, a density over a time, e.g. `0.5 code`.
-        #[serde(with = "quantity::drag_coefficient_g_cm3_s")]
+        #[serde(with = "quantity::drag_coefficient_code")]
         k: f64,
         /// How t_s is reported: `paper` rho_d/K, `thermal`
         /// rho_g rho_d / (K (rho_g + rho_d)).
@@ -226,7 +226,7 @@ pub struct UniformFieldConfig {
     /// Which phase feels it.
     pub phase: crate::particles::Phase,
     /// The acceleration, e.g. `[0 code, 0 code, -1e-2 code]`.
-    #[serde(with = "quantity::acceleration3_cm_s2")]
+    #[serde(with = "quantity::acceleration3_code")]
     pub acceleration: [f64; 3],
 }
 

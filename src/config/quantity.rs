@@ -60,6 +60,17 @@ impl Dimension {
         }
     }
 
+    /// The name with its article, for messages: `a time`, `an acceleration`.
+    pub fn a_name(self) -> String {
+        let n = self.name();
+        let article = if n.starts_with(['a', 'e', 'i', 'o', 'u']) {
+            "an"
+        } else {
+            "a"
+        };
+        format!("{article} {n}")
+    }
+
     /// The units accepted, with the code value of one of each.
     pub fn units(self) -> Vec<(&'static str, f64)> {
         let l = units::LENGTH_CM;
@@ -181,8 +192,8 @@ pub fn parse(text: &str, dim: Dimension) -> Result<f64, String> {
     let (num, unit) = (s[..split].trim(), s[split..].trim());
     let value: f64 = num.parse().map_err(|_| {
         format!(
-            "`{text}` is not `<number> <unit>` (a {}, e.g. `{}`); units allowed: {}",
-            dim.name(),
+            "`{text}` is not `<number> <unit>` ({}, e.g. `{}`); units allowed: {}",
+            dim.a_name(),
             example(dim),
             dim.allowed()
         )
@@ -192,8 +203,8 @@ pub fn parse(text: &str, dim: Dimension) -> Result<f64, String> {
     }
     if unit.is_empty() {
         return Err(format!(
-            "`{text}` has no unit: a {} needs one, e.g. `{}` (code units are written `{value} code`); units allowed: {}",
-            dim.name(),
+            "`{text}` has no unit: {} needs one, e.g. `{}` (code units are written `{value} code`); units allowed: {}",
+            dim.a_name(),
             example(dim),
             dim.allowed()
         ));
@@ -202,14 +213,14 @@ pub fn parse(text: &str, dim: Dimension) -> Result<f64, String> {
         Some(f) => Ok(value * f),
         None => Err(match Dimension::of_unit(unit) {
             Some(other) => format!(
-                "`{text}`: `{unit}` is a unit of {}, but this key is a {}; units allowed: {}",
+                "`{text}`: `{unit}` is a unit of {}, but this key is {}; units allowed: {}",
                 other.name(),
-                dim.name(),
+                dim.a_name(),
                 dim.allowed()
             ),
             None => format!(
-                "`{text}`: unknown unit `{unit}` for a {}; units allowed: {}",
-                dim.name(),
+                "`{text}`: unknown unit `{unit}` for {}; units allowed: {}",
+                dim.a_name(),
                 dim.allowed()
             ),
         }),
@@ -273,8 +284,8 @@ fn de<'de, D: Deserializer<'de>>(d: D, dim: Dimension) -> Result<f64, D::Error> 
     match Raw::deserialize(d)? {
         Raw::Text(s) => parse(&s, dim).map_err(serde::de::Error::custom),
         Raw::Number(x) => Err(serde::de::Error::custom(format!(
-            "`{x}` has no unit: a {} needs one, e.g. `{}` (code units are written `{x} code`); units allowed: {}",
-            dim.name(),
+            "`{x}` has no unit: {} needs one, e.g. `{}` (code units are written `{x} code`); units allowed: {}",
+            dim.a_name(),
             example(dim),
             dim.allowed()
         ))),
@@ -338,11 +349,18 @@ quantity_field!(
     /// An area, written in cm2.
     area_cm2, Dimension::Area, "cm2");
 quantity_field!(
-    /// An acceleration, written in cm/s2.
-    acceleration_cm_s2, Dimension::Acceleration, "cm/s2");
+    /// A volume density, written in code units (the test problems').
+    density_code, Dimension::Density, "code");
 quantity_field!(
-    /// A drag coefficient K (density / time), written in g/cm3/s.
-    drag_coefficient_g_cm3_s, Dimension::DragCoefficient, "g/cm3/s");
+    /// A velocity, written in code units (the test problems').
+    velocity_code, Dimension::Velocity, "code");
+quantity_field!(
+    /// An acceleration, written in code units (the test problems').
+    acceleration_code, Dimension::Acceleration, "code");
+quantity_field!(
+    /// A drag coefficient K (density / time), written in code units (the
+    /// test problems').
+    drag_coefficient_code, Dimension::DragCoefficient, "code");
 
 fn ser3<S: Serializer>(v: &[f64; 3], s: S, dim: Dimension, unit: &str) -> Result<S::Ok, S::Error> {
     use serde::ser::SerializeSeq;
@@ -364,33 +382,34 @@ fn three<E: serde::de::Error>(v: Vec<f64>, dim: Dimension) -> Result<[f64; 3], E
     }
 }
 
-/// A velocity vector, `[0.1 km/s, 0 km/s, 0 km/s]`, written in km/s.
-pub mod velocity3_km_s {
+/// A velocity vector, `[0.1 km/s, 0 km/s, 0 km/s]`, written in code units.
+pub mod velocity3_code {
     use super::*;
     /// Write in the current style.
     pub fn serialize<S: Serializer>(v: &[f64; 3], s: S) -> Result<S::Ok, S::Error> {
-        ser3(v, s, Dimension::Velocity, "km/s")
+        ser3(v, s, Dimension::Velocity, "code")
     }
     /// Read three `<number> <unit>` into code units.
     pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
         #[derive(Deserialize)]
-        struct V(#[serde(with = "super::velocity_km_s")] f64);
+        struct V(#[serde(with = "super::velocity_code")] f64);
         let v: Vec<V> = Vec::deserialize(d)?;
         three(v.into_iter().map(|x| x.0).collect(), Dimension::Velocity)
     }
 }
 
-/// An acceleration vector, `[0 cm/s2, 0 cm/s2, -1e-3 code]`, written in cm/s2.
-pub mod acceleration3_cm_s2 {
+/// An acceleration vector, `[0 cm/s2, 0 cm/s2, -1e-3 code]`, written in
+/// code units.
+pub mod acceleration3_code {
     use super::*;
     /// Write in the current style.
     pub fn serialize<S: Serializer>(v: &[f64; 3], s: S) -> Result<S::Ok, S::Error> {
-        ser3(v, s, Dimension::Acceleration, "cm/s2")
+        ser3(v, s, Dimension::Acceleration, "code")
     }
     /// Read three `<number> <unit>` into code units.
     pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
         #[derive(Deserialize)]
-        struct A(#[serde(with = "super::acceleration_cm_s2")] f64);
+        struct A(#[serde(with = "super::acceleration_code")] f64);
         let v: Vec<A> = Vec::deserialize(d)?;
         three(
             v.into_iter().map(|x| x.0).collect(),

@@ -70,7 +70,7 @@ pub enum SetupConfig {
         /// Relative density amplitude.
         amplitude: f64,
         /// Background density, e.g. `1 code`.
-        #[serde(with = "quantity::density_g_cm3")]
+        #[serde(with = "quantity::density_code")]
         density: f64,
     },
     /// Isothermal shock tube (see [`crate::setup::shocktube`]).
@@ -80,7 +80,7 @@ pub enum SetupConfig {
         /// Left-state lattice cells across y and z (even).
         cross_section: usize,
         /// Left density, e.g. `1 code`; the right density is 1/8 of it.
-        #[serde(with = "quantity::density_g_cm3")]
+        #[serde(with = "quantity::density_code")]
         rho_left: f64,
         /// Lattice type (default bcc).
         #[serde(default = "d_lattice")]
@@ -92,15 +92,15 @@ pub enum SetupConfig {
         /// Lattice cells per side, per phase.
         cells: usize,
         /// Gas density, e.g. `1 code`.
-        #[serde(with = "quantity::density_g_cm3")]
+        #[serde(with = "quantity::density_code")]
         rho_gas: f64,
         /// Dust-to-gas mass ratio.
         dust_to_gas: f64,
         /// Gas velocity, e.g. `[0 code, 0 code, 0 code]` (default zero).
-        #[serde(default, with = "quantity::velocity3_km_s")]
+        #[serde(default, with = "quantity::velocity3_code")]
         v_gas: [f64; 3],
         /// Dust velocity, e.g. `[1e-3 code, 0 code, 0 code]` (default zero).
-        #[serde(default, with = "quantity::velocity3_km_s")]
+        #[serde(default, with = "quantity::velocity3_code")]
         v_dust: [f64; 3],
         /// Shift the dust lattice by half a cell (default true).
         #[serde(default = "d_true")]
@@ -119,7 +119,7 @@ pub enum SetupConfig {
         /// Relative gas density amplitude.
         amplitude: f64,
         /// Gas density, e.g. `1 code`.
-        #[serde(with = "quantity::density_g_cm3")]
+        #[serde(with = "quantity::density_code")]
         rho_gas: f64,
         /// Dust-to-gas ratio.
         dust_to_gas: f64,
@@ -131,7 +131,7 @@ pub enum SetupConfig {
         /// Left-state lattice cells across y and z (even).
         cross_section: usize,
         /// Left gas density, e.g. `1 code`; the right one is 1/8 of it.
-        #[serde(with = "quantity::density_g_cm3")]
+        #[serde(with = "quantity::density_code")]
         rho_left: f64,
         /// Dust-to-gas ratio.
         dust_to_gas: f64,

@@ -67,8 +67,8 @@ impl Check<'_> {
             key,
             quantity::format(v, dim, unit),
             &format!(
-                "a {} in {}{}, {}]",
-                dim.name(),
+                "{} in {}{}, {}]",
+                dim.a_name(),
                 if lo_open { "(" } else { "[" },
                 b(lo),
                 b(hi)
@@ -83,7 +83,7 @@ impl Check<'_> {
         Err(self.fail(
             key,
             quantity::format(v, dim, unit),
-            &format!("a {} > 0", dim.name()),
+            &format!("{} > 0", dim.a_name()),
         ))
     }
     /// Grain size and density within the drag law's range.
@@ -132,7 +132,7 @@ impl Experiment {
                 c.count("setup.cells_per_wavelength", cells_per_wavelength, 4, 4096)?;
                 c.count("setup.cross_section", cross_section, 6, 4096)?;
                 c.range("setup.amplitude", amplitude, 0.0, 0.5, true)?;
-                c.positive("setup.density", density, Dimension::Density, "g/cm3")?;
+                c.positive("setup.density", density, Dimension::Density, "code")?;
             }
             SetupConfig::ShockTube {
                 resolution,
@@ -156,7 +156,7 @@ impl Experiment {
                         "an even integer",
                     ));
                 }
-                c.positive("setup.rho_left", rho_left, Dimension::Density, "g/cm3")?;
+                c.positive("setup.rho_left", rho_left, Dimension::Density, "code")?;
             }
             SetupConfig::DustyBox {
                 cells,
@@ -168,7 +168,7 @@ impl Experiment {
                 ..
             } => {
                 c.count("setup.cells", cells, 5, 1024)?;
-                c.positive("setup.rho_gas", rho_gas, Dimension::Density, "g/cm3")?;
+                c.positive("setup.rho_gas", rho_gas, Dimension::Density, "code")?;
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
                 for k in 0..3 {
                     let v = Dimension::Velocity;
@@ -179,7 +179,7 @@ impl Experiment {
                         inf,
                         false,
                         v,
-                        "km/s",
+                        "code",
                     )?;
                     c.qrange(
                         &format!("setup.v_dust[{k}]"),
@@ -188,7 +188,7 @@ impl Experiment {
                         inf,
                         false,
                         v,
-                        "km/s",
+                        "code",
                     )?;
                 }
                 if let Some(g) = grains {
@@ -205,7 +205,7 @@ impl Experiment {
                 c.count("setup.cells_per_wavelength", cells_per_wavelength, 8, 4096)?;
                 c.count("setup.cross_section", cross_section, 6, 4096)?;
                 c.range("setup.amplitude", amplitude, 0.0, 0.1, true)?;
-                c.positive("setup.rho_gas", rho_gas, Dimension::Density, "g/cm3")?;
+                c.positive("setup.rho_gas", rho_gas, Dimension::Density, "code")?;
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
                 if !matches!(self.physics.eos, EosConfig::Isothermal { .. }) {
                     return Err(c.fail(
@@ -245,7 +245,7 @@ impl Experiment {
                         "even integers",
                     ));
                 }
-                c.positive("setup.rho_left", rho_left, Dimension::Density, "g/cm3")?;
+                c.positive("setup.rho_left", rho_left, Dimension::Density, "code")?;
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
             }
             SetupConfig::SettlingColumn {
@@ -377,7 +377,7 @@ impl Experiment {
                     inf,
                     false,
                     Dimension::DragCoefficient,
-                    "g/cm3/s",
+                    "code",
                 )?,
                 DragLawConfig::Physical {
                     mean_molecular_weight,
@@ -502,7 +502,7 @@ impl Experiment {
                     inf,
                     false,
                     Dimension::Acceleration,
-                    "cm/s2",
+                    "code",
                 )?;
             }
         }

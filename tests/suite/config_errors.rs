@@ -105,7 +105,7 @@ fn bad_studies_and_units_each_give_a_clear_message() {
             "unknown unit",
             edit(&base, "r_out: 300 AU", "r_out: 300 parsec"),
             None,
-            vec!["@r_out: 300 parsec", "key `r_out`", "unknown unit `parsec`", "AU, code"],
+            vec!["@r_out: 300 parsec", "key `stages.relax.setup.r_out`", "unknown unit `parsec`", "AU, code"],
         ),
         (
             "wrong dimension",
@@ -312,4 +312,298 @@ fn dust_limiter_bins_is_checked_and_its_default_leaves_the_config_as_it_was() {
         m.contains("integrator.timesteps.dust_limiter_bins") && m.contains('9'),
         "{m}"
     );
+}
+
+// ---- issue 23: units in every dimensioned key, the project's message for
+// type errors, outputs within their run ----
+
+fn verification(file: &str) -> String {
+    std::fs::read_to_string(
+        crate::common::root()
+            .join("experiments/verification")
+            .join(file),
+    )
+    .unwrap()
+}
+
+#[test]
+fn a_bare_number_for_a_dimensioned_key_of_a_setup_is_refused_naming_key_value_and_units() {
+    use dustsph::config::quantity::Dimension;
+    let with_field = edit(
+        &GOOD,
+        "integrator:",
+        "  uniform_field: { phase: dust, acceleration: [0 code, 0 code, -1.0e-2] }\nintegrator:",
+    );
+    // (name, file text with one bare number, key path, value, dimension)
+    let cases: Vec<(&str, String, &str, &str, Dimension)> = vec![
+        (
+            "sound_wave.density",
+            edit(GOOD, "density: 1.0 code", "density: 1.0"),
+            "setup.density",
+            "`1`",
+            Dimension::Density,
+        ),
+        (
+            "shock_tube.rho_left",
+            edit(
+                &verification("shocktube.yaml"),
+                "rho_left: 1.0 code",
+                "rho_left: 2.5",
+            ),
+            "setup.rho_left",
+            "`2.5`",
+            Dimension::Density,
+        ),
+        (
+            "dusty_box.rho_gas",
+            edit(
+                &verification("dustybox.yaml"),
+                "rho_gas: 1.0 code",
+                "rho_gas: 1.0",
+            ),
+            "setup.rho_gas",
+            "`1`",
+            Dimension::Density,
+        ),
+        (
+            "dusty_box.v_dust",
+            edit(&verification("dustybox.yaml"), "[1.0e-3 code,", "[1.0e-3,"),
+            "setup.v_dust[0]",
+            "`0.001`",
+            Dimension::Velocity,
+        ),
+        (
+            "dusty_box.v_gas",
+            edit(
+                &verification("dustybox.yaml"),
+                "v_gas: [0.0 code, 0.0 code,",
+                "v_gas: [0.0 code, 0.5,",
+            ),
+            "setup.v_gas[1]",
+            "`0.5`",
+            Dimension::Velocity,
+        ),
+        (
+            "dusty_wave.rho_gas",
+            edit(
+                &verification("dustywave.yaml"),
+                "rho_gas: 1.0 code",
+                "rho_gas: 3.0",
+            ),
+            "setup.rho_gas",
+            "`3`",
+            Dimension::Density,
+        ),
+        (
+            "dusty_shock.rho_left",
+            edit(
+                &verification("dustyshock.yaml"),
+                "rho_left: 1.0 code",
+                "rho_left: 1.5",
+            ),
+            "setup.rho_left",
+            "`1.5`",
+            Dimension::Density,
+        ),
+        (
+            "constant_k drag coefficient",
+            edit(&verification("dustywave.yaml"), "k: 1.0 code", "k: 0.7"),
+            "physics.drag.law.k",
+            "`0.7`",
+            Dimension::DragCoefficient,
+        ),
+        (
+            "uniform field",
+            with_field,
+            "physics.uniform_field.acceleration[2]",
+            "`-0.01`",
+            Dimension::Acceleration,
+        ),
+    ];
+    let mut table = String::new();
+    for (name, text, key, value, dim) in &cases {
+        let m = err(text);
+        let first = m.lines().next().unwrap_or("");
+        for w in [
+            "experiments/bad.yaml",
+            &format!("key `{key}`"),
+            &format!("{value} has no unit"),
+            &format!("units allowed: {}", dim.allowed()),
+        ] {
+            assert!(first.contains(w), "{name}: `{w}` missing from:\n{m}");
+        }
+        table.push_str(&format!("{name}:\n  {first}\n"));
+    }
+    insta::assert_snapshot!("bare_numbers_refused", table);
+}
+
+#[test]
+fn a_dimensionless_key_given_a_unit_is_refused_naming_file_line_key_value_and_a_bare_number() {
+    let cases: Vec<(&str, String, &str, &str, &str)> = vec![
+        (
+            "a physics key",
+            edit(GOOD, "eos: {", "eta: 1.2 code\n  eos: {"),
+            "experiments/bad.yaml:4:8",
+            "key `physics.eta` has value `1.2 code`",
+            "a dimensionless number",
+        ),
+        (
+            "a setup key (inside the tagged setup)",
+            edit(GOOD, "amplitude: 1.0e-3", "amplitude: 2.0e-4 code"),
+            "experiments/bad.yaml:2:",
+            "key `setup.amplitude` has value `2.0e-4 code`",
+            "a dimensionless number",
+        ),
+        (
+            "an integer key",
+            edit(
+                GOOD,
+                "cells_per_wavelength: 16",
+                "cells_per_wavelength: 16 cells",
+            ),
+            "experiments/bad.yaml:2:",
+            "key `setup.cells_per_wavelength` has value `16 cells`",
+            "a whole number",
+        ),
+        (
+            "a flow-mapping key",
+            edit(
+                GOOD,
+                "t_end: 0.1 code }",
+                "t_end: 0.1 code, courant: 0.3 yr }",
+            ),
+            "experiments/bad.yaml:5:",
+            "key `integrator.courant` has value `0.3 yr`",
+            "a dimensionless number",
+        ),
+    ];
+    let mut table = String::new();
+    for (name, text, at, kv, allowed) in &cases {
+        let m = err(text);
+        for w in [at, kv, allowed, &"without a unit"] {
+            assert!(m.contains(w), "{name}: `{w}` missing from:\n{m}");
+        }
+        assert!(!m.contains("invalid type"), "{name}: serde's message:\n{m}");
+        table.push_str(&format!("{name}:\n  {m}\n"));
+    }
+    // in a study: the key's path from the top of the file
+    let m = study_err(&edit(&lowres(), "q: 0.375", "q: 0.375 code"), None);
+    assert!(
+        m.contains("key `stages.relax.physics.eos.q` has value `0.375 code`")
+            && m.contains("a dimensionless number"),
+        "{m}"
+    );
+    table.push_str(&format!("a key of a study stage:\n  {m}\n"));
+    insta::assert_snapshot!("dimensionless_with_unit", table);
+}
+
+#[test]
+fn a_velocity_vector_takes_three_quantities_in_any_velocity_unit() {
+    let dusty_box = verification("dustybox.yaml");
+    let kms = edit(
+        &dusty_box,
+        "v_dust: [1.0e-3 code, 0.0 code, 0.0 code]",
+        "v_dust: [1 km/s, 0 m/s, -2 cm/s]",
+    );
+    let e = Experiment::from_yaml(&kms, Path::new("a.yaml")).unwrap();
+    let dustsph::config::SetupConfig::DustyBox { v_dust, .. } = e.setup else {
+        panic!("a dusty box")
+    };
+    let v = dustsph::units::velocity_cm_s();
+    assert_eq!(v_dust, [1e5 / v, 0.0, -2.0 / v]);
+    let two = edit(
+        &dusty_box,
+        "v_dust: [1.0e-3 code, 0.0 code, 0.0 code]",
+        "v_dust: [1.0e-3 code, 0.0 code]",
+    );
+    let m = err(&two);
+    assert!(m.contains("3 components") && m.contains("not 2"), "{m}");
+}
+
+#[test]
+fn an_output_after_the_end_of_a_single_experiment_is_refused_and_one_at_the_end_is_not() {
+    let late = format!("{GOOD}outputs: {{ at: [0.05 code, 0.2 code] }}\n");
+    let m = err(&late);
+    assert!(
+        m.contains("experiments/bad.yaml:6:")
+            && m.contains("key `outputs.at[1]`")
+            && m.contains("at most its end, integrator.t_end"),
+        "{m}"
+    );
+    let every = format!("{GOOD}outputs: {{ every: 0.5 code }}\n");
+    assert!(
+        err(&every).contains("key `outputs.every`"),
+        "{}",
+        err(&every)
+    );
+    let at_end = format!("{GOOD}outputs: {{ at: [0.1 code], every: 0.1 code }}\n");
+    Experiment::from_yaml(&at_end, Path::new("good.yaml")).unwrap();
+    insta::assert_snapshot!("output_after_the_end", m);
+}
+
+#[test]
+fn an_output_after_a_study_stage_s_duration_is_refused_though_before_its_absolute_end() {
+    use dustsph::config::study::Study;
+    // the dust stage starts at t = 8000 yr and ends at 16000 yr: 9000 yr
+    // counts from its start, so it is 1000 yr after the end
+    let base = lowres();
+    let late = edit(
+        &base,
+        "\n    outputs: { at: [400 yr]",
+        "\n    outputs: { at: [9000 yr]",
+    );
+    let m = study_err(&late, None);
+    for w in [
+        "experiments/bad.yaml:",
+        "key `stages.dust.outputs.at[0]` has value 9000 yr",
+        "at most its duration, 8000 yr",
+        "t = 8000 yr",
+    ] {
+        assert!(m.contains(w), "`{w}` missing from:\n{m}");
+    }
+    let at_end = edit(
+        &base,
+        "\n    outputs: { at: [400 yr]",
+        "\n    outputs: { at: [8000 yr]",
+    );
+    Study::from_yaml(&at_end, Path::new("good.yaml"), None).unwrap();
+    // a profile that shortens the stage and names its own outputs
+    let short = edit(
+        &base,
+        "outputs: { every: 200 yr }",
+        "outputs: { every: 500 yr }",
+    );
+    let p = study_err(&short, Some("smoke"));
+    assert!(
+        p.contains("key `profiles.smoke.stages.dust.outputs.every` has value 500 yr")
+            && p.contains("at most its duration, 400 yr"),
+        "{p}"
+    );
+    insta::assert_snapshot!("output_after_the_stage", format!("{m}\n{p}"));
+}
+
+#[test]
+fn the_paper_studies_keep_the_run_ids_of_their_committed_results() {
+    use dustsph::config::study::Study;
+    let ids = |file: &str, profile: Option<&str>| {
+        let p = crate::common::root().join("experiments/paper").join(file);
+        Study::load(&p, profile)
+            .unwrap()
+            .runs
+            .iter()
+            .map(|r| format!("{} {}", r.id, r.label()))
+            .collect::<Vec<_>>()
+    };
+    let paper = ids("lowres.yaml", Some("paper"));
+    for want in [
+        "15678f26a0d0ba6d relax",
+        "2f9a6ae35bf0684c dust[grain_size = 10 m]",
+        "27f9593ccf3638ed dust[grain_size = 10 cm]",
+        "40fa201d338eabcd dust[grain_size = 1 mm]",
+        "b929b2b9f2b5785b dust[grain_size = 100 um]",
+    ] {
+        assert!(paper.iter().any(|r| r == want), "{want} not in {paper:?}");
+    }
+    assert!(ids("highres.yaml", None).contains(&"1d7a60ee6466e1d2 relax".to_string()));
+    assert!(ids("lowres.yaml", Some("smoke")).contains(&"e4508b5bdc16338e relax".to_string()));
 }
