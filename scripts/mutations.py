@@ -100,7 +100,7 @@ MUTANTS = {
                   "        Regime::Epstein => g.rho_gas * v_mol / (g.grain_density * g.grain_size),",
                   "        Regime::Epstein => 1e5 * g.rho_gas * v_mol / (g.grain_density * g.grain_size),",
                   "the Epstein drag law x 1e5 (10 m grains coupled like 100 um)"),
-    "operator_split": ("src/config/mod.rs",
+    "operator_split": ("src/config/physics.rs",
                        "            DragCoupling::OperatorSplit\n        } else {\n            DragCoupling::Integrated\n        })",
                        "            DragCoupling::OperatorSplit\n        } else {\n            DragCoupling::OperatorSplit\n        })",
                        "the paper's operator-split drag instead of the integrated coupling (the small-grain defect of issue 19)"),

@@ -330,7 +330,7 @@ fn verification(file: &str) -> String {
 fn a_bare_number_for_a_dimensioned_key_of_a_setup_is_refused_naming_key_value_and_units() {
     use dustsph::config::quantity::Dimension;
     let with_field = edit(
-        &GOOD,
+        GOOD,
         "integrator:",
         "  uniform_field: { phase: dust, acceleration: [0 code, 0 code, -1.0e-2] }\nintegrator:",
     );
