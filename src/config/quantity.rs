@@ -6,6 +6,8 @@
 //! parse time, so the engine only ever sees code units. `code` is a unit of
 //! every dimension (`t_end: 100.5 code`). A bare number, an unknown unit or
 //! a unit of another dimension is an error that lists the units allowed.
+//! A vector is a list of three quantities: `v_dust: [0.1 km/s, 0 km/s,
+//! 0 km/s]`.
 //!
 //! Fields use `#[serde(with = "quantity::<dimension>_<display unit>")]`:
 //! the dimension decides what is accepted, the display unit how the value
@@ -35,6 +37,11 @@ pub enum Dimension {
     Velocity,
     /// Area (a collision cross-section).
     Area,
+    /// Acceleration (a uniform field).
+    Acceleration,
+    /// Drag coefficient K per unit volume: density over time (the force
+    /// per unit volume is K times the velocity difference).
+    DragCoefficient,
 }
 
 impl Dimension {
@@ -48,7 +55,20 @@ impl Dimension {
             Dimension::SurfaceDensity => "surface density",
             Dimension::Velocity => "velocity",
             Dimension::Area => "area",
+            Dimension::Acceleration => "acceleration",
+            Dimension::DragCoefficient => "drag coefficient (density / time)",
         }
+    }
+
+    /// The name with its article, for messages: `a time`, `an acceleration`.
+    pub fn a_name(self) -> String {
+        let n = self.name();
+        let article = if n.starts_with(['a', 'e', 'i', 'o', 'u']) {
+            "an"
+        } else {
+            "a"
+        };
+        format!("{article} {n}")
     }
 
     /// The units accepted, with the code value of one of each.
@@ -98,6 +118,16 @@ impl Dimension {
                 ("code", 1.0),
             ],
             Dimension::Area => vec![("cm2", 1.0 / (l * l)), ("m2", 1e4 / (l * l)), ("code", 1.0)],
+            Dimension::Acceleration => vec![
+                ("cm/s2", t * t / l),
+                ("m/s2", 100.0 * t * t / l),
+                ("code", 1.0),
+            ],
+            Dimension::DragCoefficient => vec![
+                ("g/cm3/s", t * l * l * l / m),
+                ("kg/m3/s", 1e-3 * t * l * l * l / m),
+                ("code", 1.0),
+            ],
         }
     }
 
@@ -123,9 +153,19 @@ impl Dimension {
     pub fn of_unit(unit: &str) -> Option<Dimension> {
         use Dimension::*;
         // every unit but `code` belongs to one dimension
-        [Time, Length, Mass, Density, SurfaceDensity, Velocity, Area]
-            .into_iter()
-            .find(|d| unit != "code" && d.unit(unit).is_some())
+        [
+            Time,
+            Length,
+            Mass,
+            Density,
+            SurfaceDensity,
+            Velocity,
+            Area,
+            Acceleration,
+            DragCoefficient,
+        ]
+        .into_iter()
+        .find(|d| unit != "code" && d.unit(unit).is_some())
     }
 }
 
@@ -152,8 +192,8 @@ pub fn parse(text: &str, dim: Dimension) -> Result<f64, String> {
     let (num, unit) = (s[..split].trim(), s[split..].trim());
     let value: f64 = num.parse().map_err(|_| {
         format!(
-            "`{text}` is not `<number> <unit>` (a {}, e.g. `{}`); units allowed: {}",
-            dim.name(),
+            "`{text}` is not `<number> <unit>` ({}, e.g. `{}`); units allowed: {}",
+            dim.a_name(),
             example(dim),
             dim.allowed()
         )
@@ -163,8 +203,8 @@ pub fn parse(text: &str, dim: Dimension) -> Result<f64, String> {
     }
     if unit.is_empty() {
         return Err(format!(
-            "`{text}` has no unit: a {} needs one, e.g. `{}` (code units are written `{value} code`); units allowed: {}",
-            dim.name(),
+            "`{text}` has no unit: {} needs one, e.g. `{}` (code units are written `{value} code`); units allowed: {}",
+            dim.a_name(),
             example(dim),
             dim.allowed()
         ));
@@ -173,14 +213,14 @@ pub fn parse(text: &str, dim: Dimension) -> Result<f64, String> {
         Some(f) => Ok(value * f),
         None => Err(match Dimension::of_unit(unit) {
             Some(other) => format!(
-                "`{text}`: `{unit}` is a unit of {}, but this key is a {}; units allowed: {}",
+                "`{text}`: `{unit}` is a unit of {}, but this key is {}; units allowed: {}",
                 other.name(),
-                dim.name(),
+                dim.a_name(),
                 dim.allowed()
             ),
             None => format!(
-                "`{text}`: unknown unit `{unit}` for a {}; units allowed: {}",
-                dim.name(),
+                "`{text}`: unknown unit `{unit}` for {}; units allowed: {}",
+                dim.a_name(),
                 dim.allowed()
             ),
         }),
@@ -196,6 +236,8 @@ fn example(dim: Dimension) -> &'static str {
         Dimension::SurfaceDensity => "1.2 g/cm2",
         Dimension::Velocity => "1 km/s",
         Dimension::Area => "2e-15 cm2",
+        Dimension::Acceleration => "1e-3 cm/s2",
+        Dimension::DragCoefficient => "1 code",
     }
 }
 
@@ -242,8 +284,8 @@ fn de<'de, D: Deserializer<'de>>(d: D, dim: Dimension) -> Result<f64, D::Error> 
     match Raw::deserialize(d)? {
         Raw::Text(s) => parse(&s, dim).map_err(serde::de::Error::custom),
         Raw::Number(x) => Err(serde::de::Error::custom(format!(
-            "`{x}` has no unit: a {} needs one, e.g. `{}` (code units are written `{x} code`); units allowed: {}",
-            dim.name(),
+            "`{x}` has no unit: {} needs one, e.g. `{}` (code units are written `{x} code`); units allowed: {}",
+            dim.a_name(),
             example(dim),
             dim.allowed()
         ))),
@@ -306,6 +348,75 @@ quantity_field!(
 quantity_field!(
     /// An area, written in cm2.
     area_cm2, Dimension::Area, "cm2");
+quantity_field!(
+    /// A volume density, written in code units (the test problems').
+    density_code, Dimension::Density, "code");
+quantity_field!(
+    /// A velocity, written in code units (the test problems').
+    velocity_code, Dimension::Velocity, "code");
+quantity_field!(
+    /// An acceleration, written in code units (the test problems').
+    acceleration_code, Dimension::Acceleration, "code");
+quantity_field!(
+    /// A drag coefficient K (density / time), written in code units (the
+    /// test problems').
+    drag_coefficient_code, Dimension::DragCoefficient, "code");
+
+fn ser3<S: Serializer>(v: &[f64; 3], s: S, dim: Dimension, unit: &str) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeSeq;
+    let mut q = s.serialize_seq(Some(3))?;
+    for x in v {
+        q.serialize_element(&format(*x, dim, unit))?;
+    }
+    q.end()
+}
+
+fn three<E: serde::de::Error>(v: Vec<f64>, dim: Dimension) -> Result<[f64; 3], E> {
+    match v.as_slice() {
+        [x, y, z] => Ok([*x, *y, *z]),
+        _ => Err(E::custom(format!(
+            "a vector needs 3 components, e.g. `[{e}, {e}, {e}]`, not {n}",
+            e = example(dim),
+            n = v.len()
+        ))),
+    }
+}
+
+/// A velocity vector, `[0.1 km/s, 0 km/s, 0 km/s]`, written in code units.
+pub mod velocity3_code {
+    use super::*;
+    /// Write in the current style.
+    pub fn serialize<S: Serializer>(v: &[f64; 3], s: S) -> Result<S::Ok, S::Error> {
+        ser3(v, s, Dimension::Velocity, "code")
+    }
+    /// Read three `<number> <unit>` into code units.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
+        #[derive(Deserialize)]
+        struct V(#[serde(with = "super::velocity_code")] f64);
+        let v: Vec<V> = Vec::deserialize(d)?;
+        three(v.into_iter().map(|x| x.0).collect(), Dimension::Velocity)
+    }
+}
+
+/// An acceleration vector, `[0 cm/s2, 0 cm/s2, -1e-3 code]`, written in
+/// code units.
+pub mod acceleration3_code {
+    use super::*;
+    /// Write in the current style.
+    pub fn serialize<S: Serializer>(v: &[f64; 3], s: S) -> Result<S::Ok, S::Error> {
+        ser3(v, s, Dimension::Acceleration, "code")
+    }
+    /// Read three `<number> <unit>` into code units.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
+        #[derive(Deserialize)]
+        struct A(#[serde(with = "super::acceleration_code")] f64);
+        let v: Vec<A> = Vec::deserialize(d)?;
+        three(
+            v.into_iter().map(|x| x.0).collect(),
+            Dimension::Acceleration,
+        )
+    }
+}
 
 /// A list of times (output schedules).
 pub mod time_list {
