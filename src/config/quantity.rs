@@ -315,9 +315,12 @@ macro_rules! quantity_field {
                         None => s.serialize_none(),
                     }
                 }
-                /// Read `<number> <unit>` into code units.
+                /// Read `<number> <unit>` into code units; `null` (as
+                /// written back for none) is none.
                 pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
-                    super::deserialize(d).map(Some)
+                    #[derive(serde::Deserialize)]
+                    struct Value(#[serde(deserialize_with = "super::deserialize")] f64);
+                    Option::<Value>::deserialize(d).map(|v| v.map(|v| v.0))
                 }
             }
         }

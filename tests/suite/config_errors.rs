@@ -607,3 +607,48 @@ fn the_paper_studies_keep_the_run_ids_of_their_committed_results() {
     assert!(ids("highres.yaml", None).contains(&"1d7a60ee6466e1d2 relax".to_string()));
     assert!(ids("lowres.yaml", Some("smoke")).contains(&"e4508b5bdc16338e relax".to_string()));
 }
+
+#[test]
+fn every_resolved_config_parses_back_as_the_snapshot_stores_it() {
+    // a snapshot's /Provenance/Config is `Experiment::to_yaml` of the run's
+    // resolved config (physical units, `null` for what is unset): a user
+    // or a tool (the Phantom export reads eta from it) must be able to
+    // load it again (`dt_max: null` did not parse)
+    use dustsph::config::study::Study;
+    let dir = crate::common::root().join("experiments");
+    let mut checked = 0;
+    for sub in ["verification", "paper"] {
+        for entry in std::fs::read_dir(dir.join(sub)).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().and_then(|e| e.to_str()) != Some("yaml") {
+                continue;
+            }
+            let exps: Vec<Experiment> = match Study::load(&path, None) {
+                Ok(study) => study.runs.iter().map(|r| r.experiment.clone()).collect(),
+                Err(e) => panic!("{}: {e}", path.display()),
+            };
+            for e in exps {
+                let text = e.to_yaml();
+                let back = Experiment::from_yaml(&text, Path::new("<Provenance/Config>"))
+                    .unwrap_or_else(|err| {
+                        panic!(
+                            "{}: written back, does not parse:\n{err}\n{text}",
+                            path.display()
+                        )
+                    });
+                // the same experiment to the digits written: physical units
+                // keep 12 significant digits (the run id hashes the exact
+                // code values, so a config read back from a snapshot is
+                // the run to ~1e-12, not bitwise)
+                assert_eq!(
+                    back.to_yaml(),
+                    text,
+                    "{}: written back and read, another experiment",
+                    path.display()
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 20, "{checked} configs");
+}
