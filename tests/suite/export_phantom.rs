@@ -3,7 +3,7 @@
 //! units, dust types and star; its density map is dustsph's; each grain
 //! size is one Phantom dust type; a type without one mass is refused; and
 //! splash draws it.
-use crate::common::{root, tol};
+use crate::common::{finite_median, root, tol};
 use dustsph::config::study::Study;
 use dustsph::io::phantom;
 use dustsph::io::snapshot::{self, Provenance};
@@ -202,16 +202,6 @@ fn dustsph_sigma_map(
         .collect()
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
-
 #[test]
 fn sarracen_surface_density_map_of_the_relaxed_disk_is_dustsphs_beyond_20_au() {
     // the relaxed gas disk, and the gas of the 1 mm run 400 yr after the
@@ -262,7 +252,7 @@ fn sigma_map_agrees(snap: &Path, dump: &Path) {
         .map(|(t, o)| t / o - 1.0)
         .collect();
     eprintln!("  midplane density, sarracen slice / dustsph map (raw h) - 1 = {dev_mid:+.4?} (not judged: the dump's h is larger where there is dust)");
-    let med = median(dev.iter().map(|d| d.abs()).collect());
+    let med = finite_median(dev.iter().map(|d| d.abs()).collect());
     let worst = dev.iter().map(|d| d.abs()).fold(0.0, f64::max);
     eprintln!("  median |dev| {med:.4}, worst annulus {worst:.4}");
     assert!(

@@ -12,7 +12,7 @@
 //! - pynbody files PartType3 as dark matter: `scripts/readers/config.ini`
 //!   makes it the `dust` family. It reads h as `smooth` and does not
 //!   interpolate with it for profiles.
-use crate::common::{root, tol};
+use crate::common::{finite_median, root, tol};
 use crate::pipeline::{smoke_matrix, smoke_output};
 use dustsph::audit::snapshot_data::{self, PhaseData};
 use dustsph::report::maps::{sigma_profile, surface_density_map, Field};
@@ -67,17 +67,6 @@ fn floats(v: &Value, key: &str) -> Vec<f64> {
         .collect()
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    assert!(!v.is_empty());
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
-
 /// dustsph's surface density of `phase` (mass over area) in the reader's
 /// annuli, and the median of |reader / dustsph - 1| over them.
 fn sigma_deviation(phase: &PhaseData, edges_au: &[f64], reader: &[f64]) -> (f64, Vec<f64>) {
@@ -90,7 +79,7 @@ fn sigma_deviation(phase: &PhaseData, edges_au: &[f64], reader: &[f64]) -> (f64,
     );
     let ratios: Vec<f64> = ours.iter().zip(reader).map(|(o, r)| r / o).collect();
     (
-        median(ratios.iter().map(|r| (r - 1.0).abs()).collect()),
+        finite_median(ratios.iter().map(|r| (r - 1.0).abs()).collect()),
         ratios,
     )
 }
@@ -132,7 +121,7 @@ fn yt_surface_densities_and_midplane_slice_match_dustsph_maps() {
         let ring = annulus_means(&map, width_cm / units::AU_CM, n, &edges);
         let theirs = floats(&yt, key);
         let ratios: Vec<f64> = theirs.iter().zip(&ring).map(|(a, b)| a / b).collect();
-        let dev = median(ratios.iter().map(|r| (r - 1.0).abs()).collect());
+        let dev = finite_median(ratios.iter().map(|r| (r - 1.0).abs()).collect());
         // beside it, the plain mass over area, which a projection smooths
         // over h (about 10% per annulus at the smoke disk's 1000 gas)
         let (plain, _) = sigma_deviation(phase, &edges, &theirs);
@@ -157,7 +146,7 @@ fn yt_surface_densities_and_midplane_slice_match_dustsph_maps() {
         })
         .collect();
     let n = devs.len();
-    let dev = median(devs);
+    let dev = finite_median(devs);
     let t = tol("readers_midplane_density");
     eprintln!("yt midplane slice: median |ratio - 1| {dev:.2e} over {n} pixels");
     assert!(

@@ -94,3 +94,14 @@ pub fn open_isothermal(
     sim.initialise().unwrap();
     sim
 }
+
+/// The median of deviations that must all be finite (a NaN or an infinity
+/// is a failed comparison, not a value to drop): `audit::stats::median`
+/// after that assertion.
+pub fn finite_median(v: Vec<f64>) -> f64 {
+    assert!(
+        !v.is_empty() && v.iter().all(|x| x.is_finite()),
+        "deviations empty or not finite: {v:?}"
+    );
+    dustsph::audit::stats::median(v)
+}
