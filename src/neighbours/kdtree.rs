@@ -6,6 +6,7 @@
 
 use crate::domain::Domain;
 use crate::particles::Vec3;
+use rayon::prelude::*;
 
 /// Maximum number of particles in a leaf.
 pub const LEAF_SIZE: usize = 12;
@@ -176,35 +177,43 @@ impl KdTree {
 
     /// Recompute node boxes and h_max bottom-up (children follow parents).
     fn refresh_bounds(&mut self) {
-        for k in (0..self.nodes.len()).rev() {
-            let nd = self.nodes[k];
-            let (lo, hi, hmax) = if nd.left == 0 {
+        // the leaves from their particles, in parallel (each node its own
+        // slots; min and max are exact, so the bits do not depend on the
+        // threads), then the internal nodes from their children, children
+        // before parents (a child's index exceeds its parent's)
+        let (pts, hs) = (&self.pts, &self.hs);
+        self.nodes
+            .par_iter_mut()
+            .with_min_len(64)
+            .filter(|nd| nd.left == 0)
+            .for_each(|nd| {
                 let mut lo = [f64::INFINITY; 3];
                 let mut hi = [f64::NEG_INFINITY; 3];
                 let mut hmax: f64 = 0.0;
                 for s in nd.start as usize..nd.end as usize {
                     for d in 0..3 {
-                        lo[d] = lo[d].min(self.pts[s][d]);
-                        hi[d] = hi[d].max(self.pts[s][d]);
+                        lo[d] = lo[d].min(pts[s][d]);
+                        hi[d] = hi[d].max(pts[s][d]);
                     }
-                    hmax = hmax.max(self.hs[s]);
+                    hmax = hmax.max(hs[s]);
                 }
-                (lo, hi, hmax)
-            } else {
-                let a = self.nodes[nd.left as usize];
-                let b = self.nodes[nd.right as usize];
-                let mut lo = [0.0; 3];
-                let mut hi = [0.0; 3];
-                for d in 0..3 {
-                    lo[d] = a.lo[d].min(b.lo[d]);
-                    hi[d] = a.hi[d].max(b.hi[d]);
-                }
-                (lo, hi, a.hmax.max(b.hmax))
-            };
+                nd.lo = lo;
+                nd.hi = hi;
+                nd.hmax = hmax;
+            });
+        for k in (0..self.nodes.len()).rev() {
+            let nd = self.nodes[k];
+            if nd.left == 0 {
+                continue;
+            }
+            let a = self.nodes[nd.left as usize];
+            let b = self.nodes[nd.right as usize];
             let nd = &mut self.nodes[k];
-            nd.lo = lo;
-            nd.hi = hi;
-            nd.hmax = hmax;
+            for d in 0..3 {
+                nd.lo[d] = a.lo[d].min(b.lo[d]);
+                nd.hi[d] = a.hi[d].max(b.hi[d]);
+            }
+            nd.hmax = a.hmax.max(b.hmax);
         }
     }
 
@@ -310,10 +319,16 @@ impl KdTree {
     /// structure. Queries stay exact; they slow down as particles that were
     /// neighbours at the build drift apart.
     pub fn refit(&mut self, pos: &[Vec3], h: &[f64]) {
-        for (s, &i) in self.order.iter().enumerate() {
-            self.pts[s] = pos[i as usize].into();
-            self.hs[s] = h[i as usize];
-        }
+        let order = &self.order;
+        self.pts
+            .par_iter_mut()
+            .zip(self.hs.par_iter_mut())
+            .zip(order.par_iter())
+            .with_min_len(1024)
+            .for_each(|((x, hs), &i)| {
+                *x = pos[i as usize].into();
+                *hs = h[i as usize];
+            });
         self.refresh_bounds();
     }
 
@@ -359,9 +374,12 @@ impl KdTree {
     /// Replace the smoothing lengths (same particles, same positions) and
     /// update the per-node h_max.
     pub fn update_h(&mut self, h: &[f64]) {
-        for (s, &i) in self.order.iter().enumerate() {
-            self.hs[s] = h[i as usize];
-        }
+        let order = &self.order;
+        self.hs
+            .par_iter_mut()
+            .zip(order.par_iter())
+            .with_min_len(1024)
+            .for_each(|(hs, &i)| *hs = h[i as usize]);
         self.refresh_bounds();
     }
 

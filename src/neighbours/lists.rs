@@ -31,23 +31,43 @@ pub struct NeighbourLists {
 
 impl NeighbourLists {
     /// Lists from per-particle chunks given in particle order: `counts[k]`
-    /// entries of `flat` belong to particle k.
-    pub fn from_chunks<'a>(chunks: impl Iterator<Item = (&'a [u32], &'a [u32])>) -> Self {
-        let mut out = NeighbourLists {
-            start: vec![0],
-            list: Vec::new(),
+    /// entries of `flat` belong to the chunk's k-th particle. The offsets
+    /// are summed in chunk order, then the chunks are copied into place in
+    /// parallel (each into its own slice, so the result does not depend
+    /// on the threads).
+    pub fn from_chunks(chunks: &[(&[u32], &[u32])]) -> Self {
+        let n: usize = chunks.iter().map(|(c, _)| c.len()).sum();
+        let total: usize = chunks.iter().map(|(_, f)| f.len()).sum();
+        let mut start = vec![0usize; n + 1];
+        let mut list = vec![0u32; total];
+        // each chunk's slice of `start[1..]` and of `list`
+        let mut work = Vec::with_capacity(chunks.len());
+        let (mut s_rest, mut l_rest) = (&mut start[1..], &mut list[..]);
+        let mut offset = 0usize;
+        for &(counts, flat) in chunks {
+            let (s_here, s_tail) = std::mem::take(&mut s_rest).split_at_mut(counts.len());
+            let (l_here, l_tail) = std::mem::take(&mut l_rest).split_at_mut(flat.len());
+            work.push((counts, flat, s_here, l_here, offset));
+            offset += flat.len();
+            s_rest = s_tail;
+            l_rest = l_tail;
+        }
+        work.into_par_iter()
+            .with_min_len(16)
+            .for_each(|(counts, flat, s_here, l_here, offset)| {
+                l_here.copy_from_slice(flat);
+                let mut at = offset;
+                for (s, &c) in s_here.iter_mut().zip(counts) {
+                    at += c as usize;
+                    *s = at;
+                }
+            });
+        NeighbourLists {
+            start,
+            list,
             max_growth: 0.0,
             exact: false,
-        };
-        for (counts, flat) in chunks {
-            let mut at = 0;
-            for &c in counts {
-                out.list.extend_from_slice(&flat[at..at + c as usize]);
-                at += c as usize;
-                out.start.push(out.list.len());
-            }
         }
-        out
     }
 
     /// Lists built per particle in fixed chunks, in parallel: `fill(i, out)`
@@ -73,7 +93,11 @@ impl NeighbourLists {
                 (counts, flat)
             })
             .collect();
-        Self::from_chunks(parts.iter().map(|(c, f)| (c.as_slice(), f.as_slice())))
+        let chunks: Vec<(&[u32], &[u32])> = parts
+            .iter()
+            .map(|(c, f)| (c.as_slice(), f.as_slice()))
+            .collect();
+        Self::from_chunks(&chunks)
     }
 
     /// Number of particles with a list.
@@ -256,43 +280,73 @@ impl NeighbourLists {
         let periodic = domain.any_periodic().then_some(&domain);
         let order = tree.order();
         let leaves = tree.leaves();
-        let per_leaf: Vec<Vec<(u32, Vec<u32>)>> = leaves
+        // per leaf: (particle, offset, length) of each member's list in
+        // the leaf's flat array
+        type LeafLists = (Vec<(u32, u32, u32)>, Vec<u32>);
+        let per_leaf: Vec<LeafLists> = leaves
             .par_iter()
             .map_init(
                 || (Vec::<u32>::new(), LeafCandidates::default()),
                 |(cand, lc), &(node, start, end)| {
                     let members = order[start..end].iter().map(|&i| i as usize);
+                    let (mut index, mut flat) = (Vec::new(), Vec::new());
                     if !members.clone().any(|i| only.is_none_or(|o| o[i])) {
-                        return Vec::new();
+                        return (index, flat);
                     }
                     tree.leaf_candidates_symmetric(node, support, cand);
                     lc.load(cand, pos, h);
-                    members
-                        .filter(|&i| only.is_none_or(|o| o[i]))
-                        .map(|i| {
-                            lc.select(pos[i], h[i], support, periodic);
-                            let v: Vec<u32> = lc
-                                .selected
+                    for i in members.filter(|&i| only.is_none_or(|o| o[i])) {
+                        lc.select(pos[i], h[i], support, periodic);
+                        let at = flat.len();
+                        flat.extend(
+                            lc.selected
                                 .iter()
                                 .map(|&(k, _)| cand[k as usize])
-                                .filter(|&j| j as usize != i)
-                                .collect();
-                            (i as u32, v)
-                        })
-                        .collect()
+                                .filter(|&j| j as usize != i),
+                        );
+                        index.push((i as u32, at as u32, (flat.len() - at) as u32));
+                    }
+                    (index, flat)
                 },
             )
             .collect();
-        let mut per: Vec<Vec<u32>> = vec![Vec::new(); pos.len()];
-        for (i, v) in per_leaf.into_iter().flatten() {
-            per[i as usize] = v;
+        // where each particle's list lies, then the offsets in particle order
+        let n = pos.len();
+        let mut at = vec![(u32::MAX, 0u32, 0u32); n];
+        for (leaf, (index, _)) in per_leaf.iter().enumerate() {
+            for &(i, off, len) in index {
+                at[i as usize] = (leaf as u32, off, len);
+            }
         }
-        let counts: Vec<u32> = per.iter().map(|v| v.len() as u32).collect();
-        let flat: Vec<u32> = per.concat();
-        let mut out = Self::from_chunks(std::iter::once((counts.as_slice(), flat.as_slice())));
-        out.max_growth = 1.0;
-        out.exact = true;
-        out
+        let mut start = vec![0usize; n + 1];
+        for i in 0..n {
+            start[i + 1] = start[i] + at[i].2 as usize;
+        }
+        let mut list = vec![0u32; start[n]];
+        // each particle's slice of the list, filled in parallel
+        let mut slices = Vec::with_capacity(n);
+        let mut rest = &mut list[..];
+        for a in &at {
+            let (here, tail) = std::mem::take(&mut rest).split_at_mut(a.2 as usize);
+            slices.push(here);
+            rest = tail;
+        }
+        slices
+            .into_par_iter()
+            .zip(at.par_iter())
+            .with_min_len(256)
+            .for_each(|(dst, &(leaf, off, len))| {
+                if len > 0 {
+                    let flat = &per_leaf[leaf as usize].1;
+                    dst.copy_from_slice(&flat[off as usize..(off + len) as usize]);
+                }
+            });
+        NeighbourLists {
+            start,
+            list,
+            max_growth: 1.0,
+            exact: true,
+        }
     }
 }
 
