@@ -245,43 +245,82 @@ impl DragPairs {
         let wanted = |i: usize| pr.phase[i] == Phase::Dust && ctx.active.is_none_or(|a| a[i]);
         let lists = ctx.lists;
         debug_assert!(lists.exact, "the drag pairs need exact lists");
-        let per: Vec<(Option<DustDrag>, Vec<DragPair>)> = (0..pr.len())
+        // the grains to build, ascending; their pairs in parallel
+        let grains: Vec<usize> = (0..pr.len())
             .into_par_iter()
-            .with_min_len(256)
-            .map(|i| {
-                if !wanted(i) {
-                    return (None, Vec::new());
-                }
-                let (d, pairs) = dust_pairs(pr, i, lists.of(i), domain, ctx.star, dp);
-                (Some(d), pairs)
-            })
+            .with_min_len(1024)
+            .filter(|&i| wanted(i))
             .collect();
+        let per: Vec<(DustDrag, Vec<DragPair>)> = grains
+            .par_iter()
+            .with_min_len(16)
+            .map(|&i| dust_pairs(pr, i, lists.of(i), domain, ctx.star, dp))
+            .collect();
+        // the offsets (every particle, in order), then the pairs copied into
+        // place in parallel, each grain's into its own slice
+        let n = pr.len();
+        let mut start = vec![0usize; n + 1];
+        {
+            let mut k = 0;
+            for i in 0..n {
+                let len = if k < grains.len() && grains[k] == i {
+                    k += 1;
+                    per[k - 1].1.len()
+                } else {
+                    0
+                };
+                start[i + 1] = start[i] + len;
+            }
+        }
+        let zero = DragPair {
+            gas: 0,
+            r: Vec3::zeros(),
+            s: 0.0,
+            w: 0.0,
+        };
+        let mut pairs = vec![zero; start[n]];
+        {
+            let mut slices = Vec::with_capacity(grains.len());
+            let mut rest = &mut pairs[..];
+            for (_, v) in &per {
+                let (here, tail) = std::mem::take(&mut rest).split_at_mut(v.len());
+                slices.push(here);
+                rest = tail;
+            }
+            slices
+                .into_par_iter()
+                .zip(per.par_iter())
+                .with_min_len(16)
+                .for_each(|(dst, (_, v))| dst.copy_from_slice(v));
+        }
         let mut out = DragPairs {
-            start: Vec::with_capacity(p.len() + 1),
-            pairs: Vec::new(),
+            start,
+            pairs,
             max_rate: 0.0,
             min_grain_size_cm: f64::INFINITY,
         };
-        out.start.push(0);
-        for (i, (d, pairs)) in per.into_iter().enumerate() {
-            out.pairs.extend_from_slice(&pairs);
-            out.start.push(out.pairs.len());
-            if let Some(d) = d {
-                p.rho_other[i] = d.rho_gas;
-                p.stopping_time[i] = d.stopping_time;
-                p.reynolds[i] = d.reynolds;
-                p.drag_regime[i] = d.regime;
-                p.garaud_mu[i] = d.garaud_mu;
-                out.max_rate = out.max_rate.max(d.relative_rate);
-                if p.grain_size[i] > 0.0 {
-                    out.min_grain_size_cm = out
-                        .min_grain_size_cm
-                        .min(p.grain_size[i] * units::LENGTH_CM);
-                }
-            } else if p.phase[i] == Phase::Gas {
-                p.drag_regime[i] = NO_REGIME;
+        for (&i, (d, _)) in grains.iter().zip(&per) {
+            p.rho_other[i] = d.rho_gas;
+            p.stopping_time[i] = d.stopping_time;
+            p.reynolds[i] = d.reynolds;
+            p.drag_regime[i] = d.regime;
+            p.garaud_mu[i] = d.garaud_mu;
+            out.max_rate = out.max_rate.max(d.relative_rate);
+            if p.grain_size[i] > 0.0 {
+                out.min_grain_size_cm = out
+                    .min_grain_size_cm
+                    .min(p.grain_size[i] * units::LENGTH_CM);
             }
         }
+        p.drag_regime
+            .par_iter_mut()
+            .zip(p.phase.par_iter())
+            .with_min_len(4096)
+            .for_each(|(r, ph)| {
+                if *ph == Phase::Gas {
+                    *r = NO_REGIME;
+                }
+            });
         if !out.min_grain_size_cm.is_finite() {
             out.min_grain_size_cm = 0.0;
         }

@@ -117,7 +117,16 @@ pub struct Particles {
 
 macro_rules! retain_fields {
     ($s:ident, $keep:ident; $($f:ident),*) => {
-        $( { let mut k = $keep.iter(); $s.$f.retain(|_| *k.next().expect("mask length")); } )*
+        // one field per task: each is compacted on its own, in order
+        rayon::scope(|sc| {
+            $( {
+                let f = &mut $s.$f;
+                sc.spawn(move |_| {
+                    let mut k = $keep.iter();
+                    f.retain(|_| *k.next().expect("mask length"));
+                });
+            } )*
+        });
     };
 }
 

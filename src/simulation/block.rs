@@ -713,39 +713,66 @@ impl Simulation {
             let p = &mut self.particles;
             p.vel[i] += p.acc_hydro[i] * (0.5 * len);
         }
-        // wake inactive neighbours whose step is too long for the new bins
-        let mut need = vec![0u8; n];
+        // wake inactive neighbours whose step is too long for the new bins:
+        // the bin each needs, the largest over its active neighbours (a
+        // maximum, so partial maxima over chunks of the active particles,
+        // combined in any order, give the same bins)
         let passive = self.params.dust_mode == super::DustMode::Passive;
-        for &i in idx {
-            let dust_i = self.particles.phase[i] == Phase::Dust;
-            for &j in self.lists.of(i) {
-                let j = j as usize;
-                // passive dust wakes nothing (a grain's bin follows its gas)
-                if active[j] || (passive && dust_i) {
-                    continue;
-                }
-                let slack = if self.particles.phase[j] == Phase::Dust {
-                    bp.dust_limiter_bins
-                } else {
-                    bp.limiter_bins
-                };
-                need[j] = need[j].max(new_bin[i].saturating_sub(slack));
-            }
-        }
+        let (p, lists) = (&self.particles, &self.lists);
+        let need = idx
+            .par_chunks(64)
+            .fold(
+                || vec![0u8; n],
+                |mut need, chunk| {
+                    for &i in chunk {
+                        // passive dust wakes nothing (a grain's bin follows its gas)
+                        if passive && p.phase[i] == Phase::Dust {
+                            continue;
+                        }
+                        for &j in lists.of(i) {
+                            let j = j as usize;
+                            if active[j] {
+                                continue;
+                            }
+                            let slack = if p.phase[j] == Phase::Dust {
+                                bp.dust_limiter_bins
+                            } else {
+                                bp.limiter_bins
+                            };
+                            need[j] = need[j].max(new_bin[i].saturating_sub(slack));
+                        }
+                    }
+                    need
+                },
+            )
+            .reduce(
+                || vec![0u8; n],
+                |mut a, b| {
+                    a.iter_mut().zip(&b).for_each(|(x, &y)| *x = (*x).max(y));
+                    a
+                },
+            );
         let end_before = self.block.end.clone();
-        let mut woken = Vec::new();
-        for j in 0..n {
-            if active[j] || need[j] <= self.block.bin[j] {
-                continue;
-            }
-            let step = 1u64 << (levels - need[j]);
-            let e = (t / step + 1) * step;
-            if e < self.block.end[j] {
-                woken.push(j);
-                let b = &mut self.block;
-                b.end[j] = e;
-                b.bin[j] = need[j];
-            }
+        let b = &self.block;
+        // the woken, ascending, with their new ends
+        let woken_ends: Vec<(usize, u64)> = (0..n)
+            .into_par_iter()
+            .with_min_len(4096)
+            .filter_map(|j| {
+                if active[j] || need[j] <= b.bin[j] {
+                    return None;
+                }
+                let step = 1u64 << (levels - need[j]);
+                let e = (t / step + 1) * step;
+                (e < b.end[j]).then_some((j, e))
+            })
+            .collect();
+        let mut woken = Vec::with_capacity(woken_ends.len());
+        for (j, e) in woken_ends {
+            woken.push(j);
+            let b = &mut self.block;
+            b.end[j] = e;
+            b.bin[j] = need[j];
         }
         self.stats.woken += woken.len() as u64;
         if let Some(t) = &mut self.tally {
