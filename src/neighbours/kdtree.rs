@@ -55,6 +55,20 @@ pub struct TreeStructure {
     pub order: Vec<u32>,
 }
 
+/// The sum over the axes of the squared largest distance from a point of
+/// box `b` to box `a` along that axis (without periodic images, which can
+/// only bring a point closer): an upper bound of every point's squared
+/// distance to `a`.
+#[inline]
+fn far_gap2(a: &Node, b: &Node) -> f64 {
+    let mut s = 0.0;
+    for d in 0..3 {
+        let g = (a.lo[d] - b.lo[d]).max(b.hi[d] - a.hi[d]).max(0.0);
+        s += g * g;
+    }
+    s
+}
+
 #[inline]
 fn axis_gap(x: f64, lo: f64, hi: f64) -> f64 {
     if x < lo {
@@ -402,9 +416,18 @@ impl KdTree {
         &self.order
     }
 
-    #[inline]
+    #[inline(always)]
     #[allow(clippy::needless_range_loop)] // d indexes four arrays at once
     fn box_dist2(&self, x: &[f64; 3], nd: &Node) -> f64 {
+        if !self.domain.periodic[0] && !self.domain.periodic[1] && !self.domain.periodic[2] {
+            // the open box: the same gaps, without the image tests
+            let mut s = 0.0;
+            for d in 0..3 {
+                let g = axis_gap(x[d], nd.lo[d], nd.hi[d]);
+                s += g * g;
+            }
+            return s;
+        }
         let mut s = 0.0;
         for d in 0..3 {
             let mut g = axis_gap(x[d], nd.lo[d], nd.hi[d]);
@@ -525,9 +548,18 @@ impl KdTree {
         self.nodes[node as usize].hmax
     }
 
-    #[inline]
+    #[inline(always)]
     #[allow(clippy::needless_range_loop)] // d indexes four arrays at once
     fn box_box_dist2(&self, a: &Node, b: &Node) -> f64 {
+        if !self.domain.periodic[0] && !self.domain.periodic[1] && !self.domain.periodic[2] {
+            // the open box: the same gaps, without the image tests
+            let mut s = 0.0;
+            for d in 0..3 {
+                let g = (b.lo[d] - a.hi[d]).max(a.lo[d] - b.hi[d]).max(0.0);
+                s += g * g;
+            }
+            return s;
+        }
         let mut s = 0.0;
         for d in 0..3 {
             let gap = |shift: f64| {
@@ -566,19 +598,44 @@ impl KdTree {
     /// some particle i of leaf `leaf`: a superset, filtered by the caller.
     pub fn leaf_candidates_symmetric(&self, leaf: u32, support_q: f64, out: &mut Vec<u32>) {
         out.clear();
+        if self.nodes.is_empty() {
+            return;
+        }
         let me = self.nodes[leaf as usize];
-        self.walk(
-            |nd| {
-                let rn = support_q * me.hmax.max(nd.hmax);
-                self.box_box_dist2(&me, nd) < rn * rn
-            },
-            |s| {
-                let r = support_q * me.hmax.max(self.hs[s]);
-                if self.box_dist2(&self.pts[s], &me) < r * r {
-                    out.push(self.order[s]);
+        // a node whose every point lies within support_q * h_max(leaf) of
+        // the leaf's box passes whole: each of its particles would pass the
+        // per-particle test (its distance to the box is at most the node's
+        // farthest per-axis gap, in floating point too, as rounding is
+        // monotone, and its own radius at least support_q * h_max(leaf)),
+        // and its slots come in the order the walk would visit them
+        let r_all = support_q * me.hmax;
+        let r_all2 = r_all * r_all;
+        let mut stack = [0u32; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let nd = &self.nodes[stack[top] as usize];
+            let rn = support_q * me.hmax.max(nd.hmax);
+            if self.box_box_dist2(&me, nd) >= rn * rn {
+                continue;
+            }
+            if far_gap2(&me, nd) < r_all2 {
+                out.extend_from_slice(&self.order[nd.start as usize..nd.end as usize]);
+                continue;
+            }
+            if nd.left == 0 {
+                for s in nd.start as usize..nd.end as usize {
+                    let r = support_q * me.hmax.max(self.hs[s]);
+                    if self.box_dist2(&self.pts[s], &me) < r * r {
+                        out.push(self.order[s]);
+                    }
                 }
-            },
-        );
+            } else {
+                stack[top] = nd.right;
+                stack[top + 1] = nd.left;
+                top += 2;
+            }
+        }
     }
 
     /// Indices within `radius` of `x`, ascending (convenience for tests).

@@ -721,6 +721,7 @@ impl Simulation {
         let (p, lists) = (&self.particles, &self.lists);
         let need = idx
             .par_chunks(64)
+            .with_min_len(16)
             .fold(
                 || vec![0u8; n],
                 |mut need, chunk| {
