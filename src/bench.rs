@@ -31,10 +31,10 @@
 
 use crate::config::study::Study;
 use crate::config::{Experiment, SetupConfig};
-use crate::drag_step::paper_subcycles;
 use crate::particles::Phase;
 use crate::pipeline::cache::RunDir;
 use crate::runner;
+use crate::simulation::drag_step::paper_subcycles;
 use crate::simulation::{cycle_length, PassTotals, Simulation, UpdateTally};
 use std::path::Path;
 use std::time::Instant;

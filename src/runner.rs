@@ -5,7 +5,6 @@ use crate::config::{
     AddDustConfig, DragConfig, DragLawConfig, EosConfig, Experiment, GrainConfig, SetupConfig,
     TimestepsConfig,
 };
-use crate::drag_step::{DragLaw, DragParams};
 use crate::eos::Eos;
 use crate::io::checkpoint;
 use crate::io::snapshot::{self, Provenance};
@@ -15,6 +14,7 @@ use crate::setup::dusty_shock::DustyShock;
 use crate::setup::dusty_wave::DustyWave;
 use crate::setup::settling_column::SettlingColumn;
 use crate::setup::{disk::Disk, shocktube::ShockTube, soundwave::SoundWave, InitialConditions};
+use crate::simulation::drag_step::{DragLaw, DragParams};
 use crate::simulation::{
     AccretionAccount, BlockParams, Observer, Params, RunError, Simulation, Star,
 };

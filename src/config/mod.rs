@@ -11,7 +11,7 @@
 //! and what is allowed. `dustsph config --example` prints a commented
 //! default.
 
-pub use crate::drag_step::{DragScheme, Subcycles};
+pub use crate::simulation::drag_step::{DragScheme, Subcycles};
 pub use crate::simulation::HFrom;
 use serde::{Deserialize, Serialize};
 use std::fmt;

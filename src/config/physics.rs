@@ -2,8 +2,8 @@
 //! smoothing lengths and the switches of the test problems.
 
 use super::quantity;
-use crate::drag_step::{DragScheme, Subcycles};
 use crate::physics::viscosity::ArtificialViscosity;
+use crate::simulation::drag_step::{DragScheme, Subcycles};
 use crate::simulation::HFrom;
 use serde::{Deserialize, Serialize};
 
@@ -167,7 +167,7 @@ pub struct DragConfig {
     pub subcycles: Subcycles,
     /// Smoothing length of the drag kernel: `gas_h` (default) or `mean_of_kernels`.
     #[serde(default = "d_drag_kernel")]
-    pub kernel: crate::drag_step::DragKernel,
+    pub kernel: crate::simulation::drag_step::DragKernel,
     /// How the drag enters the step: `integrated` (the default without
     /// back-reaction: each grain's drag integrated with the gas motion it
     /// couples to, so that a grain with t_s << dt moves at the terminal
@@ -175,30 +175,30 @@ pub struct DragConfig {
     /// kicks, pairs swept in turn; the default, and the only choice, with
     /// back-reaction).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub coupling: Option<crate::drag_step::DragCoupling>,
+    pub coupling: Option<crate::simulation::drag_step::DragCoupling>,
     /// With the integrated coupling, the gas velocity a grain relaxes to:
     /// `kernel_weighted` (default) or `pair_projected` (eq. 16's pair sum).
     #[serde(default = "d_gas_velocity")]
-    pub gas_velocity: crate::drag_step::GasVelocityAtGrain,
+    pub gas_velocity: crate::simulation::drag_step::GasVelocityAtGrain,
     /// With the integrated coupling, the rate a grain relaxes at: `law`
     /// (default: 1/t_s of the drag law in every direction) or `pair_sum`
     /// (eq. 16's projected pair sum).
     #[serde(default = "d_drag_rate")]
-    pub rate: crate::drag_step::DragRate,
+    pub rate: crate::simulation::drag_step::DragRate,
 }
 
-fn d_drag_rate() -> crate::drag_step::DragRate {
-    crate::drag_step::DragRate::Law
+fn d_drag_rate() -> crate::simulation::drag_step::DragRate {
+    crate::simulation::drag_step::DragRate::Law
 }
 
-fn d_gas_velocity() -> crate::drag_step::GasVelocityAtGrain {
-    crate::drag_step::GasVelocityAtGrain::KernelWeighted
+fn d_gas_velocity() -> crate::simulation::drag_step::GasVelocityAtGrain {
+    crate::simulation::drag_step::GasVelocityAtGrain::KernelWeighted
 }
 
 impl DragConfig {
     /// The coupling, resolved: as given, or by back-reaction.
-    pub fn coupling(&self) -> crate::drag_step::DragCoupling {
-        use crate::drag_step::DragCoupling;
+    pub fn coupling(&self) -> crate::simulation::drag_step::DragCoupling {
+        use crate::simulation::drag_step::DragCoupling;
         self.coupling.unwrap_or(if self.back_reaction {
             DragCoupling::OperatorSplit
         } else {
@@ -207,8 +207,8 @@ impl DragConfig {
     }
 }
 
-fn d_drag_kernel() -> crate::drag_step::DragKernel {
-    crate::drag_step::DragKernel::GasH
+fn d_drag_kernel() -> crate::simulation::drag_step::DragKernel {
+    crate::simulation::drag_step::DragKernel::GasH
 }
 
 fn d_scheme() -> DragScheme {

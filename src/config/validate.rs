@@ -410,7 +410,9 @@ impl Experiment {
                      give dust_mode: paper for back-reaction)",
                 ));
             }
-            if d.back_reaction && d.coupling == Some(crate::drag_step::DragCoupling::Integrated) {
+            if d.back_reaction
+                && d.coupling == Some(crate::simulation::drag_step::DragCoupling::Integrated)
+            {
                 return Err(c.fail(
                     "physics.drag.coupling",
                     "integrated".into(),

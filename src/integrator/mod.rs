@@ -6,5 +6,6 @@
 //! Drag (a later stage) slots into the inner loop the same way, and block
 //! timesteps replace the single outer `dt` by per-particle bins.
 
+pub mod block_bins;
 pub mod leapfrog;
 pub mod timestep;

@@ -24,9 +24,9 @@
 
 use super::atomic;
 use crate::config::Experiment;
-use crate::drag_step::{DragPair, DragPairs};
 use crate::neighbours::TreeStructure;
 use crate::particles::{Particles, Phase, Vec3};
+use crate::simulation::drag_step::{DragPair, DragPairs};
 use crate::simulation::{AccretionAccount, BlockState, CycleState, Simulation, Star};
 use hdf5::types::VarLenUnicode;
 use std::path::Path;

@@ -112,7 +112,7 @@ pub struct Manifest {
     /// The error of a failed run.
     pub error: Option<String>,
     /// SHA-256 of the names and values of `reference/tolerances.yaml` as
-    /// compiled into the binary that ran it ([`crate::audit::tolerances_sha256`]) (pre-registration: the report flags an audit whose
+    /// compiled into the binary that ran it ([`crate::tolerances::tolerances_sha256`]) (pre-registration: the report flags an audit whose
     /// tolerances changed after the runs it judges). Absent in manifests
     /// written before issue 21.
     #[serde(default)]
@@ -241,7 +241,7 @@ pub fn new_manifest(study: &str, run: &RunSpec) -> Manifest {
         outputs: Vec::new(),
         progress: None,
         error: None,
-        tolerances_sha256: Some(crate::audit::tolerances_sha256()),
+        tolerances_sha256: Some(crate::tolerances::tolerances_sha256()),
     }
 }
 

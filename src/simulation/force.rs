@@ -8,9 +8,10 @@
 //! ([`super::pair_kicks`]) evaluate again for single pairs: both use the
 //! same arithmetic, so `m_i a_ij = -m_j a_ji` to round-off, pair by pair.
 
-use super::{block, Simulation, UpdateTally, K};
+use super::{Simulation, UpdateTally, K};
 use crate::domain::Domain;
 use crate::eos::Eos;
+use crate::integrator::block_bins;
 use crate::integrator::timestep;
 use crate::kernel::Kernel;
 use crate::particles::{Particles, Phase, Vec3};
@@ -281,7 +282,7 @@ impl Simulation {
                     .iter()
                     .copied()
                     .fold(self.params.dt_max, f64::min),
-                Some(bp) => block::cycle_length(&p.dt_wanted, self.params.dt_max, bp),
+                Some(bp) => block_bins::cycle_length(&p.dt_wanted, self.params.dt_max, bp),
             };
         }
     }

@@ -15,22 +15,24 @@
 //! (the star's pull) use fixed chunks summed in order.
 
 use crate::domain::Domain;
-use crate::drag_step::{BuildContext, DragCoupling, DragPairs, DragParams};
 use crate::eos::Eos;
 use crate::integrator::{leapfrog, timestep};
 use crate::kernel::{CubicSpline, Kernel};
 use crate::neighbours::{KdTree, NeighbourLists, TreeStructure};
 use crate::particles::{Particles, Phase, Vec3};
 use crate::physics::{gravity, viscosity};
+use crate::simulation::drag_step::{BuildContext, DragCoupling, DragPairs, DragParams};
 use rayon::prelude::*;
 use std::fmt;
 
 mod block;
 mod density;
+pub mod drag_step;
 mod force;
 mod pair_kicks;
+pub use crate::integrator::block_bins::{cycle_length, BlockParams};
 pub(crate) use block::BlockState;
-pub use block::{cycle_length, BlockParams, CycleState};
+pub use block::CycleState;
 use force::ForcePrep;
 
 /// The kernel used throughout.

@@ -144,7 +144,7 @@ pub fn dusty_box(exp: &Experiment) -> Result<DustyBoxResult, RunError> {
 /// Mean over dust particles of the rate at which the discrete SPH drag
 /// relaxes a uniform x-velocity difference: the pair sums' `sum_b m_b s_ib
 /// x_ib^2`, or, with the integrated coupling at the law's rate, the law's
-/// rate at the SPH densities ([`crate::drag_step::DragPairs::relaxation_rate_x`]).
+/// rate at the SPH densities ([`crate::simulation::drag_step::DragPairs::relaxation_rate_x`]).
 pub fn discrete_rate(sim: &Simulation) -> f64 {
     let p = &sim.particles;
     let pairs = sim.drag_pairs();

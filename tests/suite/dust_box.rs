@@ -7,9 +7,9 @@ use crate::common::{experiment, tol};
 use dustsph::config::{
     DragLawConfig, DragScheme, Experiment, SetupConfig, SigmaReading, Subcycles,
 };
-use dustsph::drag_step::DragCoupling;
 use dustsph::physics::drag::law::Convention;
 use dustsph::physics::drag::OneWayDenominator;
+use dustsph::simulation::drag_step::DragCoupling;
 use dustsph::verification::dust::{self, DustyBoxResult};
 
 const DT: f64 = 0.01;

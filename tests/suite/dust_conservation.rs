@@ -4,10 +4,10 @@
 //! centres), and never increases the kinetic energy, for both schemes and
 //! dt/t_s from 1e-2 to 1e4.
 use crate::common::{open_isothermal, tol};
-use dustsph::drag_step::{DragLaw, DragParams, DragScheme, Subcycles};
 use dustsph::particles::{Particles, Phase, Vec3};
 use dustsph::physics::drag::law::Convention;
 use dustsph::physics::drag::OneWayDenominator;
+use dustsph::simulation::drag_step::{DragLaw, DragParams, DragScheme, Subcycles};
 use dustsph::simulation::{Params, Simulation};
 use rand::{Rng, SeedableRng};
 
@@ -45,10 +45,10 @@ fn cloud(scheme: DragScheme, k: f64) -> Simulation {
             scheme,
             one_way: OneWayDenominator::Consistent,
             subcycles: Subcycles::Fixed { count: 1 },
-            kernel: dustsph::drag_step::DragKernel::MeanOfKernels,
-            coupling: dustsph::drag_step::DragCoupling::OperatorSplit,
-            gas_velocity: dustsph::drag_step::GasVelocityAtGrain::KernelWeighted,
-            rate: dustsph::drag_step::DragRate::Law,
+            kernel: dustsph::simulation::drag_step::DragKernel::MeanOfKernels,
+            coupling: dustsph::simulation::drag_step::DragCoupling::OperatorSplit,
+            gas_velocity: dustsph::simulation::drag_step::GasVelocityAtGrain::KernelWeighted,
+            rate: dustsph::simulation::drag_step::DragRate::Law,
         }),
         ..Params::default()
     };

@@ -93,7 +93,7 @@ fn stokes_branches_follow_the_reynolds_number() {
 
 #[test]
 fn paper_drag_subcycles_follow_the_grain_size() {
-    use dustsph::drag_step::paper_subcycles;
+    use dustsph::simulation::drag_step::paper_subcycles;
     // sect. 3.4: once down to 1 mm, 5x for 100 um, 25x for 10 um, 100x for 1 um
     for (s_cm, n) in [
         (1000.0, 1),

@@ -3,7 +3,7 @@
 //! and close to the terminal-velocity solution v_z = -Omega^2 t_s z.
 use crate::common::{experiment, tol};
 use dustsph::config::{DragScheme, SetupConfig};
-use dustsph::drag_step::DragCoupling;
+use dustsph::simulation::drag_step::DragCoupling;
 use dustsph::verification::dust;
 
 #[test]

@@ -7,12 +7,14 @@
 //! its own pair's axis to zero, so the grain ends with the velocity of the
 //! last gas neighbours swept.
 use crate::common::{open_isothermal, tol};
-use dustsph::drag_step::{DragCoupling, DragKernel, DragLaw, DragPairs, DragParams, DragScheme};
-use dustsph::drag_step::{GasVelocityAtGrain, Subcycles};
 use dustsph::kernel::{CubicSpline, Kernel};
 use dustsph::particles::{Particles, Phase, Vec3};
 use dustsph::physics::drag::law::Convention;
 use dustsph::physics::drag::OneWayDenominator;
+use dustsph::simulation::drag_step::{
+    DragCoupling, DragKernel, DragLaw, DragPairs, DragParams, DragScheme,
+};
+use dustsph::simulation::drag_step::{GasVelocityAtGrain, Subcycles};
 use dustsph::simulation::{Params, Simulation};
 use rand::{Rng, SeedableRng};
 
@@ -39,7 +41,7 @@ fn params(
         kernel: DragKernel::GasH,
         coupling,
         gas_velocity,
-        rate: dustsph::drag_step::DragRate::PairSum,
+        rate: dustsph::simulation::drag_step::DragRate::PairSum,
     }
 }
 
