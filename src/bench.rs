@@ -495,6 +495,8 @@ fn step_timed(
                 force_s: b.force_s - a.force_s,
                 drag_pairs_s: b.drag_pairs_s - a.drag_pairs_s,
                 drift_s: b.drift_s - a.drift_s,
+                cycle_open_s: b.cycle_open_s - a.cycle_open_s,
+                pair_kicks_s: b.pair_kicks_s - a.pair_kicks_s,
             },
             drag_s: sim.stats.drag_s - s0.drag_s,
             tree_s: sim.stats.tree_s - s0.tree_s,
@@ -557,6 +559,8 @@ pub fn report_phase(label: &str, by_threads: &[Vec<PhaseBench>]) -> String {
         ("drag", last.drag_s),
         ("drift", t.drift_s),
         ("tree", last.tree_s),
+        ("cycle openings", t.cycle_open_s),
+        ("pair kicks", t.pair_kicks_s),
     ];
     let known: f64 = parts.iter().map(|p| p.1).sum();
     s += &format!("  per pass at {} threads (wall):", last.threads);
@@ -565,7 +569,7 @@ pub fn report_phase(label: &str, by_threads: &[Vec<PhaseBench>]) -> String {
     }
     let other = last.wall_s - known;
     s += &format!(
-        " other {:.2} s ({:.0}%: kicks, limiter, accretion, bookkeeping)\n",
+        " other {:.2} s ({:.0}%: kicks, limiter, accretion, prediction, bookkeeping)\n",
         other,
         100.0 * other / last.wall_s
     );

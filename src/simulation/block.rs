@@ -195,6 +195,8 @@ impl Simulation {
                 step: self.step,
             });
         }
+        let t_open = std::time::Instant::now();
+        let drag_before = self.stats.drag_s;
         let bp = self.params.block.unwrap_or_default();
         let n = self.particles.len();
         let dt_min = self
@@ -297,6 +299,8 @@ impl Simulation {
             baseline: self.stats.candidates_per_entry,
             n_open: n as u64,
         });
+        self.stats.totals.cycle_open_s +=
+            t_open.elapsed().as_secs_f64() - (self.stats.drag_s - drag_before);
         Ok(())
     }
 
@@ -619,6 +623,7 @@ impl Simulation {
         if !last {
             self.open_and_wake(t, levels, tick_dt, bp, &idx, &active, &new_bin);
         }
+        let t_kicks = std::time::Instant::now();
         self.pair_kick_corrections(&PairClock {
             t,
             tick_dt,
@@ -626,6 +631,7 @@ impl Simulation {
             active: &active,
             last,
         });
+        self.stats.totals.pair_kicks_s += t_kicks.elapsed().as_secs_f64();
     }
 
     /// Open the next steps of the particles active at `t` (bins `new_bin`)

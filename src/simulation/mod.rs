@@ -300,6 +300,12 @@ pub struct PassTotals {
     pub drag_pairs_s: f64,
     /// Block drifts (every particle, its star sub-cycles).
     pub drift_s: f64,
+    /// Cycle openings (their tree and exact lists of every particle, the
+    /// opening bins, kicks and pair kicks; their drag is in `drag_s`).
+    pub cycle_open_s: f64,
+    /// The block steps' pair-kick corrections at the ticks (not the
+    /// openings').
+    pub pair_kicks_s: f64,
 }
 
 /// Per-particle tallies of the updates, by particle id, kept when

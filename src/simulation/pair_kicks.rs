@@ -106,13 +106,28 @@ impl Simulation {
         let lists = &self.lists;
         let end = &self.block.end;
         let half_dt = 0.5 * clock.tick_dt;
+        // the particles with a correction: the active ones and the inactive
+        // ones with an active partner, ascending
+        let touched: Vec<usize> = (0..n)
+            .into_par_iter()
+            .with_min_len(4096)
+            .filter(|&k| active[k] || start[k + 1] > start[k])
+            .collect();
         // per particle: the velocity correction and, for an active one that
         // opens a step, the acceleration from the pairs due before its end
-        let dv: Vec<(Vec3, Vec3)> = (0..n)
-            .into_par_iter()
-            .with_min_len(256)
-            .map(|k| {
+        // (the pair term of k with k's values hoisted: `PairForce::acc`)
+        let acc = |a: &Option<super::force::PairI>, l: usize| -> Vec3 {
+            match a.as_ref().and_then(|a| pf.term(a, l)) {
+                Some((dx, f, _)) => Vec3::new(f * dx[0], f * dx[1], f * dx[2]),
+                None => Vec3::zeros(),
+            }
+        };
+        let dv: Vec<(Vec3, Vec3)> = touched
+            .par_iter()
+            .with_min_len(64)
+            .map(|&k| {
                 let (mut s, mut fine) = (Vec3::zeros(), Vec3::zeros());
+                let a = pf.particle(k);
                 if active[k] {
                     let own = clock.own2(end, k) as i64;
                     for &l in lists.of(k) {
@@ -120,7 +135,7 @@ impl Simulation {
                         let c = clock.pair2(end, k, l) as i64 - own;
                         let finer = !clock.last && end[l] < end[k];
                         if c != 0 || finer {
-                            let a = pf.acc(k, l);
+                            let a = acc(&a, l);
                             s += a * (c as f64 * half_dt);
                             if finer {
                                 fine += a;
@@ -130,25 +145,21 @@ impl Simulation {
                 } else {
                     for &l in &partners[start[k]..start[k + 1]] {
                         let c = clock.pair2(end, k, l as usize);
-                        s += pf.acc(k, l as usize) * (c as f64 * half_dt);
+                        s += acc(&a, l as usize) * (c as f64 * half_dt);
                     }
                 }
                 (s, fine)
             })
             .collect();
         let v = &mut self.particles.vel;
-        v.par_iter_mut().zip(dv.par_iter()).for_each(|(v, (d, _))| {
+        let with_fine = !self.block.acc_fine.is_empty();
+        for (&k, (d, f)) in touched.iter().zip(&dv) {
             if *d != Vec3::zeros() {
-                *v += d
+                v[k] += d
             }
-        });
-        if !self.block.acc_fine.is_empty() {
-            let f = &mut self.block.acc_fine;
-            f.par_iter_mut().enumerate().for_each(|(k, f)| {
-                if active[k] {
-                    *f = dv[k].1;
-                }
-            });
+            if with_fine && active[k] {
+                self.block.acc_fine[k] = *f;
+            }
         }
     }
 
