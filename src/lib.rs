@@ -31,6 +31,7 @@ pub mod report;
 pub mod runner;
 pub mod setup;
 pub mod simulation;
+pub mod slices;
 pub mod tolerances;
 pub mod units;
 pub mod verification;

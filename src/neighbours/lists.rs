@@ -12,6 +12,7 @@
 use crate::domain::Domain;
 use crate::neighbours::{KdTree, LeafCandidates};
 use crate::particles::Vec3;
+use crate::slices::split_by_lengths;
 use rayon::prelude::*;
 
 /// Relative growth of h a list tolerates (10%).
@@ -41,17 +42,22 @@ impl NeighbourLists {
         let mut start = vec![0usize; n + 1];
         let mut list = vec![0u32; total];
         // each chunk's slice of `start[1..]` and of `list`
-        let mut work = Vec::with_capacity(chunks.len());
-        let (mut s_rest, mut l_rest) = (&mut start[1..], &mut list[..]);
-        let mut offset = 0usize;
-        for &(counts, flat) in chunks {
-            let (s_here, s_tail) = std::mem::take(&mut s_rest).split_at_mut(counts.len());
-            let (l_here, l_tail) = std::mem::take(&mut l_rest).split_at_mut(flat.len());
-            work.push((counts, flat, s_here, l_here, offset));
-            offset += flat.len();
-            s_rest = s_tail;
-            l_rest = l_tail;
-        }
+        let s_parts = split_by_lengths(&mut start[1..], chunks.iter().map(|(c, _)| c.len()));
+        let l_parts = split_by_lengths(&mut list, chunks.iter().map(|(_, f)| f.len()));
+        let offsets = chunks.iter().scan(0usize, |at, (_, f)| {
+            let here = *at;
+            *at += f.len();
+            Some(here)
+        });
+        let work: Vec<_> = chunks
+            .iter()
+            .zip(s_parts)
+            .zip(l_parts)
+            .zip(offsets)
+            .map(|(((&(counts, flat), s_here), l_here), offset)| {
+                (counts, flat, s_here, l_here, offset)
+            })
+            .collect();
         work.into_par_iter()
             .with_min_len(16)
             .for_each(|(counts, flat, s_here, l_here, offset)| {
@@ -324,14 +330,7 @@ impl NeighbourLists {
         }
         let mut list = vec![0u32; start[n]];
         // each particle's slice of the list, filled in parallel
-        let mut slices = Vec::with_capacity(n);
-        let mut rest = &mut list[..];
-        for a in &at {
-            let (here, tail) = std::mem::take(&mut rest).split_at_mut(a.2 as usize);
-            slices.push(here);
-            rest = tail;
-        }
-        slices
+        split_by_lengths(&mut list, at.iter().map(|a| a.2 as usize))
             .into_par_iter()
             .zip(at.par_iter())
             .with_min_len(256)

@@ -279,20 +279,11 @@ impl DragPairs {
             w: 0.0,
         };
         let mut pairs = vec![zero; start[n]];
-        {
-            let mut slices = Vec::with_capacity(grains.len());
-            let mut rest = &mut pairs[..];
-            for (_, v) in &per {
-                let (here, tail) = std::mem::take(&mut rest).split_at_mut(v.len());
-                slices.push(here);
-                rest = tail;
-            }
-            slices
-                .into_par_iter()
-                .zip(per.par_iter())
-                .with_min_len(16)
-                .for_each(|(dst, (_, v))| dst.copy_from_slice(v));
-        }
+        crate::slices::split_by_lengths(&mut pairs, per.iter().map(|(_, v)| v.len()))
+            .into_par_iter()
+            .zip(per.par_iter())
+            .with_min_len(16)
+            .for_each(|(dst, (_, v))| dst.copy_from_slice(v));
         let mut out = DragPairs {
             start,
             pairs,
