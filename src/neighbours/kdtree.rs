@@ -654,3 +654,71 @@ impl KdTree {
         v
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// The walk before whole nodes were taken: every particle of every
+    /// leaf reached tested on its own.
+    fn per_particle(t: &KdTree, leaf: u32, q: f64) -> Vec<u32> {
+        let me = t.nodes[leaf as usize];
+        let mut out = Vec::new();
+        t.walk(
+            |nd| {
+                let rn = q * me.hmax.max(nd.hmax);
+                t.box_box_dist2(&me, nd) < rn * rn
+            },
+            |s| {
+                let r = q * me.hmax.max(t.hs[s]);
+                if t.box_dist2(&t.pts[s], &me) < r * r {
+                    out.push(t.order[s]);
+                }
+            },
+        );
+        out
+    }
+
+    /// A clustered cloud with h over two decades (a disk's spread).
+    fn cloud(n: usize, seed: u64, side: f64) -> (Vec<Vec3>, Vec<f64>) {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let pos: Vec<Vec3> = (0..n)
+            .map(|_| {
+                let r: f64 = rng.random::<f64>().powi(3) * 0.5 * side;
+                let (a, b): (f64, f64) = (rng.random(), rng.random());
+                Vec3::new(
+                    0.5 * side + r * (6.3 * a).cos(),
+                    0.5 * side + r * (6.3 * a).sin(),
+                    0.5 * side + 0.1 * r * (2.0 * b - 1.0),
+                )
+            })
+            .collect();
+        let h = pos
+            .iter()
+            .map(|x| 0.002 * side + 0.02 * (x - Vec3::repeat(0.5 * side)).norm())
+            .collect();
+        (pos, h)
+    }
+
+    #[test]
+    fn taking_whole_nodes_gives_the_per_particle_walks_candidates_in_its_order() {
+        for (k, domain) in [Domain::open(), Domain::periodic_box([0.0; 3], [1.0; 3])]
+            .into_iter()
+            .enumerate()
+        {
+            let (pos, h) = cloud(3000, 7 + k as u64, 1.0);
+            let t = KdTree::build(&pos, &h, domain);
+            let mut out = Vec::new();
+            let mut whole = 0usize;
+            for (leaf, _, _) in t.leaves() {
+                for q in [2.0, 2.2] {
+                    t.leaf_candidates_symmetric(leaf, q, &mut out);
+                    assert_eq!(out, per_particle(&t, leaf, q), "leaf {leaf}, q {q}");
+                    whole += out.len();
+                }
+            }
+            assert!(whole > 0);
+        }
+    }
+}
