@@ -51,11 +51,30 @@ fn scratch(name: &str) -> PathBuf {
     d
 }
 
+/// Remove `dir` when the test process exits: the smoke matrix's cache is
+/// shared by tests that run in any order, so no single test may remove it.
+fn remove_at_exit(dir: &Path) {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    extern "C" fn remove() {
+        if let Some(d) = DIR.get() {
+            let _ = std::fs::remove_dir_all(d);
+        }
+    }
+    if DIR.set(dir.to_path_buf()).is_ok() {
+        // SAFETY: `remove` is a plain extern "C" fn that touches only DIR,
+        // set once before it is registered.
+        unsafe {
+            libc::atexit(remove);
+        }
+    }
+}
+
 /// The smoke matrix, run once per test binary: (cache, first call's output).
 pub(crate) fn smoke_matrix() -> &'static (PathBuf, String) {
     static M: OnceLock<(PathBuf, String)> = OnceLock::new();
     M.get_or_init(|| {
         let runs = scratch("smoke");
+        remove_at_exit(&runs);
         let (ok, out) = smoke(&["run"], &lowres(), &runs, &["--quiet"]);
         assert!(ok, "smoke matrix failed:\n{out}");
         (runs, out)
@@ -162,25 +181,54 @@ fn matrix_killed_with_sigkill_finishes_on_the_next_call_bitwise() {
     let _ = std::fs::remove_dir_all(&runs);
 }
 
-/// Start the local Slurm of scripts/slurm-local.sh; its SLURM_CONF.
-fn local_slurm() -> String {
-    let o = Command::new("bash")
-        .arg(root().join("scripts/slurm-local.sh"))
-        .arg("start")
-        .output()
-        .unwrap();
-    let out = String::from_utf8_lossy(&o.stdout).to_string();
-    assert!(
-        o.status.success(),
-        "scripts/slurm-local.sh start failed (set DUSTSPH_SKIP_SLURM=1 where Slurm cannot run):\n{out}\n{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    out.lines()
-        .find_map(|l| l.strip_prefix("export SLURM_CONF="))
-        .expect("export SLURM_CONF= line")
-        .trim()
-        .trim_matches('"')
-        .to_string()
+/// A local Slurm of scripts/slurm-local.sh with its state in a scratch
+/// directory of this test: its daemons are stopped and its state removed
+/// when the guard drops (also when the test fails), so no daemon outlives
+/// the test that started it.
+struct LocalSlurm {
+    state: PathBuf,
+    conf: String,
+}
+
+impl LocalSlurm {
+    fn start() -> Self {
+        let state = scratch("slurm_state");
+        let mut guard = LocalSlurm {
+            state,
+            conf: String::new(),
+        };
+        let o = guard.script("start");
+        let out = String::from_utf8_lossy(&o.stdout).to_string();
+        assert!(
+            o.status.success(),
+            "scripts/slurm-local.sh start failed (set DUSTSPH_SKIP_SLURM=1 where Slurm cannot run):\n{out}\n{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        guard.conf = out
+            .lines()
+            .find_map(|l| l.strip_prefix("export SLURM_CONF="))
+            .expect("export SLURM_CONF= line")
+            .trim()
+            .trim_matches('"')
+            .to_string();
+        guard
+    }
+
+    fn script(&self, cmd: &str) -> std::process::Output {
+        Command::new("bash")
+            .arg(root().join("scripts/slurm-local.sh"))
+            .arg(cmd)
+            .env("SLURM_LOCAL_DIR", &self.state)
+            .output()
+            .unwrap()
+    }
+}
+
+impl Drop for LocalSlurm {
+    fn drop(&mut self) {
+        let _ = self.script("stop");
+        let _ = std::fs::remove_dir_all(&self.state);
+    }
 }
 
 #[test]
@@ -189,7 +237,8 @@ fn slurm_job_arrays_run_the_smoke_matrix_to_completion() {
         eprintln!("DUSTSPH_SKIP_SLURM set: the Slurm test is skipped");
         return;
     }
-    let conf = local_slurm();
+    let slurm = LocalSlurm::start();
+    let conf = slurm.conf.clone();
     let dir = scratch("slurm");
     let runs = dir.join("runs");
     let file = root().join("experiments/paper/highres.yaml");
@@ -257,7 +306,7 @@ fn slurm_job_arrays_run_the_smoke_matrix_to_completion() {
         "{status}\nlogs:\n{logs}"
     );
     let _ = std::fs::remove_dir_all(&dir);
-    let _ = Path::new(&conf);
+    drop(slurm);
 }
 
 #[test]
