@@ -39,7 +39,7 @@ macro_rules! for_each_field {
         $m!($($arg)*; pos, vel, acc_hydro, acc_ext, mass, h, rho, rho_other,
             number_density, omega, sound_speed, volume_fraction, dt_wanted,
             grain_size, grain_density, stopping_time, reynolds, drag_regime,
-            garaud_mu, drag_close, acc_drag, drag_dt, phase, id);
+            garaud_mu, drag_close, drag_target, acc_drag, drag_dt, phase, id);
     };
 }
 
@@ -99,6 +99,13 @@ pub struct Particles {
     /// current step closes (`end - mean` of [`crate::physics::drag::slip`];
     /// zero for gas, between steps, and with the operator-split drag).
     pub drag_close: Vec<Vec3>,
+    /// The integrated drag's open step: the gas velocity at the grain its
+    /// opening assumed for the step's end, in the frame that falls with
+    /// the grain's own acceleration outside the drag, less the velocity the
+    /// grain drifts with (NaN between steps). The closing compares it with
+    /// the gas found at the grain when the step ends
+    /// ([`crate::simulation::drag_step::DragPairs::close_corrections`]).
+    pub drag_target: Vec<Vec3>,
     /// Mean drag acceleration over the particle's last drag step, the
     /// velocity change the drag operator made divided by that step's
     /// length (dust; zero for gas and before the first drag step): the
@@ -178,6 +185,7 @@ impl Particles {
         self.drag_regime.push(NO_REGIME);
         self.garaud_mu.push(0.0);
         self.drag_close.push(Vec3::zeros());
+        self.drag_target.push(Vec3::repeat(f64::NAN));
         self.acc_drag.push(Vec3::zeros());
         self.drag_dt.push(0.0);
         self.phase.push(phase);

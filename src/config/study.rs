@@ -40,8 +40,14 @@ use std::path::{Path, PathBuf};
 ///   symmetric lists walked per leaf (issue 20): the same neighbours in
 ///   another order, so sums differ at round-off;
 /// - 5: snapshots carry the realised drag (`DragAcceleration`,
-///   `DragStep`), which the audit's coupling check reads (issue 21).
-pub const RESULTS_VERSION: u32 = 5;
+///   `DragStep`), which the audit's coupling check reads (issue 21);
+/// - 6: the integrated drag couples each grain to the SPH gas velocity at
+///   its position as it changes along the grain's path (the neighbours'
+///   accelerations, the star's included, and their motion through the
+///   grain's kernel), not to its neighbours' velocities extrapolated with
+///   their hydrodynamic accelerations (issue 31). Gas-only runs are
+///   bitwise those of 5.
+pub const RESULTS_VERSION: u32 = 6;
 
 fn d_seed() -> u64 {
     1

@@ -42,6 +42,7 @@ const VEC3_FIELDS: &[(&str, V3Get, V3Set)] = &[
     ("acc_hydro", |p| &p.acc_hydro, |p| &mut p.acc_hydro),
     ("acc_ext", |p| &p.acc_ext, |p| &mut p.acc_ext),
     ("drag_close", |p| &p.drag_close, |p| &mut p.drag_close),
+    ("drag_target", |p| &p.drag_target, |p| &mut p.drag_target),
     ("acc_drag", |p| &p.acc_drag, |p| &mut p.acc_drag),
 ];
 
@@ -80,8 +81,9 @@ const F64_FIELDS: &[(&str, FGet, FSet)] = &[
 ];
 
 /// The format this version writes (and the newest it reads). Format 5
-/// adds the realised drag (`acc_drag`, `drag_dt`).
-const FORMAT_VERSION: u32 = 5;
+/// adds the realised drag (`acc_drag`, `drag_dt`); format 6 the integrated
+/// drag's open target (`drag_target`).
+const FORMAT_VERSION: u32 = 6;
 
 /// Entries of `scalars` between cycles, and inside one (the cycle's length
 /// and degradation baseline appended).
@@ -321,6 +323,10 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
             // format 2 had only the operator-split drag: nothing was due
             continue;
         }
+        if *name == "drag_target" && version < 6 {
+            // before format 6 the closing was not corrected
+            continue;
+        }
         if *name == "acc_drag" && version < 5 {
             // before format 5 the realised drag was not kept
             continue;
@@ -333,6 +339,9 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
     }
     if version < 5 {
         p.acc_drag = vec![Vec3::zeros(); p.pos.len()];
+    }
+    if version < 6 {
+        p.drag_target = vec![Vec3::repeat(f64::NAN); p.pos.len()];
     }
     for (name, _, set) in F64_FIELDS {
         if *name == "drag_dt" && version < 5 {

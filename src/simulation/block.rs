@@ -590,7 +590,7 @@ impl Simulation {
         // velocity)
         if self.drag_integrated() {
             let t_drag = std::time::Instant::now();
-            self.close_drag_integrated(Some(&idx));
+            self.close_drag_integrated(Some(&idx), GasVelocities::PredictedUnless(&active));
             if !last {
                 let p = &self.particles;
                 let mut dt = vec![0.0; n];

@@ -51,39 +51,88 @@ impl Simulation {
         // the hydrodynamic accelerations enter, and, for a grain, whatever of
         // the external field acts on the gas and not on it (a uniform field
         // on the dust alone), with the sign of a grain acceleration
+        let acc = self.acceleration_outside_drag();
+        let (steps, most) = self.drag_pairs.integrate(p, gas_vel, acc, dt, &dp);
+        self.stats.drag_substeps = most;
+        let p = &mut self.particles;
+        for (i, st, target) in steps {
+            p.acc_drag[i] = (st.end - p.vel[i]) / dt[i];
+            p.drag_dt[i] = dt[i];
+            p.vel[i] = st.mean;
+            p.drag_close[i] = st.end - st.mean;
+            p.drag_target[i] = target - st.mean;
+        }
+    }
+
+    /// Close the integrated drag of the particles `which` (all when
+    /// `None`): add their due increment, corrected for the gas found at
+    /// each grain now, against the gas velocities `gas_vel` names and the
+    /// pairs of this tick's force evaluation
+    /// ([`super::drag_step::DragPairs::close_corrections`]). The velocity
+    /// receives the end's correction; the position, drifted with the mean
+    /// the opening predicted, is left where the pairs found it, so that the
+    /// stored velocity is that of the gas at the stored position (moving it
+    /// by the mean's correction, `d dt / 2` for t_s << dt, put the grains
+    /// of the settling column at Omega t_s = 1e-5 beside the gas their
+    /// velocity was measured against: their stored slip read 2.6x the
+    /// terminal one, against 1.05 without).
+    pub(crate) fn close_drag_integrated(&mut self, which: Option<&[usize]>, gas_vel: GasVelocities) {
+        let n = self.particles.len();
+        let all: Vec<usize>;
+        let idx = match which {
+            Some(idx) => idx,
+            None => {
+                all = (0..n).collect();
+                &all
+            }
+        };
+        let p = &self.particles;
+        let closing: Vec<(usize, f64, Vec3)> = idx
+            .iter()
+            .filter(|&&i| p.phase[i] == Phase::Dust && p.drag_target[i][0].is_finite())
+            .map(|&i| (i, p.drag_dt[i], p.drag_target[i]))
+            .collect();
+        let corrections = match self.params.drag {
+            Some(dp) if !closing.is_empty() => {
+                let vel_pred = &self.vel_pred;
+                let gas_vel = |j: usize| match gas_vel {
+                    GasVelocities::Current => p.vel[j],
+                    GasVelocities::PredictedUnless(active) if !active[j] => vel_pred[j],
+                    GasVelocities::PredictedUnless(_) => p.vel[j],
+                };
+                let acc = self.acceleration_outside_drag();
+                self.drag_pairs
+                    .close_corrections(p, gas_vel, acc, &closing, &dp)
+            }
+            _ => Vec::new(),
+        };
+        let p = &mut self.particles;
+        for (i, c) in corrections {
+            let dt = p.drag_dt[i];
+            p.vel[i] += c.end;
+            p.acc_drag[i] += c.end / dt;
+        }
+        for &i in idx {
+            p.vel[i] += p.drag_close[i];
+            p.drag_close[i] = Vec3::zeros();
+            p.drag_target[i] = Vec3::repeat(f64::NAN);
+        }
+    }
+
+    /// The accelerations kicked outside the integrated drag that the gas at
+    /// a grain does not share with it (see
+    /// [`super::drag_step::DragPairs::integrate`]).
+    fn acceleration_outside_drag(&self) -> impl Fn(usize) -> Vec3 + Sync + '_ {
+        let p = &self.particles;
         let ext = self.external_field();
         let with_ext = ext.any();
-        let acc = |i: usize| {
+        move |i: usize| {
             if with_ext && p.phase[i] == Phase::Dust {
                 let x = p.pos[i];
                 p.acc_hydro[i] - (ext.at(x, Phase::Gas) - ext.at(x, Phase::Dust))
             } else {
                 p.acc_hydro[i]
             }
-        };
-        let (steps, most) = self.drag_pairs.integrate(p, gas_vel, acc, dt, &dp);
-        self.stats.drag_substeps = most;
-        let p = &mut self.particles;
-        for (i, st) in steps {
-            p.acc_drag[i] = (st.end - p.vel[i]) / dt[i];
-            p.drag_dt[i] = dt[i];
-            p.vel[i] = st.mean;
-            p.drag_close[i] = st.end - st.mean;
-        }
-    }
-
-    /// Close the integrated drag of the particles `which` (all when
-    /// `None`): add their due increment.
-    pub(crate) fn close_drag_integrated(&mut self, which: Option<&[usize]>) {
-        let p = &mut self.particles;
-        let n = p.len();
-        let mut close = |i: usize| {
-            p.vel[i] += p.drag_close[i];
-            p.drag_close[i] = Vec3::zeros();
-        };
-        match which {
-            Some(idx) => idx.iter().for_each(|&i| close(i)),
-            None => (0..n).for_each(close),
         }
     }
 }

@@ -520,9 +520,10 @@ impl DragPairs {
     /// instead: where a kernel spans a range of radii, the mean of `1/r^2`
     /// over it is not the gravity at the grain, and grains in the inner
     /// disk were flung out.)
-    /// Returns, in particle order, each particle's index and its mean and
-    /// end velocities, and the largest sub-step count (1 for the exact
-    /// scheme). A gather per dust particle over its pairs in gas-index
+    /// Returns, in particle order, each particle's index, its mean and
+    /// end velocities and the gas velocity assumed at the grain at the
+    /// step's end (in the frame falling with the grain's own acceleration),
+    /// and the largest sub-step count (1 for the exact scheme). A gather per dust particle over its pairs in gas-index
     /// order: independent of the thread count, and of the pairs' order to
     /// round-off.
     pub fn integrate<G, A>(
@@ -532,14 +533,14 @@ impl DragPairs {
         acc: A,
         dt: &[f64],
         dp: &DragParams,
-    ) -> (Vec<(usize, SlipStep)>, u32)
+    ) -> (Vec<(usize, SlipStep, Vec3)>, u32)
     where
         G: Fn(usize) -> Vec3 + Sync,
         A: Fn(usize) -> Vec3 + Sync,
     {
         let n_dust = self.start.len().saturating_sub(1);
         let paper_denominator = dp.one_way == OneWayDenominator::Paper;
-        let out: Vec<(usize, SlipStep, u32)> = (0..n_dust)
+        let out: Vec<(usize, SlipStep, Vec3, u32)> = (0..n_dust)
             .into_par_iter()
             .with_min_len(256)
             .filter_map(|i| {
@@ -556,18 +557,98 @@ impl DragPairs {
                     paper_denominator,
                     (dp.gas_velocity, rate),
                 );
-                let v = p.vel[i];
-                Some(match dp.scheme {
-                    DragScheme::Exponential => (i, slip::exact(&c, v, dt[i]), 1),
-                    DragScheme::Monaghan1997 => {
-                        let n = self.substeps_of(p, i, dt[i], dp);
-                        (i, slip::backward_euler(&c, v, dt[i], n), n)
-                    }
-                })
+                let (c, v_to, a_rel) = c;
+                let (st, n) = self.step_scheme(p, i, &c, p.vel[i], dt[i], dp);
+                let target = v_to + a_rel * dt[i];
+                Some((i, st, target, n))
             })
             .collect();
-        let most = out.iter().map(|o| o.2).max().unwrap_or(0);
-        (out.into_iter().map(|(i, s, _)| (i, s)).collect(), most)
+        let most = out.iter().map(|o| o.3).max().unwrap_or(0);
+        (out.into_iter().map(|(i, s, t, _)| (i, s, t)).collect(), most)
+    }
+
+    /// Dust particle i's drag step of `dt` with coupling `c` from `u0` by
+    /// the configured scheme, and its sub-step count.
+    fn step_scheme(
+        &self,
+        p: &Particles,
+        i: usize,
+        c: &slip::Coupling,
+        u0: Vec3,
+        dt: f64,
+        dp: &DragParams,
+    ) -> (SlipStep, u32) {
+        match dp.scheme {
+            DragScheme::Exponential => (slip::exact(c, u0, dt), 1),
+            DragScheme::Monaghan1997 => {
+                let n = self.substeps_of(p, i, dt, dp);
+                (slip::backward_euler(c, u0, dt, n), n)
+            }
+        }
+    }
+
+    /// [`DragCoupling::Integrated`], the closing of the steps `closing`
+    /// (dust particle, its step's length, and the gas velocity its opening
+    /// assumed at the step's end less the grain's drift velocity, in the
+    /// frame falling with the grain's acceleration outside the drag): the
+    /// correction each step's end and mean velocities receive for the gas
+    /// found at the grain now (the pairs and gas velocities of this tick)
+    /// instead of the gas motion its opening extrapolated.
+    ///
+    /// The opening relaxed the grain towards `V0 + a t`, its neighbours'
+    /// velocity moved on with their mean acceleration. Where the SPH gas
+    /// carries random motions (a relaxed disk's particles have sigma_z ~
+    /// 0.8 c_s and are held up in part by them), the gas velocity at a
+    /// point does not move with its particles' mean acceleration, which is
+    /// then ~ -0.4 g: a grain with t_s << dt ended each step ~0.4 g dt
+    /// behind the gas it then sat in, and snapshots stored that (issue 31).
+    /// With the grain's velocity `v` before closing, its drift velocity `m`
+    /// and the kicks outside the drag since `K = v - m`, the target at the
+    /// end in the falling frame is `V1 - K` against the assumed `T + m`:
+    /// the difference `d = V1 - v - T` enters as a target ramped over the
+    /// step, `V0 + a t + d t / dt`. The scheme is linear, so the corrections
+    /// are its solution from rest towards `d t / dt` alone: for t_s << dt
+    /// the end moves by `d`, so the grain ends at `V1` plus its terminal
+    /// slip, and the mean by `d / 2`, so its drift follows the trapezoid of
+    /// the gas velocity it met. Returns, in the order of `closing`, each
+    /// particle's index and its corrections (none for a particle without
+    /// pairs now).
+    pub fn close_corrections<G, A>(
+        &self,
+        p: &Particles,
+        gas_vel: G,
+        acc: A,
+        closing: &[(usize, f64, Vec3)],
+        dp: &DragParams,
+    ) -> Vec<(usize, SlipStep)>
+    where
+        G: Fn(usize) -> Vec3 + Sync,
+        A: Fn(usize) -> Vec3 + Sync,
+    {
+        let paper_denominator = dp.one_way == OneWayDenominator::Paper;
+        closing
+            .par_iter()
+            .with_min_len(256)
+            .filter_map(|&(i, dt, target)| {
+                let pairs = &self.pairs[self.start[i]..self.start[i + 1]];
+                if dt.is_nan() || dt <= 0.0 || pairs.is_empty() || !target.iter().all(|x| x.is_finite()) {
+                    return None;
+                }
+                let rate = (dp.rate == DragRate::Law).then(|| law_rate(p, i, dp));
+                let (mut c, v_now, _) = coupling(
+                    p,
+                    i,
+                    pairs,
+                    (&gas_vel, &acc),
+                    paper_denominator,
+                    (dp.gas_velocity, rate),
+                );
+                let d = v_now - p.vel[i] - target;
+                c.relax_to(Vec3::zeros(), d / dt);
+                let (st, _) = self.step_scheme(p, i, &c, Vec3::zeros(), dt, dp);
+                Some((i, st))
+            })
+            .collect()
     }
 
     /// The rate at which dust particle i's drag relaxes a uniform
@@ -603,11 +684,22 @@ impl DragPairs {
 }
 
 /// Dust particle i's coupling to its gas over its pairs `pairs`, summed in
-/// their order; `gas` gives the gas velocities and the accelerations kicked
-/// outside the drag (the grain's own subtracted); `how`, the gas velocity
-/// the grain relaxes to and the isotropic rate replacing the pair sum's, if
-/// any. With the law's rate and the kernel-weighted velocity (the defaults)
-/// the pair sum's matrices are not needed, and not summed.
+/// their order, and the gas motion it relaxes to: the gas velocity at the
+/// grain and the gas's acceleration there relative to the grain's, `(c,
+/// v, a)` with `c` relaxing to `v + a t`. `gas` gives the gas velocities
+/// and the accelerations kicked outside the drag that the gas at a grain
+/// does not share with it (see [`DragPairs::integrate`]); `how`,
+/// the gas velocity the grain relaxes to and the isotropic rate replacing
+/// the pair sum's, if any. With the law's rate and the kernel-weighted
+/// velocity (the defaults) the pair sum's matrices are not needed, and not
+/// summed.
+///
+/// The gas's acceleration at the grain, its neighbours' mean one, is the
+/// acceleration of the gas velocity at the grain only where the gas has no
+/// velocity dispersion: where SPH particles carry random motions and are
+/// in part held up by them, the field at the grain changes otherwise, and
+/// the step's closing corrects for the gas it then finds
+/// ([`DragPairs::close_corrections`]).
 fn coupling<G, A>(
     p: &Particles,
     i: usize,
@@ -615,7 +707,7 @@ fn coupling<G, A>(
     gas: (&G, &A),
     paper_denominator: bool,
     how: (GasVelocityAtGrain, Option<f64>),
-) -> Coupling
+) -> (Coupling, Vec3, Vec3)
 where
     G: Fn(usize) -> Vec3,
     A: Fn(usize) -> Vec3,
@@ -687,9 +779,21 @@ where
             to
         }
     };
-    c.relax_to(v_to, a_to - gas_acc(i));
-    c
+    let a_rel = a_to - gas_acc(i);
+    c.relax_to(v_to, a_rel);
+    (c, v_to, a_rel)
 }
+
+/// A pair's drag-kernel weight `W` (over the gas mass), with the grain's
+/// smoothing length `h_dust` and the gas particle's `h_gas`.
+#[inline]
+fn drag_kernel_w(kernel: DragKernel, r: f64, h_dust: f64, h_gas: f64) -> f64 {
+    match kernel {
+        DragKernel::GasH => K::w(r, h_gas),
+        DragKernel::MeanOfKernels => 0.5 * (K::w(r, h_dust) + K::w(r, h_gas)),
+    }
+}
+
 
 /// Dust particle i's relative-velocity decay rate without back-reaction,
 /// from its stopping time (0 without drag).
@@ -741,10 +845,7 @@ fn dust_pairs(
     let mut wbar = Vec::with_capacity(near.len());
     for &(j, _, r) in &near {
         let ju = j as usize;
-        let w = match dp.kernel {
-            DragKernel::GasH => K::w(r, p.h[ju]),
-            DragKernel::MeanOfKernels => 0.5 * (K::w(r, hi) + K::w(r, p.h[ju])),
-        };
+        let w = drag_kernel_w(dp.kernel, r, hi, p.h[ju]);
         rho_g += p.mass[ju] * w;
         mv += p.vel[ju] * (p.mass[ju] * w);
         wbar.push(w);

@@ -743,7 +743,7 @@ impl Simulation {
         self.compute_hydro()?;
         leapfrog::kick(&mut self.particles.vel, &self.particles.acc_hydro, half);
         if integrated {
-            self.close_drag_integrated(None);
+            self.close_drag_integrated(None, GasVelocities::Current);
         } else {
             self.apply_drag(half);
         }
