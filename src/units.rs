@@ -67,3 +67,20 @@ pub fn g_cm3_to_code(rho: f64) -> f64 {
 pub fn au_to_code(r_au: f64) -> f64 {
     r_au / 100.0
 }
+
+/// `1 mm`, `10 cm`, `100 um`: a grain size in the largest unit that keeps
+/// the number >= 1.
+pub fn grain_label(size_code: f64) -> String {
+    let cm = size_code * crate::units::LENGTH_CM;
+    let (v, u) = if cm >= 100.0 {
+        (cm / 100.0, "m")
+    } else if cm >= 1.0 {
+        (cm, "cm")
+    } else if cm >= 0.1 {
+        (cm * 10.0, "mm")
+    } else {
+        (cm * 1e4, "um")
+    };
+    let v: f64 = format!("{v:.6e}").parse().unwrap_or(v);
+    format!("{v} {u}")
+}

@@ -254,6 +254,7 @@ impl Simulation {
                 }
             })
             .collect();
+        self.refuse_stiff_back_reaction(|i| 2.0 * half[i])?;
         // opening: the drag halves (or the integrated drag over the whole
         // step), then the hydro half kicks
         if self.drag_integrated() {

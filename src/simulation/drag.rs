@@ -4,7 +4,7 @@
 //! lists and the sweeps are [`super::drag_step`]'s.
 
 use super::drag_step::DragCoupling;
-use super::{GasVelocities, Simulation};
+use super::{GasVelocities, RunError, Simulation};
 use crate::particles::{Phase, Vec3};
 
 impl Simulation {
@@ -133,6 +133,43 @@ impl Simulation {
             } else {
                 p.acc_hydro[i]
             }
+        }
+    }
+
+    /// Back-reaction, which has only the operator-split coupling, in an
+    /// external field (the star, a vertical or uniform field): refuse the
+    /// run if a grain's stopping time is below its step `dt(i)`. The field
+    /// kicks both phases outside the drag while the gas is held up by its
+    /// pressure, and the split then moves such grains at several times
+    /// their terminal velocity (the settling column: 14x), silently. The
+    /// stiffest grain is named. Without a field (DUSTYBOX, DUSTYWAVE,
+    /// DUSTYSHOCK) the split's stiff limit is the one verified against the
+    /// exact decay and the strong-drag solution, and is allowed.
+    pub(crate) fn refuse_stiff_back_reaction(&self, dt: impl Fn(usize) -> f64) -> Result<(), RunError> {
+        match self.params.drag {
+            Some(dp) if dp.back_reaction && !self.drag_integrated() && self.external_field().any() => {}
+            _ => return Ok(()),
+        }
+        let p = &self.particles;
+        let mut worst: Option<(usize, f64)> = None;
+        for i in 0..p.len() {
+            let (d, ts) = (dt(i), p.stopping_time[i]);
+            if p.phase[i] != Phase::Dust || !(d > 0.0) || !ts.is_finite() {
+                continue;
+            }
+            let r = ts / d;
+            if r < 1.0 && worst.is_none_or(|(_, w)| r < w) {
+                worst = Some((i, r));
+            }
+        }
+        match worst {
+            Some((i, r)) => Err(RunError::StiffBackReaction {
+                particle_id: p.id[i],
+                grain_size: p.grain_size[i],
+                ts_over_dt: r,
+                step: self.step,
+            }),
+            None => Ok(()),
         }
     }
 }

@@ -200,6 +200,20 @@ pub enum RunError {
         /// Step number.
         step: u64,
     },
+    /// Back-reaction with the operator-split drag on a grain whose stopping
+    /// time is below its step: the split leaves such a grain the slip of
+    /// half a kick per step (issue 31), and there is as yet no coupling
+    /// with back-reaction that is right for t_s << dt.
+    StiffBackReaction {
+        /// Persistent id of the particle.
+        particle_id: u64,
+        /// Grain radius (code units).
+        grain_size: f64,
+        /// Its stopping time over its step.
+        ts_over_dt: f64,
+        /// Step number.
+        step: u64,
+    },
     /// An observer (snapshot writer, ...) failed.
     Observer(String),
     /// The initial conditions could not be built (e.g. an unreadable snapshot).
@@ -220,6 +234,16 @@ impl fmt::Display for RunError {
             RunError::TimestepCollapse { dt, step } => {
                 write!(f, "timestep collapsed to {dt:e} at step {step}")
             }
+            RunError::StiffBackReaction { particle_id, grain_size, ts_over_dt, step } => write!(
+                f,
+                "back_reaction: true in an external field with grains whose stopping time is below their step: \
+                 the {} grain of particle id {particle_id} has t_s/dt = {ts_over_dt:.3e} at step {step}. \
+                 The operator-split drag, the only coupling with back-reaction, moves such grains \
+                 several times faster than their terminal velocity (the settling column: 14x). \
+                 Use back_reaction: false (the integrated coupling holds grains with t_s << dt at \
+                 their terminal velocity), or a step below t_s (integrator.dt_max); refusing to run",
+                crate::units::grain_label(*grain_size)
+            ),
             RunError::Observer(s) => write!(f, "observer failed: {s}"),
             RunError::Setup(s) => write!(f, "cannot set up the run: {s}"),
         }
@@ -716,6 +740,7 @@ impl Simulation {
         // the drag: split in two halves around the kicks, or integrated over
         // the whole step with the gas motion (the grain drifts with the
         // step's mean velocity; the rest is added at the step's end)
+        self.refuse_stiff_back_reaction(|_| dt)?;
         let integrated = self.drag_integrated();
         if integrated {
             let dts = vec![dt; self.particles.len()];

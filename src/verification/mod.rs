@@ -3,6 +3,7 @@
 
 pub mod disk_drift;
 pub mod dust;
+pub mod stored_slip;
 
 use crate::analysis;
 use crate::analytic::isothermal_riemann::{IsothermalRiemann, State};

@@ -90,3 +90,68 @@ fn small_grains_settle_at_the_terminal_velocity_when_t_s_is_below_the_step() {
     );
     assert!(r.max_settling_error > 1.0, "{}", r.max_settling_error);
 }
+
+/// Grains with t_s << dt store, at every snapshot, the gas velocity at
+/// their position plus their terminal slip `t_s (g - DV/dt)`, whatever
+/// their step, in a disk with block steps and the star's sub-cycles
+/// (experiments/verification/stored_slip.yaml: a damped 2000-gas disk,
+/// Omega t_s 2e-3, 1e-4, 1e-5 at Omega dt ~ 0.08 in 50-300 AU; the
+/// reference from the gas velocity at each grain in two states 0.5 yr
+/// apart, src/verification/stored_slip.rs). Measured 0.998, 0.981, 0.962;
+/// before issue 31 (RESULTS_VERSION 5) 8.3, 110 and 1066: the grains ended
+/// each step behind the gas they sat in by the difference between their
+/// neighbours' mean acceleration and the change of the gas velocity at
+/// their position.
+#[test]
+fn small_grains_store_the_gas_velocity_plus_their_terminal_slip() {
+    use dustsph::config::study::Study;
+    use dustsph::verification::stored_slip;
+    let s = Study::load(&crate::common::root().join("experiments/verification/stored_slip.yaml"), None).unwrap();
+    let stage = |name: &str| &s.runs.iter().find(|r| r.stage == name).unwrap().experiment;
+    let sizes: Vec<f64> = [2e-4, 1e-5, 1e-6].iter().map(|&cm| dustsph::units::cm_to_code(cm)).collect();
+    let r = stored_slip::stored_slip(stage("relax"), stage("dust"), &sizes, 30.0, 0.5, (50.0, 300.0)).unwrap();
+    for x in &r {
+        eprintln!(
+            "{}: {} grains, Omega t_s {:.1e}, Omega dt {:.3}: stored slip / terminal {:.3}, / Garaud {:.3} (interval {:.2e})",
+            dustsph::units::grain_label(x.size), x.grains, x.omega_ts, x.omega_dt, x.median_ratio, x.median_ratio_garaud, x.interval
+        );
+    }
+    for x in &r[..2] {
+        assert!(x.grains > 500, "{}", x.grains);
+        assert!(x.omega_dt > 10.0 * x.omega_ts, "t_s not below the step: {x:?}");
+        assert!(
+            (x.median_ratio - 1.0).abs() < tol("stored_slip_vs_terminal"),
+            "Omega t_s {:.1e}: stored slip / terminal {}",
+            x.omega_ts,
+            x.median_ratio
+        );
+    }
+}
+
+/// Back-reaction has only the operator-split coupling, which moves grains
+/// with t_s below their step at several times their terminal velocity in a
+/// field (the small-grain column settled 14x too fast, silently, before
+/// issue 31): such a run is refused at its first step, and the message
+/// names the grain, t_s/dt and what to use instead. The same grains
+/// without back-reaction run.
+#[test]
+fn back_reaction_with_grains_below_their_step_is_refused() {
+    let mut e = experiment("experiments/verification/settling_small.yaml");
+    e.physics.drag.as_mut().unwrap().back_reaction = true;
+    e.integrator.t_end = 0.1;
+    let mut sim = dustsph::runner::build(&e).unwrap();
+    let err = sim.run_until(e.integrator.t_end, &mut []).unwrap_err();
+    let msg = err.to_string();
+    eprintln!("{msg}");
+    assert!(
+        matches!(err, dustsph::simulation::RunError::StiffBackReaction { ts_over_dt, .. } if ts_over_dt < 0.05),
+        "{msg}"
+    );
+    for needle in ["9.537434 um", "t_s/dt = 1.5", "back_reaction: false", "dt_max"] {
+        assert!(msg.contains(needle), "`{needle}` not in: {msg}");
+    }
+    let mut e = experiment("experiments/verification/settling_small.yaml");
+    e.integrator.t_end = 0.1;
+    let mut sim = dustsph::runner::build(&e).unwrap();
+    sim.run_until(e.integrator.t_end, &mut []).unwrap();
+}

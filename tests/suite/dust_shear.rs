@@ -109,7 +109,7 @@ fn dust_after(sim: &Simulation, pairs: &DragPairs, dp: &DragParams, dt: f64) -> 
         DragCoupling::Integrated => {
             let dts = vec![dt; p.len()];
             let (steps, _) = pairs.integrate(p, |j| p.vel[j], |_| Vec3::zeros(), &dts, dp);
-            for (i, s) in steps {
+            for (i, s, _) in steps {
                 vel[i] = s.end;
             }
         }
