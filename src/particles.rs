@@ -39,7 +39,7 @@ macro_rules! for_each_field {
         $m!($($arg)*; pos, vel, acc_hydro, acc_ext, mass, h, rho, rho_other,
             number_density, omega, sound_speed, volume_fraction, dt_wanted,
             grain_size, grain_density, stopping_time, reynolds, drag_regime,
-            garaud_mu, drag_close, drag_target, acc_drag, drag_dt, phase, id);
+            garaud_mu, drag_close, drag_target, drag_gas_acc, acc_drag, drag_dt, phase, id);
     };
 }
 
@@ -106,6 +106,11 @@ pub struct Particles {
     /// the gas found at the grain when the step ends
     /// ([`crate::simulation::drag_step::DragPairs::close_corrections`]).
     pub drag_target: Vec<Vec3>,
+    /// The integrated drag: the gas's acceleration at the grain relative to
+    /// the grain's own outside the drag, as the grain's last step realised
+    /// it (the change of the gas velocity at its position; NaN before its
+    /// first step).
+    pub drag_gas_acc: Vec<Vec3>,
     /// Mean drag acceleration over the particle's last drag step, the
     /// velocity change the drag operator made divided by that step's
     /// length (dust; zero for gas and before the first drag step): the
@@ -186,6 +191,7 @@ impl Particles {
         self.garaud_mu.push(0.0);
         self.drag_close.push(Vec3::zeros());
         self.drag_target.push(Vec3::repeat(f64::NAN));
+        self.drag_gas_acc.push(Vec3::repeat(f64::NAN));
         self.acc_drag.push(Vec3::zeros());
         self.drag_dt.push(0.0);
         self.phase.push(phase);

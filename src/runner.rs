@@ -99,6 +99,7 @@ pub fn drag_params_of(d: &DragConfig) -> DragParams {
         coupling: d.coupling(),
         gas_velocity: d.gas_velocity,
         rate: d.rate,
+        gas_acceleration: d.gas_acceleration,
     }
 }
 

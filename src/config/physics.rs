@@ -185,6 +185,18 @@ pub struct DragConfig {
     /// (eq. 16's projected pair sum).
     #[serde(default = "d_drag_rate")]
     pub rate: crate::simulation::drag_step::DragRate,
+    /// With the integrated coupling, the gas acceleration at a grain its
+    /// step's opening assumes, which sets the drift of the step's mean:
+    /// `neighbours` (default: the neighbours' mean acceleration) or
+    /// `last_step` (the change of the gas velocity at the grain over its
+    /// last step; issue 31). Written only when set, so the default leaves
+    /// run ids as they were.
+    #[serde(default, skip_serializing_if = "is_neighbours")]
+    pub gas_acceleration: crate::simulation::drag_step::GasAcceleration,
+}
+
+fn is_neighbours(g: &crate::simulation::drag_step::GasAcceleration) -> bool {
+    *g == crate::simulation::drag_step::GasAcceleration::Neighbours
 }
 
 fn d_drag_rate() -> crate::simulation::drag_step::DragRate {

@@ -43,6 +43,7 @@ const VEC3_FIELDS: &[(&str, V3Get, V3Set)] = &[
     ("acc_ext", |p| &p.acc_ext, |p| &mut p.acc_ext),
     ("drag_close", |p| &p.drag_close, |p| &mut p.drag_close),
     ("drag_target", |p| &p.drag_target, |p| &mut p.drag_target),
+    ("drag_gas_acc", |p| &p.drag_gas_acc, |p| &mut p.drag_gas_acc),
     ("acc_drag", |p| &p.acc_drag, |p| &mut p.acc_drag),
 ];
 
@@ -82,7 +83,8 @@ const F64_FIELDS: &[(&str, FGet, FSet)] = &[
 
 /// The format this version writes (and the newest it reads). Format 5
 /// adds the realised drag (`acc_drag`, `drag_dt`); format 6 the integrated
-/// drag's open target (`drag_target`).
+/// drag's open target and realised gas acceleration (`drag_target`,
+/// `drag_gas_acc`).
 const FORMAT_VERSION: u32 = 6;
 
 /// Entries of `scalars` between cycles, and inside one (the cycle's length
@@ -323,7 +325,7 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
             // format 2 had only the operator-split drag: nothing was due
             continue;
         }
-        if *name == "drag_target" && version < 6 {
+        if (*name == "drag_target" || *name == "drag_gas_acc") && version < 6 {
             // before format 6 the closing was not corrected
             continue;
         }
@@ -342,6 +344,7 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
     }
     if version < 6 {
         p.drag_target = vec![Vec3::repeat(f64::NAN); p.pos.len()];
+        p.drag_gas_acc = vec![Vec3::repeat(f64::NAN); p.pos.len()];
     }
     for (name, _, set) in F64_FIELDS {
         if *name == "drag_dt" && version < 5 {

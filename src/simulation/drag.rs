@@ -55,12 +55,13 @@ impl Simulation {
         let (steps, most) = self.drag_pairs.integrate(p, gas_vel, acc, dt, &dp);
         self.stats.drag_substeps = most;
         let p = &mut self.particles;
-        for (i, st, target) in steps {
+        for (i, st, (target, a_rel)) in steps {
             p.acc_drag[i] = (st.end - p.vel[i]) / dt[i];
             p.drag_dt[i] = dt[i];
             p.vel[i] = st.mean;
             p.drag_close[i] = st.end - st.mean;
             p.drag_target[i] = target - st.mean;
+            p.drag_gas_acc[i] = a_rel;
         }
     }
 
@@ -107,10 +108,13 @@ impl Simulation {
             _ => Vec::new(),
         };
         let p = &mut self.particles;
-        for (i, c) in corrections {
+        for (i, c, da) in corrections {
             let dt = p.drag_dt[i];
             p.vel[i] += c.end;
             p.acc_drag[i] += c.end / dt;
+            // the gas's acceleration at the grain as the step realised it
+            // (drag.gas_acceleration: last_step opens the next step with it)
+            p.drag_gas_acc[i] += da;
         }
         for &i in idx {
             p.vel[i] += p.drag_close[i];

@@ -158,6 +158,25 @@ pub enum DragRate {
     Law,
 }
 
+/// With the integrated coupling, the acceleration of the gas at a grain
+/// that its step's opening assumes (the closing corrects the velocity for
+/// the gas it then finds, so this sets the drift of the step's mean).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GasAcceleration {
+    /// The mean acceleration of the grain's gas neighbours (hydrodynamic,
+    /// less the grain's own). The default. Where the SPH gas is held up in
+    /// part by its particles' random motions, this is not how the gas
+    /// velocity at a point changes (-0.4 g at sigma_z ~ 0.8 c_s), and the
+    /// grains drift with the difference.
+    #[default]
+    Neighbours,
+    /// The change of the gas velocity at the grain over its last step, as
+    /// that step's closing found it (the neighbours' mean acceleration for
+    /// a grain's first step).
+    LastStep,
+}
+
 /// Numerical and physical parameters of the drag.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DragParams {
@@ -183,6 +202,8 @@ pub struct DragParams {
     pub gas_velocity: GasVelocityAtGrain,
     /// With the integrated coupling, the rate it relaxes at.
     pub rate: DragRate,
+    /// With the integrated coupling, the gas acceleration an opening assumes.
+    pub gas_acceleration: GasAcceleration,
 }
 
 /// One dust-gas pair.
@@ -520,10 +541,13 @@ impl DragPairs {
     /// instead: where a kernel spans a range of radii, the mean of `1/r^2`
     /// over it is not the gravity at the grain, and grains in the inner
     /// disk were flung out.)
+    /// With [`GasAcceleration::LastStep`] the gas's relative acceleration
+    /// is the one the grain's last step realised.
     /// Returns, in particle order, each particle's index, its mean and
-    /// end velocities and the gas velocity assumed at the grain at the
-    /// step's end (in the frame falling with the grain's own acceleration),
-    /// and the largest sub-step count (1 for the exact scheme). A gather per dust particle over its pairs in gas-index
+    /// end velocities, the gas velocity assumed at the grain at the step's
+    /// end and the relative acceleration assumed (in the frame falling with
+    /// the grain's own acceleration), and the largest sub-step count (1 for
+    /// the exact scheme). A gather per dust particle over its pairs in gas-index
     /// order: independent of the thread count, and of the pairs' order to
     /// round-off.
     pub fn integrate<G, A>(
@@ -533,14 +557,14 @@ impl DragPairs {
         acc: A,
         dt: &[f64],
         dp: &DragParams,
-    ) -> (Vec<(usize, SlipStep, Vec3)>, u32)
+    ) -> (Vec<(usize, SlipStep, (Vec3, Vec3))>, u32)
     where
         G: Fn(usize) -> Vec3 + Sync,
         A: Fn(usize) -> Vec3 + Sync,
     {
         let n_dust = self.start.len().saturating_sub(1);
         let paper_denominator = dp.one_way == OneWayDenominator::Paper;
-        let out: Vec<(usize, SlipStep, Vec3, u32)> = (0..n_dust)
+        let out: Vec<(usize, SlipStep, (Vec3, Vec3), u32)> = (0..n_dust)
             .into_par_iter()
             .with_min_len(256)
             .filter_map(|i| {
@@ -557,10 +581,16 @@ impl DragPairs {
                     paper_denominator,
                     (dp.gas_velocity, rate),
                 );
-                let (c, v_to, a_rel) = c;
+                let (mut c, v_to, mut a_rel) = c;
+                let last = p.drag_gas_acc[i];
+                if dp.gas_acceleration == GasAcceleration::LastStep
+                    && last.iter().all(|x| x.is_finite())
+                {
+                    a_rel = last;
+                    c.relax_to(v_to, a_rel);
+                }
                 let (st, n) = self.step_scheme(p, i, &c, p.vel[i], dt[i], dp);
-                let target = v_to + a_rel * dt[i];
-                Some((i, st, target, n))
+                Some((i, st, (v_to + a_rel * dt[i], a_rel), n))
             })
             .collect();
         let most = out.iter().map(|o| o.3).max().unwrap_or(0);
@@ -620,7 +650,7 @@ impl DragPairs {
         acc: A,
         closing: &[(usize, f64, Vec3)],
         dp: &DragParams,
-    ) -> Vec<(usize, SlipStep)>
+    ) -> Vec<(usize, SlipStep, Vec3)>
     where
         G: Fn(usize) -> Vec3 + Sync,
         A: Fn(usize) -> Vec3 + Sync,
@@ -646,7 +676,7 @@ impl DragPairs {
                 let d = v_now - p.vel[i] - target;
                 c.relax_to(Vec3::zeros(), d / dt);
                 let (st, _) = self.step_scheme(p, i, &c, Vec3::zeros(), dt, dp);
-                Some((i, st))
+                Some((i, st, d / dt))
             })
             .collect()
     }

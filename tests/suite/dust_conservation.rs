@@ -49,6 +49,7 @@ fn cloud(scheme: DragScheme, k: f64) -> Simulation {
             coupling: dustsph::simulation::drag_step::DragCoupling::OperatorSplit,
             gas_velocity: dustsph::simulation::drag_step::GasVelocityAtGrain::KernelWeighted,
             rate: dustsph::simulation::drag_step::DragRate::Law,
+            gas_acceleration: Default::default(),
         }),
         ..Params::default()
     };

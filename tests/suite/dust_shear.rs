@@ -42,6 +42,7 @@ fn params(
         coupling,
         gas_velocity,
         rate: dustsph::simulation::drag_step::DragRate::PairSum,
+        gas_acceleration: Default::default(),
     }
 }
 
