@@ -46,8 +46,12 @@ use std::path::{Path, PathBuf};
 ///   accelerations, the star's included, and their motion through the
 ///   grain's kernel), not to its neighbours' velocities extrapolated with
 ///   their hydrodynamic accelerations (issue 31). Gas-only runs are
-///   bitwise those of 5.
-pub const RESULTS_VERSION: u32 = 6;
+///   bitwise those of 5;
+/// - 7: at a block cycle's last tick the grains close after the pair
+///   kicks, which complete the gas's synchronised velocity (before, the
+///   snapshots' grains were closed against the gas without them: tracers
+///   stored 6e-3 Omega z of slip in the 25 000-gas disk, issue 31).
+pub const RESULTS_VERSION: u32 = 7;
 
 fn d_seed() -> u64 {
     1

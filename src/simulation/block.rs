@@ -591,8 +591,10 @@ impl Simulation {
         // velocity)
         if self.drag_integrated() {
             let t_drag = std::time::Instant::now();
-            self.close_drag_integrated(Some(&idx), GasVelocities::PredictedUnless(&active));
+            // at the cycle's last tick the grains close after the pair
+            // kicks (below), which complete the gas's synchronised velocity
             if !last {
+                self.close_drag_integrated(Some(&idx), GasVelocities::PredictedUnless(&active));
                 let p = &self.particles;
                 let mut dt = vec![0.0; n];
                 for &i in &idx {
@@ -633,6 +635,11 @@ impl Simulation {
             last,
         });
         self.stats.totals.pair_kicks_s += t_kicks.elapsed().as_secs_f64();
+        if last && self.drag_integrated() {
+            let t_drag = std::time::Instant::now();
+            self.close_drag_integrated(Some(&idx), GasVelocities::PredictedUnless(&active));
+            self.stats.drag_s += t_drag.elapsed().as_secs_f64();
+        }
     }
 
     /// Open the next steps of the particles active at `t` (bins `new_bin`)
