@@ -97,26 +97,36 @@ fn small_grains_settle_at_the_terminal_velocity_when_t_s_is_below_the_step() {
 /// (experiments/verification/stored_slip.yaml: a damped 2000-gas disk,
 /// Omega t_s 2e-3, 1e-4, 1e-5 at Omega dt ~ 0.08 in 50-300 AU; the
 /// reference from the gas velocity at each grain in two states 0.5 yr
-/// apart, src/verification/stored_slip.rs). Measured 0.998, 0.981, 0.962;
-/// before issue 31 (RESULTS_VERSION 5) 8.3, 110 and 1066: the grains ended
-/// each step behind the gas they sat in by the difference between their
-/// neighbours' mean acceleration and the change of the gas velocity at
-/// their position.
+/// apart, src/verification/stored_slip.rs), and the same disk undamped,
+/// whose particles carry random motions as the paper's do. Before issue 31
+/// (RESULTS_VERSION 5) the damped disk read 8.3, 110 and 1066: the grains
+/// ended each step behind the gas they sat in by the difference between
+/// their neighbours' mean acceleration and the change of the gas velocity
+/// at their position; with that corrected (6), the undamped disk still
+/// read 0.81, 0.49, 0.15 (45-210 AU), the cycle's last closing made before
+/// the pair kicks that complete the gas's velocity.
 #[test]
 fn small_grains_store_the_gas_velocity_plus_their_terminal_slip() {
     use dustsph::config::study::Study;
     use dustsph::verification::stored_slip;
     let s = Study::load(&crate::common::root().join("experiments/verification/stored_slip.yaml"), None).unwrap();
-    let stage = |name: &str| &s.runs.iter().find(|r| r.stage == name).unwrap().experiment;
+    let stage = |name: &str| s.runs.iter().find(|r| r.stage == name).unwrap().experiment.clone();
     let sizes: Vec<f64> = [2e-4, 1e-5, 1e-6].iter().map(|&cm| dustsph::units::cm_to_code(cm)).collect();
-    let r = stored_slip::stored_slip(stage("relax"), stage("dust"), &sizes, 30.0, 0.5, (50.0, 300.0)).unwrap();
-    for x in &r {
+    // the file's damped disk, and the same disk undamped, whose particles
+    // carry random motions (sigma_z 0.4-0.8 c_s) as the paper's do
+    let (mut relax, mut dust) = (stage("relax"), stage("dust"));
+    let mut r = stored_slip::stored_slip(&relax, &dust, &sizes, 30.0, 0.5, (50.0, 300.0)).unwrap();
+    relax.physics.disk_damping_orbits = None;
+    dust.physics.disk_damping_orbits = None;
+    r.extend(stored_slip::stored_slip(&relax, &dust, &sizes, 30.0, 0.5, (50.0, 300.0)).unwrap());
+    for (k, x) in r.iter().enumerate() {
         eprintln!(
-            "{}: {} grains, Omega t_s {:.1e}, Omega dt {:.3}: stored slip / terminal {:.3}, / Garaud {:.3} (interval {:.2e})",
+            "{} disk, {}: {} grains, Omega t_s {:.1e}, Omega dt {:.3}: stored slip / terminal {:.3}, / Garaud {:.3} (interval {:.2e})",
+            if k < 3 { "damped" } else { "undamped" },
             dustsph::units::grain_label(x.size), x.grains, x.omega_ts, x.omega_dt, x.median_ratio, x.median_ratio_garaud, x.interval
         );
     }
-    for x in &r[..2] {
+    for x in r[..2].iter().chain(&r[3..5]) {
         assert!(x.grains > 500, "{}", x.grains);
         assert!(x.omega_dt > 10.0 * x.omega_ts, "t_s not below the step: {x:?}");
         assert!(
