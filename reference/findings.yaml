@@ -16,34 +16,26 @@
     2.1e-12 g/cm^3, is 24x below the paper's 5e-11 and ~600x below the
     model's midplane density at 0.5 AU (1.2e-9)
   measured_by: "the report's table of the gas disk after the relaxation (reports/paper/report.md), from reports/paper/reduced/15678f26a0d0ba6d.audit.json.gz; the initial counts from the model's mass fractions, (sqrt(r2) - sqrt(r1)) / (sqrt(300) - sqrt(0.5))"
-- check: settling_slope[10 um
+- check: settling_slope[1 mm
   study: lowres
   profile: paper
   cause: >-
-    the check reads the grains' velocity slip, and for grains with
-    t_s << dt the snapshots' slip carries an extra settling velocity
-    beyond Garaud's that their positions do not show. 10 um in 50-200 AU
-    where h < H: the slip's slope on Garaud is 1.39 against the gas
-    velocity the engine couples to (sum m W v / sum m W; 1.41 against the
-    audit's interpolation, so not the audit's estimator), an extra
-    0.018 Omega z (median over the grains) at every output 8400-15000 yr,
-    which is 0.5 x g dt/2 (Omega x drag step 0.065), against Garaud's own
-    Omega t_s = 0.012. The positions: the dust's z_rms over the gas's
-    falls from 0.911 to 0.812 in 8400-10000 yr, -11.5% against Garaud's
-    -12.4%, then more slowly (0.732 at 15000 yr, 0.4 of Garaud's rate over
-    8400-15000 yr). In the first 400 yr after the dust is added it fell
-    8.9% against Garaud's 3.1% (a transient at the injection)
-  measured_by: "python3 scripts/small_grain_slip.py on the paper profile's 10 um run (run id 02cb401d818a68c6); Garaud's rate from the median Omega t_s of the same grains, d ln z_rms / dt = -Omega^2 t_s"
-- check: settling_slope[1 um
-  study: lowres
-  profile: paper
-  cause: >-
-    as for 10 um: the slip in the snapshots carries an extra settling
-    velocity, 0.026-0.030 Omega z at 8400-16000 yr (0.8-0.9 x g dt/2,
-    Omega x drag step 0.066), 20x Garaud's own (Omega t_s = 1.2e-3), so
-    the slope on Garaud reads 5.6-7.1 at every output (6.19 against the
-    engine's gas velocity, 6.31 against the audit's). The positions: the
-    dust's z_rms over the gas's falls 4.4% in the first 400 yr (Garaud:
-    0.3%), then from 0.956 to 0.919 over 8400-16000 yr, -4.0% against
-    Garaud's -6%
-  measured_by: "python3 scripts/small_grain_slip.py on the paper profile's 1 um run (run id f72c2c1e8f589d38)"
+    the gas particles' velocity noise stirs the 1 mm layer (St 0.26-0.36
+    in 40-90 AU). Followed from their heights at injection, the grains of
+    40-60 AU settle as their slow mode for 200 yr and then stall: rms
+    height 0.52 and 0.54 of its start at 200 and 400 yr against the slow
+    mode's 0.335 and 0.158, while the gas particles there move with
+    sigma_z = 0.92-0.97 c_s. With the gas damped during the dust phase
+    (sigma_z 0.09-0.11 c_s, all else as the paper's run) the same grains
+    follow the slow mode, 0.29 and 0.136 (60-90 AU: 0.44 and 0.136 against
+    0.43 and 0.22), and the check passes, 0.84 [0.80, 0.90] against 0.41
+    [0.28, 0.63] in the undamped run of the same 400 yr. The stall follows
+    the noise, not the readings: alpha 1, beta 2 in the dust phase
+    (sigma_z 0.22-0.32 c_s) stalls less, 0.34 and 0.28 (slope 0.70
+    [0.65, 0.74]); h from the own phase (sigma_z 0.80 c_s) still stalls,
+    0.41 and 0.33 against 0.24 and 0.08 (slope 0.85 [0.66, 1.08], 272
+    grains where h < H). A reader of Fig. 6 should take the 1 mm layer's
+    settling in the first ~200 yr as Garaud's, and its thickness after as
+    set by the SPH gas's velocity noise at this resolution, not by the
+    drag
+  measured_by: "RESULTS_VERSION 7: dustsph run experiments/paper/lowres_400yr.yaml and lowres_400yr_quiet.yaml --profile paper (runs ed2727f74b77f1e4, b52e82ddf81ec13f), python3 scripts/settling_followed.py on each, dustsph audit ... --report-only; the viscosity and own-phase-h variants (the dust stage with viscosity { alpha: 1.0, beta: 2.0 } or h_from: own_phase) at RESULTS_VERSION 6"

@@ -58,7 +58,14 @@ fn every_verification_experiment_file_is_valid() {
     for f in std::fs::read_dir(dir).unwrap() {
         let p = f.unwrap().path();
         if p.extension().is_some_and(|e| e == "yaml") {
-            Experiment::load(&p).unwrap_or_else(|e| panic!("{e}"));
+            // a verification study (stored_slip.yaml: a relaxation and a
+            // dust stage) is checked as a study
+            let text = std::fs::read_to_string(&p).unwrap();
+            if dustsph::config::study::is_study(&text) {
+                dustsph::config::study::Study::load(&p, None).unwrap_or_else(|e| panic!("{e}"));
+            } else {
+                Experiment::load(&p).unwrap_or_else(|e| panic!("{e}"));
+            }
             n += 1;
         }
     }
@@ -594,18 +601,23 @@ fn the_paper_studies_keep_the_run_ids_of_their_committed_results() {
             .map(|r| format!("{} {}", r.id, r.label()))
             .collect::<Vec<_>>()
     };
+    // RESULTS_VERSION 7 (issue 31) renamed every run: the reductions in
+    // reports/paper are those of 5 until the matrices run again (issue 32);
+    // the 25 000-gas relaxation of 7 is bitwise that of 5
     let paper = ids("lowres.yaml", Some("paper"));
     for want in [
-        "15678f26a0d0ba6d relax",
-        "2f9a6ae35bf0684c dust[grain_size = 10 m]",
-        "27f9593ccf3638ed dust[grain_size = 10 cm]",
-        "40fa201d338eabcd dust[grain_size = 1 mm]",
-        "b929b2b9f2b5785b dust[grain_size = 100 um]",
+        "3ede6147ac2012f4 relax",
+        "748a6ab159528724 dust[grain_size = 10 m]",
+        "495cc183d5e27d9c dust[grain_size = 10 cm]",
+        "0546de9da18a74c1 dust[grain_size = 1 mm]",
+        "b24d471758fa71af dust[grain_size = 100 um]",
+        "d5c0f876176fd915 dust[grain_size = 10 um]",
+        "d9d694d685906712 dust[grain_size = 1 um]",
     ] {
         assert!(paper.iter().any(|r| r == want), "{want} not in {paper:?}");
     }
-    assert!(ids("highres.yaml", None).contains(&"1d7a60ee6466e1d2 relax".to_string()));
-    assert!(ids("lowres.yaml", Some("smoke")).contains(&"e4508b5bdc16338e relax".to_string()));
+    assert!(ids("highres.yaml", None).contains(&"a057ea57a8f08a0e relax".to_string()));
+    assert!(ids("lowres.yaml", Some("smoke")).contains(&"664fb3cb2ab930c5 relax".to_string()));
 }
 
 #[test]
