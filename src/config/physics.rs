@@ -187,16 +187,16 @@ pub struct DragConfig {
     pub rate: crate::simulation::drag_step::DragRate,
     /// With the integrated coupling, the gas acceleration at a grain its
     /// step's opening assumes, which sets the drift of the step's mean:
-    /// `neighbours` (default: the neighbours' mean acceleration) or
-    /// `last_step` (the change of the gas velocity at the grain over its
-    /// last step; issue 31). Written only when set, so the default leaves
-    /// run ids as they were.
-    #[serde(default, skip_serializing_if = "is_neighbours")]
+    /// `last_step` (default: the change of the gas velocity at the grain
+    /// over its last step; issue 31) or `neighbours` (the neighbours' mean
+    /// acceleration, the default until RESULTS_VERSION 8). Written only
+    /// when not the default, so run ids name it only where a config does.
+    #[serde(default, skip_serializing_if = "is_last_step")]
     pub gas_acceleration: crate::simulation::drag_step::GasAcceleration,
 }
 
-fn is_neighbours(g: &crate::simulation::drag_step::GasAcceleration) -> bool {
-    *g == crate::simulation::drag_step::GasAcceleration::Neighbours
+fn is_last_step(g: &crate::simulation::drag_step::GasAcceleration) -> bool {
+    *g == crate::simulation::drag_step::GasAcceleration::LastStep
 }
 
 fn d_drag_rate() -> crate::simulation::drag_step::DragRate {

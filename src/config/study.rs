@@ -50,8 +50,14 @@ use std::path::{Path, PathBuf};
 /// - 7: at a block cycle's last tick the grains close after the pair
 ///   kicks, which complete the gas's synchronised velocity (before, the
 ///   snapshots' grains were closed against the gas without them: tracers
-///   stored 6e-3 Omega z of slip in the 25 000-gas disk, issue 31).
-pub const RESULTS_VERSION: u32 = 7;
+///   stored 6e-3 Omega z of slip in the 25 000-gas disk, issue 31);
+/// - 8: an integrated drag step opens with the acceleration of the gas at
+///   the grain its last step's closing realised (`drag.gas_acceleration:
+///   last_step`), not its neighbours' mean acceleration, which misses the
+///   support the SPH gas's velocity noise gives it: the grains' drift
+///   (their positions) follows the flow they sit in as their velocities
+///   already did (issue 31). Gas-only runs are bitwise those of 5.
+pub const RESULTS_VERSION: u32 = 8;
 
 fn d_seed() -> u64 {
     1

@@ -77,7 +77,11 @@ impl Simulation {
     /// of the settling column at Omega t_s = 1e-5 beside the gas their
     /// velocity was measured against: their stored slip read 2.6x the
     /// terminal one, against 1.05 without).
-    pub(crate) fn close_drag_integrated(&mut self, which: Option<&[usize]>, gas_vel: GasVelocities) {
+    pub(crate) fn close_drag_integrated(
+        &mut self,
+        which: Option<&[usize]>,
+        gas_vel: GasVelocities,
+    ) {
         let n = self.particles.len();
         let all: Vec<usize>;
         let idx = match which {
@@ -149,16 +153,20 @@ impl Simulation {
     /// stiffest grain is named. Without a field (DUSTYBOX, DUSTYWAVE,
     /// DUSTYSHOCK) the split's stiff limit is the one verified against the
     /// exact decay and the strong-drag solution, and is allowed.
-    pub(crate) fn refuse_stiff_back_reaction(&self, dt: impl Fn(usize) -> f64) -> Result<(), RunError> {
+    pub(crate) fn refuse_stiff_back_reaction(
+        &self,
+        dt: impl Fn(usize) -> f64,
+    ) -> Result<(), RunError> {
         match self.params.drag {
-            Some(dp) if dp.back_reaction && !self.drag_integrated() && self.external_field().any() => {}
+            Some(dp)
+                if dp.back_reaction && !self.drag_integrated() && self.external_field().any() => {}
             _ => return Ok(()),
         }
         let p = &self.particles;
         let mut worst: Option<(usize, f64)> = None;
         for i in 0..p.len() {
             let (d, ts) = (dt(i), p.stopping_time[i]);
-            if p.phase[i] != Phase::Dust || !(d > 0.0) || !ts.is_finite() {
+            if p.phase[i] != Phase::Dust || d.is_nan() || d <= 0.0 || !ts.is_finite() {
                 continue;
             }
             let r = ts / d;

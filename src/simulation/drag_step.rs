@@ -165,17 +165,26 @@ pub enum DragRate {
 #[serde(rename_all = "snake_case")]
 pub enum GasAcceleration {
     /// The mean acceleration of the grain's gas neighbours (hydrodynamic,
-    /// less the grain's own). The default. Where the SPH gas is held up in
-    /// part by its particles' random motions, this is not how the gas
-    /// velocity at a point changes (-0.4 g at sigma_z ~ 0.8 c_s), and the
-    /// grains drift with the difference.
-    #[default]
+    /// less the grain's own). Where the SPH gas is held up in part by its
+    /// particles' random motions, this is not how the gas velocity at a
+    /// point changes (-0.4 g at sigma_z ~ 0.8 c_s), and the grains drift
+    /// with the difference: in the smoke disk, tightly coupled grains
+    /// drifted radially at 0.11-0.49 of their terminal drift (RESULTS_VERSION
+    /// 7), against 0.34-0.66 with [`Self::LastStep`].
     Neighbours,
     /// The change of the gas velocity at the grain over its last step, as
     /// that step's closing found it (the neighbours' mean acceleration for
-    /// a grain's first step).
+    /// a grain's first step): the acceleration of the gas flow the grain
+    /// sits in, whose support it lacks. The default (RESULTS_VERSION 8).
+    #[default]
     LastStep,
 }
+
+/// One integrated step's opening ([`DragPairs::integrate`]): the dust
+/// particle's index, its mean and end velocities, and the gas velocity
+/// assumed at the grain at the step's end with the relative acceleration
+/// assumed.
+pub type OpenedStep = (usize, SlipStep, (Vec3, Vec3));
 
 /// Numerical and physical parameters of the drag.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -557,7 +566,7 @@ impl DragPairs {
         acc: A,
         dt: &[f64],
         dp: &DragParams,
-    ) -> (Vec<(usize, SlipStep, (Vec3, Vec3))>, u32)
+    ) -> (Vec<OpenedStep>, u32)
     where
         G: Fn(usize) -> Vec3 + Sync,
         A: Fn(usize) -> Vec3 + Sync,
@@ -594,7 +603,10 @@ impl DragPairs {
             })
             .collect();
         let most = out.iter().map(|o| o.3).max().unwrap_or(0);
-        (out.into_iter().map(|(i, s, t, _)| (i, s, t)).collect(), most)
+        (
+            out.into_iter().map(|(i, s, t, _)| (i, s, t)).collect(),
+            most,
+        )
     }
 
     /// Dust particle i's drag step of `dt` with coupling `c` from `u0` by
@@ -661,7 +673,11 @@ impl DragPairs {
             .with_min_len(256)
             .filter_map(|&(i, dt, target)| {
                 let pairs = &self.pairs[self.start[i]..self.start[i + 1]];
-                if dt.is_nan() || dt <= 0.0 || pairs.is_empty() || !target.iter().all(|x| x.is_finite()) {
+                if dt.is_nan()
+                    || dt <= 0.0
+                    || pairs.is_empty()
+                    || !target.iter().all(|x| x.is_finite())
+                {
                     return None;
                 }
                 let rate = (dp.rate == DragRate::Law).then(|| law_rate(p, i, dp));
@@ -823,7 +839,6 @@ fn drag_kernel_w(kernel: DragKernel, r: f64, h_dust: f64, h_gas: f64) -> f64 {
         DragKernel::MeanOfKernels => 0.5 * (K::w(r, h_dust) + K::w(r, h_gas)),
     }
 }
-
 
 /// Dust particle i's relative-velocity decay rate without back-reaction,
 /// from its stopping time (0 without drag).

@@ -601,23 +601,23 @@ fn the_paper_studies_keep_the_run_ids_of_their_committed_results() {
             .map(|r| format!("{} {}", r.id, r.label()))
             .collect::<Vec<_>>()
     };
-    // RESULTS_VERSION 7 (issue 31) renamed every run: the reductions in
-    // reports/paper are those of 5 until the matrices run again (issue 32);
-    // the 25 000-gas relaxation of 7 is bitwise that of 5
+    // RESULTS_VERSIONs 7 and 8 (issue 31) renamed every run: the
+    // reductions in reports/paper are those of 5 until the matrices run
+    // again (issue 32); the 25 000-gas relaxation of 8 is bitwise that of 5
     let paper = ids("lowres.yaml", Some("paper"));
     for want in [
-        "3ede6147ac2012f4 relax",
-        "748a6ab159528724 dust[grain_size = 10 m]",
-        "495cc183d5e27d9c dust[grain_size = 10 cm]",
-        "0546de9da18a74c1 dust[grain_size = 1 mm]",
-        "b24d471758fa71af dust[grain_size = 100 um]",
-        "d5c0f876176fd915 dust[grain_size = 10 um]",
-        "d9d694d685906712 dust[grain_size = 1 um]",
+        "e251a5b5115967eb relax",
+        "83b1f5dfe379d460 dust[grain_size = 10 m]",
+        "11a2c74a5225edf2 dust[grain_size = 10 cm]",
+        "c8701bc96b763e7f dust[grain_size = 1 mm]",
+        "938bd2a8382d8f8c dust[grain_size = 100 um]",
+        "6e7ce4756be8bfb1 dust[grain_size = 10 um]",
+        "31cd45e24fe5dd9a dust[grain_size = 1 um]",
     ] {
         assert!(paper.iter().any(|r| r == want), "{want} not in {paper:?}");
     }
-    assert!(ids("highres.yaml", None).contains(&"a057ea57a8f08a0e relax".to_string()));
-    assert!(ids("lowres.yaml", Some("smoke")).contains(&"664fb3cb2ab930c5 relax".to_string()));
+    assert!(ids("highres.yaml", None).contains(&"be113d823f202124 relax".to_string()));
+    assert!(ids("lowres.yaml", Some("smoke")).contains(&"eab474bab276615b relax".to_string()));
 }
 
 #[test]

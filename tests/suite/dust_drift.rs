@@ -3,15 +3,21 @@
 //! the gas's rotation (src/verification/disk_drift.rs), measured against
 //! tracer grains 1000 times smaller laid beside them.
 //!
-//! Measured on the smoke disk (1000 gas, h ~ 2H), 200 yr: 0.43-0.59 of it
-//! for 10 um and 100 um in 40-80 and 80-150 AU, with the implicit scheme. The
-//! gas's pressure acceleration at the grains points slightly inwards
-//! there (eta_P ~ -0.007): the gas is held up by its velocity noise, and
-//! the grains, which follow the kernel-weighted gas with its noise, share
-//! part of that support. The test holds the drift inwards, significant,
-//! and within [lo, 1] of the full-support prediction; the operator-split
-//! drag's pairs part by 0.3-1.2 AU in the same 200 yr (10x the integrated
-//! coupling's scatter).
+//! The gas's pressure acceleration at the grains points slightly inwards
+//! on the smoke disk (1000 gas, h ~ 2H; eta_P ~ -0.008): the gas is held
+//! up by its velocity noise, and the grains, which follow the
+//! kernel-weighted gas with its noise, share part of that support.
+//! Measured, 200 yr, 40-80 and 80-150 AU: 0.34 +- 0.67, 0.60 +- 0.18
+//! (10 um) and 0.25 +- 0.19, 0.66 +- 0.12 (100 um) of the full-support
+//! prediction (RESULTS_VERSION 8); each size's inverse-variance mean over
+//! the bands 0.58 +- 0.18 and 0.53 +- 0.10. One band's ratio is too noisy
+//! to hold to a bound (the inner bands' 157 pairs scatter by 0.2-0.7 of
+//! the prediction), so the test holds each size's mean over the bands
+//! inwards, significant, and within [lo, 1]. The neighbours' mean
+//! acceleration at the step's opening (`drag.gas_acceleration:
+//! neighbours`, RESULTS_VERSION 7) gave 0.24 +- 0.22 and 0.39 +- 0.10; the
+//! operator-split drag's pairs part by 0.3-1.2 AU in the same 200 yr (10x
+//! the integrated coupling's scatter).
 use crate::common::{root, tol};
 use dustsph::config::study::Study;
 use dustsph::units;
@@ -56,14 +62,26 @@ fn tightly_coupled_grains_drift_at_the_terminal_velocity_through_the_disk() {
             ));
         }
     }
-    for (size_cm, lo, ratio, sig) in ratios {
+    for size_cm in [1e-3, 1e-2] {
+        // inverse-variance mean of the bands' ratios, and its error
+        let (mut w_sum, mut wr_sum) = (0.0, 0.0);
+        for &(_, _, ratio, sig) in ratios.iter().filter(|r| r.0 == size_cm) {
+            let err = (ratio / sig).abs();
+            w_sum += 1.0 / (err * err);
+            wr_sum += ratio / (err * err);
+        }
+        let (ratio, err) = (wr_sum / w_sum, w_sum.sqrt().recip());
+        eprintln!(
+            "{:.0} um: mean ratio over the bands {ratio:.3} +- {err:.3}",
+            size_cm * 1e4
+        );
         assert!(
             ratio > tol("disk_drift_fraction_min") && ratio < 1.0,
-            "{size_cm} cm from {lo} AU: {ratio}"
+            "{size_cm} cm: {ratio} +- {err}"
         );
-        // the clearest case: 100 um in the outer band
-        if size_cm == 1e-2 && lo == 80.0 {
-            assert!(sig < -3.0, "drift not significant: {sig} standard errors");
-        }
+        assert!(
+            ratio / err > 3.0,
+            "{size_cm} cm: drift not significant: {ratio} +- {err}"
+        );
     }
 }

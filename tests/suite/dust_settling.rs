@@ -109,9 +109,23 @@ fn small_grains_settle_at_the_terminal_velocity_when_t_s_is_below_the_step() {
 fn small_grains_store_the_gas_velocity_plus_their_terminal_slip() {
     use dustsph::config::study::Study;
     use dustsph::verification::stored_slip;
-    let s = Study::load(&crate::common::root().join("experiments/verification/stored_slip.yaml"), None).unwrap();
-    let stage = |name: &str| s.runs.iter().find(|r| r.stage == name).unwrap().experiment.clone();
-    let sizes: Vec<f64> = [2e-4, 1e-5, 1e-6].iter().map(|&cm| dustsph::units::cm_to_code(cm)).collect();
+    let s = Study::load(
+        &crate::common::root().join("experiments/verification/stored_slip.yaml"),
+        None,
+    )
+    .unwrap();
+    let stage = |name: &str| {
+        s.runs
+            .iter()
+            .find(|r| r.stage == name)
+            .unwrap()
+            .experiment
+            .clone()
+    };
+    let sizes: Vec<f64> = [2e-4, 1e-5, 1e-6]
+        .iter()
+        .map(|&cm| dustsph::units::cm_to_code(cm))
+        .collect();
     // the file's damped disk, and the same disk undamped, whose particles
     // carry random motions (sigma_z 0.4-0.8 c_s) as the paper's do
     let (mut relax, mut dust) = (stage("relax"), stage("dust"));
@@ -128,7 +142,10 @@ fn small_grains_store_the_gas_velocity_plus_their_terminal_slip() {
     }
     for x in r[..2].iter().chain(&r[3..5]) {
         assert!(x.grains > 500, "{}", x.grains);
-        assert!(x.omega_dt > 10.0 * x.omega_ts, "t_s not below the step: {x:?}");
+        assert!(
+            x.omega_dt > 10.0 * x.omega_ts,
+            "t_s not below the step: {x:?}"
+        );
         assert!(
             (x.median_ratio - 1.0).abs() < tol("stored_slip_vs_terminal"),
             "Omega t_s {:.1e}: stored slip / terminal {}",
@@ -157,7 +174,12 @@ fn back_reaction_with_grains_below_their_step_is_refused() {
         matches!(err, dustsph::simulation::RunError::StiffBackReaction { ts_over_dt, .. } if ts_over_dt < 0.05),
         "{msg}"
     );
-    for needle in ["9.537434 um", "t_s/dt = 1.5", "back_reaction: false", "dt_max"] {
+    for needle in [
+        "9.537434 um",
+        "t_s/dt = 1.5",
+        "back_reaction: false",
+        "dt_max",
+    ] {
         assert!(msg.contains(needle), "`{needle}` not in: {msg}");
     }
     let mut e = experiment("experiments/verification/settling_small.yaml");
