@@ -56,7 +56,8 @@ use std::path::{Path, PathBuf};
 ///   last_step`), not its neighbours' mean acceleration, which misses the
 ///   support the SPH gas's velocity noise gives it: the grains' drift
 ///   (their positions) follows the flow they sit in as their velocities
-///   already did (issue 31). Gas-only runs are bitwise those of 5.
+///   already did (issue 31). Gas-only runs do not reach the changed code
+///   (they have no drag): their bits are those of 5.
 pub const RESULTS_VERSION: u32 = 8;
 
 fn d_seed() -> u64 {
