@@ -20,22 +20,23 @@
   study: lowres
   profile: paper
   cause: >-
-    the gas particles' velocity noise stirs the 1 mm layer (St 0.26-0.36
-    in 40-90 AU). Followed from their heights at injection, the grains of
+    the gas particles' velocity noise stirs the 1 mm layer (St 0.26-0.42
+    in 40-150 AU). Followed from their heights at injection, the grains of
     40-60 AU settle as their slow mode for 200 yr and then stall: rms
     height 0.52 and 0.54 of its start at 200 and 400 yr against the slow
     mode's 0.335 and 0.158, while the gas particles there move with
-    sigma_z = 0.92-0.97 c_s. With the gas damped during the dust phase
-    (sigma_z 0.09-0.11 c_s, all else as the paper's run) the same grains
-    follow the slow mode, 0.29 and 0.136 (60-90 AU: 0.44 and 0.136 against
-    0.43 and 0.22), and the check passes, 0.84 [0.80, 0.90] against 0.41
-    [0.28, 0.63] in the undamped run of the same 400 yr. The stall follows
-    the noise, not the readings: alpha 1, beta 2 in the dust phase
-    (sigma_z 0.22-0.32 c_s) stalls less, 0.34 and 0.28 (slope 0.70
-    [0.65, 0.74]); h from the own phase (sigma_z 0.80 c_s) still stalls,
-    0.41 and 0.33 against 0.24 and 0.08 (slope 0.85 [0.66, 1.08], 272
-    grains where h < H). A reader of Fig. 6 should take the 1 mm layer's
-    settling in the first ~200 yr as Garaud's, and its thickness after as
-    set by the SPH gas's velocity noise at this resolution, not by the
-    drag
-  measured_by: "RESULTS_VERSION 7: dustsph run experiments/paper/lowres_400yr.yaml and lowres_400yr_quiet.yaml --profile paper (runs ed2727f74b77f1e4, b52e82ddf81ec13f), python3 scripts/settling_followed.py on each, dustsph audit ... --report-only; the viscosity and own-phase-h variants (the dust stage with viscosity { alpha: 1.0, beta: 2.0 } or h_from: own_phase) at RESULTS_VERSION 6"
+    sigma_z = 0.92-0.96 c_s. With the gas damped during the dust phase
+    (sigma_z 0.10-0.11 c_s, all else as the paper's run) the same grains
+    follow the slow mode, 0.29 and 0.133 (60-90 AU: 0.44 and 0.136 against
+    0.43 and 0.22), and the check passes, 0.85 [0.81, 0.91] against 0.59
+    [0.34, 0.82] in the undamped run of the same 400 yr (RESULTS_VERSION
+    8; 7 read the same heights and 0.84 against 0.41). The stall follows
+    the noise, not the readings (RESULTS_VERSION 6): alpha 1, beta 2 in
+    the dust phase (sigma_z 0.22-0.32 c_s) stalls less, 0.34 and 0.28
+    (slope 0.70 [0.65, 0.74]); h from the own phase (sigma_z 0.80 c_s)
+    still stalls, 0.41 and 0.33 against 0.24 and 0.08 (slope 0.85 [0.66,
+    1.08], 272 grains where h < H). A reader of Fig. 6 should take the 1 mm
+    layer's settling in the first ~200 yr as Garaud's, and its thickness
+    after as set by the SPH gas's velocity noise at this resolution, not by
+    the drag
+  measured_by: "RESULTS_VERSION 8: dustsph run experiments/paper/lowres_400yr.yaml and lowres_400yr_quiet.yaml --profile paper (runs 55ec463df7347e5c, 25350c3dc81c4756), python3 scripts/settling_followed.py on each (reports/issue31/settling_followed_400yr_r8.jsonl), dustsph audit ... --no-run --report-only (reports/issue31/audit_lowres_400yr*_r8.txt); the viscosity and own-phase-h variants (the dust stage with viscosity { alpha: 1.0, beta: 2.0 } or h_from: own_phase) at RESULTS_VERSION 6"

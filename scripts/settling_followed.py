@@ -13,11 +13,11 @@ are dropped at every time), and the same for the slow mode z0 exp(s t),
 s = (-1/t_s + sqrt(1/t_s^2 - 4 Omega^2)) / 2, with each grain's t_s at
 injection (the snapshot's StoppingTime; grains with Omega t_s >= 0.5,
 which oscillate, are left out). Also the gas particles' vertical velocity
-dispersion over c_s in the band at each output, and the rms height of the
-gas particles followed the same way (in the band and below two scale
-heights at injection): the height the grains' would keep if they moved
-with the gas particles. For tracer grains (Omega t_s ~ 1e-6, slow mode 1)
-the grains' ratio over the gas's is the injection transient of the
+dispersion over c_s in the band at each output, and the change since
+injection of the band's dust-to-gas rms height ratio (every dust and gas
+particle in the band at each time, not followed: z_rms,d / z_rms,g over
+its value at injection, less 1). For tracer grains (Omega t_s ~ 1e-6,
+whose slow mode is 1) that change is the injection transient of the
 method. Prints one JSON line per run and output. Needs h5py and numpy.
 """
 import json
@@ -47,7 +47,6 @@ def load(path):
         "gx": g["Coordinates"][:] - sx,
         "gv": g["Velocities"][:] - sv,
         "gcs": g["SoundSpeed"][:],
-        "gids": g["ParticleIDs"][:],
     }
 
 
@@ -83,20 +82,20 @@ def main(run):
             rms0 = np.sqrt(np.mean(z0 ** 2))
             gr = np.hypot(b["gx"][:, 0], b["gx"][:, 1])
             gs = (gr >= lo / 100) & (gr < hi / 100)
-            # the gas particles followed from injection
-            gc, ga, gb = np.intersect1d(a["gids"], b["gids"], return_indices=True)
-            gr0 = np.hypot(a["gx"][ga, 0], a["gx"][ga, 1])
-            gz0 = a["gx"][ga, 2]
-            g_om = np.sqrt(a["m"] / gr0 ** 3)
-            gsel = (gr0 >= lo / 100) & (gr0 < hi / 100) & (np.abs(gz0) < 2 * C0 * gr0 ** (-Q) / g_om)
-            gas_ratio = np.sqrt(np.mean(b["gx"][gb[gsel], 2] ** 2)) / np.sqrt(np.mean(gz0[gsel] ** 2))
+            # the band's dust and gas rms heights, now and at injection
+            def zr(x, lo=lo, hi=hi):
+                rr = np.hypot(x[:, 0], x[:, 1])
+                sl = (rr >= lo / 100) & (rr < hi / 100)
+                return np.sqrt(np.mean(x[sl, 2] ** 2))
+
+            change = (zr(b["x"]) / zr(b["gx"])) / (zr(a["x"]) / zr(a["gx"])) - 1
             row[f"{lo}-{hi} AU"] = {
                 "grains": int(sel.sum()),
                 "St": round(float(np.median(o * ts)), 3),
                 "z_rms_over_start": round(float(np.sqrt(np.mean(z1 ** 2)) / rms0), 4),
                 "slow_mode": round(float(np.sqrt(np.mean((z0 * np.exp(s * t)) ** 2)) / rms0), 4),
                 "gas_sigma_vz_over_cs": round(float(np.sqrt(np.mean((b["gv"][gs, 2] / b["gcs"][gs]) ** 2))), 3),
-                "gas_z_rms_over_start": round(float(gas_ratio), 4),
+                "dust_over_gas_z_rms_change": round(float(change), 4),
             }
         print(json.dumps(row))
 
