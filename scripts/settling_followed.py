@@ -20,7 +20,9 @@ its value at injection, less 1). For tracer grains (Omega t_s ~ 1e-6,
 whose slow mode is 1) that change is the injection transient of the
 method. Prints one JSON line per run and output. Needs h5py and numpy.
 """
+import glob
 import json
+import os
 import sys
 
 import h5py
@@ -56,7 +58,10 @@ def main(run):
     r0 = np.hypot(a["x"][:, 0], a["x"][:, 1])
     om = np.sqrt(a["m"] / r0 ** 3)
     h_model = C0 * r0 ** (-Q) / om
-    outs = [o["file"] for o in man["outputs"][1:]] + ["final.h5"]
+    # the manifest lists the outputs when the run ends; a running run's
+    # are those written so far
+    listed = [o["file"] for o in man["outputs"][1:]]
+    outs = (listed or sorted(os.path.basename(f) for f in glob.glob(run + "/out*.h5"))) + ["final.h5"]
     seen = set()
     for name in outs:
         try:
