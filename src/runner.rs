@@ -648,7 +648,7 @@ pub fn run_with(
     }
     let names = opts.naming;
     let ckpt = out.join(names.file(exp, "checkpoint"));
-    let resuming = opts.resume && ckpt.exists();
+    let resuming = opts.resume && checkpoint::exists(&ckpt);
     let initial = out.join(names.file(exp, "initial"));
     if !resuming {
         snapshot::write(&initial, &sim, exp, provenance)
@@ -656,11 +656,17 @@ pub fn run_with(
     }
     let label = opts.label.clone().unwrap_or_else(|| exp.name.clone());
     if resuming {
-        checkpoint::read(&ckpt, &mut sim, exp)?;
+        let from = checkpoint::read(&ckpt, &mut sim, exp)?;
         if !opts.quiet {
+            if from != ckpt {
+                eprintln!(
+                    "{label}: {} is not intact (corrupted, cut short or missing); resuming from the previous checkpoint",
+                    ckpt.display()
+                );
+            }
             eprintln!(
                 "{label}: resuming from {} at step {}, t = {:.1} yr",
-                ckpt.display(),
+                from.display(),
                 sim.step,
                 units::code_to_years(sim.time)
             );

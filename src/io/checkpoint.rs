@@ -7,7 +7,11 @@
 //! force evaluation, the drag pair list, the star, time, step and the next
 //! timestep), so a resume recomputes nothing. The resolved
 //! config is stored too; a resume with a different config is refused.
-//! Written atomically (temporary file, fsync, rename).
+//! Written atomically (temporary file, fsync, rename), with its SHA-256 in
+//! a sidecar, keeping the checkpoint it replaces as `<stem>.prev.h5`: a
+//! resume verifies the digest and falls back to the previous checkpoint
+//! where the latest is corrupted or cut short, and is refused with what to
+//! do where neither is intact (issue 32).
 //!
 //! A checkpoint taken inside a block cycle (between two ticks, see
 //! [`crate::simulation::Observer::mid_cycle`]) holds the cycle too, in the
@@ -22,14 +26,14 @@
 //! were synchronised. The format number is the attribute `FormatVersion`
 //! (absent: 1, the synchronised checkpoints of before, still read).
 
-use super::atomic;
+use super::{atomic, checksum};
 use crate::config::Experiment;
 use crate::neighbours::TreeStructure;
 use crate::particles::{Particles, Phase, Vec3};
 use crate::simulation::drag_step::{DragPair, DragPairs};
 use crate::simulation::{AccretionAccount, BlockState, CycleState, Simulation, Star};
 use hdf5::types::VarLenUnicode;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 type V3Get = fn(&Particles) -> &Vec<Vec3>;
 type V3Set = fn(&mut Particles) -> &mut Vec<Vec3>;
@@ -293,9 +297,70 @@ fn read_cycle(
     Ok((block, tree))
 }
 
-/// Write a checkpoint of `sim` atomically.
+/// The previous checkpoint kept beside `path`: `<stem>.prev.h5`.
+pub fn previous(path: &Path) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    path.with_file_name(format!("{stem}.prev.h5"))
+}
+
+/// Whether a checkpoint to resume from is there: `path` or the previous
+/// one kept beside it.
+pub fn exists(path: &Path) -> bool {
+    path.exists() || previous(path).exists()
+}
+
+/// Remove the checkpoint at `path`, the previous one and their sidecars
+/// (a finished run needs none).
+pub fn remove(path: &Path) {
+    for p in [path.to_path_buf(), previous(path)] {
+        let _ = std::fs::remove_file(checksum::sidecar(&p));
+        let _ = std::fs::remove_file(&p);
+    }
+}
+
+/// Write a checkpoint of `sim` atomically, with its SHA-256 in a sidecar
+/// (`checkpoint.h5.sha256`), keeping the one it replaces as
+/// [`previous`] with its sidecar. At every moment `path` holds a whole
+/// checkpoint, old or new; where a crash leaves `path` and its sidecar
+/// disagreeing, [`read`] falls back to the previous one.
 pub fn write(path: &Path, sim: &Simulation, exp: &Experiment) -> Result<(), String> {
-    atomic::write_with(path, |tmp| write_file(tmp, sim, exp))
+    let tmp = atomic::temp_path(path);
+    let sealed = write_file(&tmp, sim, exp)
+        .map_err(|e| e.to_string())
+        .and_then(|_| {
+            if let Ok(fh) = std::fs::File::open(&tmp) {
+                let _ = fh.sync_all();
+            }
+            checksum::sha256_file(&tmp)
+        });
+    let sha = match sealed {
+        Ok(sha) => sha,
+        Err(e) => {
+            let _ = std::fs::remove_file(&tmp);
+            return Err(e);
+        }
+    };
+    // the checkpoint being replaced becomes the previous one, if intact:
+    // a hard link renamed into place (a copy where links are refused)
+    if path.exists() && matches!(checksum::verify(path), Ok(checksum::Verified::Intact)) {
+        let prev = previous(path);
+        let prev_tmp = atomic::temp_path(&prev);
+        let linked = std::fs::hard_link(path, &prev_tmp)
+            .or_else(|_| std::fs::copy(path, &prev_tmp).map(|_| ()));
+        if linked.is_ok() && std::fs::rename(&prev_tmp, &prev).is_ok() {
+            if let Ok(Some(old)) = checksum::recorded(path) {
+                checksum::write_sidecar(&prev, &old)?;
+            }
+        } else {
+            let _ = std::fs::remove_file(&prev_tmp);
+        }
+    }
+    std::fs::rename(&tmp, path)
+        .map_err(|e| format!("rename {} -> {}: {e}", tmp.display(), path.display()))?;
+    checksum::write_sidecar(path, &sha)
 }
 
 fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), String> {
@@ -484,7 +549,40 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
     Ok(())
 }
 
-/// Restore `sim` (built from the same experiment) from a checkpoint.
-pub fn read(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), String> {
-    read_file(path, sim, exp).map_err(|e| format!("{}: {e}", path.display()))
+/// Restore `sim` (built from the same experiment) from the checkpoint at
+/// `path`, verified against its sidecar; where it is corrupted, cut short
+/// or missing, from the previous one kept beside it (see [`write`]).
+/// Returns the file it resumed from. Where neither is intact, the error
+/// says what was found and how to go on.
+pub fn read(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<PathBuf, String> {
+    let mut found = Vec::new();
+    for p in [path.to_path_buf(), previous(path)] {
+        if !p.exists() {
+            found.push(format!("{}: missing", p.display()));
+            continue;
+        }
+        // a corrupted file is never opened, so `sim` is left as built
+        if let Err(e) = checksum::verify(&p) {
+            found.push(e);
+            continue;
+        }
+        match read_file(&p, sim, exp) {
+            Ok(()) => return Ok(p),
+            // written by another dustsph or another config: the previous
+            // checkpoint was too, and nothing is corrupted
+            Err(e) if e.contains("refusing to resume") => {
+                return Err(format!("{}: {e}", p.display()))
+            }
+            Err(e) => found.push(format!("{}: unreadable: {e}", p.display())),
+        }
+    }
+    let dir = path
+        .parent()
+        .map(|d| d.display().to_string())
+        .unwrap_or_else(|| ".".into());
+    Err(format!(
+        "no intact checkpoint to resume from:\n  {}\nTo restart the run from its beginning, remove its checkpoints (rm {dir}/{}*) and run the same command again; what it wrote before (its initial snapshot and outputs) is rewritten",
+        found.join("\n  "),
+        path.file_stem().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
+    ))
 }

@@ -3,6 +3,7 @@
 
 pub mod atomic;
 pub mod checkpoint;
+pub mod checksum;
 pub mod phantom;
 pub mod schema;
 pub mod snapshot;

@@ -141,7 +141,7 @@ fn run_one(
         m.wall_s = p.wall_s;
         m.attempts = p.attempts;
     }
-    let resume = dir.checkpoint().exists();
+    let resume = crate::io::checkpoint::exists(&dir.checkpoint());
     m.state = State::Running;
     m.started = m.started.or_else(|| Some(cache::now_rfc3339()));
     m.attempts += 1;
@@ -205,7 +205,7 @@ fn run_one(
             m.state = State::Done;
             m.error = None;
             // the finished run needs no checkpoint
-            let _ = std::fs::remove_file(dir.checkpoint());
+            crate::io::checkpoint::remove(&dir.checkpoint());
             Outcome::Computed {
                 wall_s: wall,
                 resumed: s.resumed,

@@ -379,3 +379,76 @@ fn block_dusty_shock_checkpointed_inside_a_cycle_resumes_bitwise() {
     e.integrator.t_end = 0.05;
     mid_cycle_resume(&e, 0.05, 3, false, "dustyshock");
 }
+
+/// Double one particle's x in the checkpoint at `path`, through HDF5, as
+/// a flipped bit on disk would change it (the trial: resumed
+/// without a word, 4.1 code units away from the uninterrupted run).
+fn double_first_x(path: &Path) {
+    let f = hdf5::File::open_rw(path).unwrap();
+    let d = f.dataset("Checkpoint/pos").unwrap();
+    let mut v: Vec<f64> = d.read_raw().unwrap();
+    v[0] *= 2.0;
+    d.write_raw(&v).unwrap();
+}
+
+fn truncate_to_half(path: &Path) {
+    let b = std::fs::read(path).unwrap();
+    std::fs::write(path, &b[..b.len() / 2]).unwrap();
+}
+
+/// A checkpoint carries its SHA-256 (a sidecar) and the one it replaced is
+/// kept: a corrupted or truncated checkpoint is never resumed from; the
+/// previous one is, bitwise as written; where neither is intact the run is
+/// refused with what to do.
+#[test]
+fn a_corrupted_checkpoint_falls_back_to_the_previous_one_or_is_refused_with_what_to_do() {
+    let e = experiment("experiments/verification/dustywave.yaml");
+    let dir = std::env::temp_dir().join(format!("dustsph_ckpt_integrity_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("checkpoint.h5");
+    let mut sim = runner::build(&e).unwrap();
+    sim.run_until(0.05, &mut []).unwrap();
+    checkpoint::write(&path, &sim, &e).unwrap();
+    let first = full_state_bits(&sim);
+    sim.run_until(0.1, &mut []).unwrap();
+    checkpoint::write(&path, &sim, &e).unwrap();
+    let second = full_state_bits(&sim);
+    assert_ne!(first, second);
+    let prev = checkpoint::previous(&path);
+    let resume = || {
+        let mut b = runner::build(&e).unwrap();
+        checkpoint::read(&path, &mut b, &e).map(|from| (from, full_state_bits(&b)))
+    };
+    // intact: the latest
+    let (from, bits) = resume().unwrap();
+    assert_eq!((from.as_path(), bits == second), (path.as_path(), true));
+    // one particle's x doubled: the previous one, as it was written
+    double_first_x(&path);
+    let (from, bits) = resume().unwrap();
+    assert_eq!(from, prev, "resumed from the corrupted checkpoint");
+    assert!(
+        bits == first,
+        "the previous checkpoint's state is not the one written"
+    );
+    // cut short: the previous one too
+    truncate_to_half(&path);
+    assert_eq!(resume().unwrap().0, prev);
+    // both damaged: refused, saying what was found and how to go on
+    truncate_to_half(&prev);
+    let err = resume().unwrap_err();
+    for want in [
+        "no intact checkpoint",
+        "corrupted",
+        "SHA-256",
+        "checkpoint.prev.h5",
+        "rm ",
+    ] {
+        assert!(err.contains(want), "{want:?} not in: {err}");
+    }
+    println!("{err}");
+    // the sidecars go with the checkpoints when a run finishes
+    checkpoint::remove(&path);
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
