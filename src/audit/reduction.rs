@@ -146,13 +146,20 @@ pub fn write_gz<T: Serialize>(path: &Path, value: &T) -> Result<(), String> {
     crate::io::atomic::write_bytes(path, &bytes)
 }
 
-/// Read gzipped CBOR written by [`write_gz`].
+/// Read gzipped CBOR written by [`write_gz`]. The gzip trailer's CRC-32
+/// and length are verified: a flipped bit or a file cut short is an error
+/// that says how to go on, never a reduction read wrongly.
 pub fn read_gz<T: DeserializeOwned>(path: &Path) -> Result<T, String> {
     let f = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut b = Vec::new();
     flate2::read::GzDecoder::new(f)
         .read_to_end(&mut b)
-        .map_err(|e| format!("{}: {e}", path.display()))?;
+        .map_err(|e| {
+            format!(
+                "{}: corrupted or cut short ({e}); not read. Restore it (git checkout, for a committed one) or rebuild it from the run cache with dustsph audit",
+                path.display()
+            )
+        })?;
     ciborium::from_reader(&b[..]).map_err(|e| format!("{}: {e}", path.display()))
 }
 

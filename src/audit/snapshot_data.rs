@@ -158,6 +158,7 @@ fn read_phase(f: &hdf5::File, group: &str, star: ([f64; 3], [f64; 3])) -> hdf5::
 
 /// Read a snapshot written by the engine.
 pub fn read(path: &Path) -> Result<SnapshotData, String> {
+    crate::io::snapshot::verify(path)?;
     let go = || -> hdf5::Result<SnapshotData> {
         let f = hdf5::File::open(path)?;
         let time: f64 = f.group("Header")?.attr("Time")?.read_scalar()?;

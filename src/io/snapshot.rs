@@ -23,8 +23,8 @@
 //!
 //! Files are written to a temporary name and renamed into place.
 
-use super::atomic;
 use super::schema::{Column, SCHEMA};
+use super::{atomic, checksum};
 use crate::config::Experiment;
 use crate::particles::Phase;
 use crate::simulation::Simulation;
@@ -307,14 +307,30 @@ fn write_star_particle(f: &hdf5::File, s: &crate::simulation::Star) -> hdf5::Res
     Ok(())
 }
 
-/// Write a snapshot atomically.
+/// Write a snapshot atomically, with its SHA-256 in a sidecar
+/// (`<file>.sha256`, [`super::checksum`]), which every read verifies.
 pub fn write(
     path: &Path,
     sim: &Simulation,
     exp: &Experiment,
     prov: &Provenance,
 ) -> Result<(), String> {
-    atomic::write_with(path, |tmp| write_file(tmp, sim, exp, prov))
+    // a sidecar of the file being replaced no longer applies
+    let _ = std::fs::remove_file(checksum::sidecar(path));
+    atomic::write_with(path, |tmp| write_file(tmp, sim, exp, prov))?;
+    checksum::seal(path).map(|_| ())
+}
+
+/// Verify a snapshot against its sidecar before it is read (one without a
+/// sidecar, written before checksums were kept or copied without it, is
+/// read as it is): a corrupted or cut-short snapshot is an error that says
+/// how to go on.
+pub fn verify(path: &Path) -> Result<(), String> {
+    checksum::verify(path).map(|_| ()).map_err(|e| {
+        format!(
+            "{e}; not read. Restore the file, or remove its run's directory from the run cache and run again to recompute it"
+        )
+    })
 }
 
 fn read_str(loc: &hdf5::Location, name: &str) -> String {
@@ -326,6 +342,7 @@ fn read_str(loc: &hdf5::Location, name: &str) -> String {
 
 /// A human-readable summary of a snapshot.
 pub fn inspect(path: &Path) -> Result<String, String> {
+    verify(path)?;
     let go = || -> hdf5::Result<String> {
         let f = hdf5::File::open(path)?;
         let h = f.group("Header")?;
@@ -399,6 +416,7 @@ pub struct Loaded {
 /// Read a snapshot written by [`write`] to start a run from it.
 pub fn read(path: &Path) -> Result<Loaded, String> {
     use crate::particles::{Particles, Vec3};
+    verify(path)?;
     let go = || -> hdf5::Result<Loaded> {
         let f = hdf5::File::open(path)?;
         let h = f.group("Header")?;

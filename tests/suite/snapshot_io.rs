@@ -101,3 +101,74 @@ fn h5py_reads_a_snapshot() {
     assert!(text.contains(&format!("gas {n}, dust {n}")), "{text}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Snapshots carry their SHA-256 (a sidecar `<file>.sha256`) and
+/// reductions the gzip trailer's CRC-32: a flipped bit or a file cut short
+/// is refused by every reader, with what to do, never read wrongly.
+#[test]
+fn a_corrupted_or_truncated_snapshot_or_reduction_is_refused_with_what_to_do() {
+    use dustsph::audit::{reduction, snapshot_data};
+    let e = experiment("experiments/verification/orbit.yaml");
+    let sim = runner::build(&e).unwrap();
+    let dir = std::env::temp_dir().join(format!("dustsph-integrity-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("s.h5");
+    let prov = Provenance {
+        command_line: "test".into(),
+    };
+    snapshot::write(&path, &sim, &e, &prov).unwrap();
+    let sidecar = dir.join("s.h5.sha256");
+    let line = std::fs::read_to_string(&sidecar).unwrap();
+    assert!(line.ends_with("  s.h5\n"), "{line}");
+    snapshot::read(&path).unwrap();
+    snapshot_data::read(&path).unwrap();
+    let intact = std::fs::read(&path).unwrap();
+    // one particle's x doubled, through HDF5
+    {
+        let f = hdf5::File::open_rw(&path).unwrap();
+        let d = f.dataset("PartType0/Coordinates").unwrap();
+        let mut x: ndarray::Array2<f64> = d.read_2d().unwrap();
+        x[[0, 0]] *= 2.0;
+        d.write(&x).unwrap();
+    }
+    let cut = |p: &std::path::Path, b: &[u8]| std::fs::write(p, &b[..b.len() / 2]).unwrap();
+    for damage in ["flipped", "truncated"] {
+        if damage == "truncated" {
+            cut(&path, &intact);
+        }
+        for err in [
+            snapshot::read(&path).err(),
+            snapshot_data::read(&path).err(),
+            snapshot::inspect(&path).err(),
+        ] {
+            let err = err.unwrap_or_else(|| panic!("a {damage} snapshot was read"));
+            assert!(
+                err.contains("corrupted") && err.contains("run again"),
+                "{err}"
+            );
+        }
+    }
+    // a reduction
+    let red = dir.join("r.cbor.gz");
+    let value: Vec<f64> = (0..5000).map(|i| (i as f64).sin()).collect();
+    reduction::write_gz(&red, &value).unwrap();
+    assert_eq!(reduction::read_gz::<Vec<f64>>(&red).unwrap(), value);
+    let good = std::fs::read(&red).unwrap();
+    let mut flipped = good.clone();
+    let mid = flipped.len() / 2;
+    flipped[mid] ^= 0x10;
+    for bad in [
+        flipped,
+        good[..good.len() / 2].to_vec(),
+        good[..good.len() - 4].to_vec(),
+    ] {
+        std::fs::write(&red, &bad).unwrap();
+        let err = reduction::read_gz::<Vec<f64>>(&red).unwrap_err();
+        assert!(
+            err.contains("corrupted or cut short") && err.contains("dustsph audit"),
+            "{err}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
