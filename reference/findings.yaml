@@ -40,3 +40,24 @@
     after as set by the SPH gas's velocity noise at this resolution, not by
     the drag
   measured_by: "RESULTS_VERSION 8: dustsph run experiments/paper/lowres_400yr.yaml and lowres_400yr_quiet.yaml --profile paper (runs 55ec463df7347e5c, 25350c3dc81c4756), python3 scripts/settling_followed.py on each (reports/issue31/settling_followed_400yr_r8.jsonl), dustsph audit ... --no-run --report-only (reports/issue31/audit_lowres_400yr*_r8.txt); the viscosity and own-phase-h variants (the dust stage with viscosity { alpha: 1.0, beta: 2.0 } or h_from: own_phase) at RESULTS_VERSION 6"
+- check: settling_slope[1 um
+  study: lowres
+  profile: paper
+  cause: >-
+    the slip of 1 um grains (Garaud's Omega^2 t_s z, Omega t_s ~ 3e-4) is
+    below what the SPH gas's velocity noise lets 9459 grains measure at
+    this resolution: the slope reads 1.19, consistent with 1, but its 95%
+    interval [0.81, 1.43] is wider than the tolerance (RESULTS_VERSION 8;
+    it was 0.32 [-0.36, 0.80] at 6). A grain with t_s << dt stores the gas
+    velocity at its position plus t_s (g - DV/dt), DV/dt the change of the
+    gas velocity it sits in (the stored-slip test: 1.014-1.031 of it at
+    Omega t_s 2e-3 to 1e-5), and in a gas whose particles move with
+    sigma_z 0.8-0.9 c_s that change fluctuates about its mean. With the gas
+    damped (sigma_z 0.09-0.13 c_s) the interval narrows to [0.12, 0.32],
+    but that gas contracts (the followed grains' rms height falls to 0.82
+    of its start in 40-60 AU in 400 yr), a vertical flow ~100x the 1 um
+    slip, and the slope, 0.23, is no reference either. On positions the
+    1 um grains follow tracers laid beside them to 1.5% (0.985-1.000
+    against the slow mode's 0.997 in 400 yr), too small an effect to judge
+    Garaud's law by. 10 um passes, 0.96 [0.90, 1.01]
+  measured_by: "RESULTS_VERSION 8: dustsph run experiments/paper/lowres.yaml --profile paper --only grain_size=1um (run 31cd45e24fe5dd9a) and lowres_400yr_quiet.yaml (f40e3d761a62a20b); dustsph audit ... --no-run --report-only (reports/issue31/audit_lowres_r8.txt, audit_lowres_400yr_quiet_r8.txt); the followed heights in reports/issue31/injection_transient.md"

@@ -553,6 +553,12 @@ fn scale_dust_dataset(path: &Path, name: &str, by: [f64; 3]) {
         }
     }
     d.write(&a).unwrap();
+    // every handle closed, so that the file is flushed before it is sealed
+    drop(d);
+    drop(f);
+    // as a wrong engine would have written it: sealed with its own digest
+    // (an unsealed change is refused as corruption, tests/suite/snapshot_io.rs)
+    dustsph::io::checksum::seal(path).unwrap();
 }
 
 /// The snapshot of the smoke run of `size` nearest `t_yr` after the dust

@@ -60,12 +60,13 @@ fn snapshot_has_gadget_header_datasets_units_and_provenance() {
         summary.contains(&format!("{} particles", sim.particles.len())),
         "{summary}"
     );
-    // no temporary file is left behind
-    let left: Vec<_> = std::fs::read_dir(&dir)
+    // no temporary file is left behind: the snapshot and its SHA-256
+    let mut left: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
-        .map(|e| e.unwrap().file_name())
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
-    assert_eq!(left.len(), 1, "{left:?}");
+    left.sort();
+    assert_eq!(left, ["s.h5", "s.h5.sha256"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
