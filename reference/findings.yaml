@@ -30,7 +30,10 @@
     follow the slow mode, 0.29 and 0.133 (60-90 AU: 0.44 and 0.136 against
     0.43 and 0.22), and the check passes, 0.85 [0.81, 0.91] against 0.59
     [0.34, 0.82] in the undamped run of the same 400 yr (RESULTS_VERSION
-    8; 7 read the same heights and 0.84 against 0.41). The stall follows
+    8; 7 read the same heights and 0.84 against 0.41). The matrix's own
+    1 mm run, the same physics with other output times, reads 0.23 [0.08,
+    0.43] at 400 yr: in the stirred layer the slope scatters from run to
+    run by more than its interval says. The stall follows
     the noise, not the readings (RESULTS_VERSION 6): alpha 1, beta 2 in
     the dust phase (sigma_z 0.22-0.32 c_s) stalls less, 0.34 and 0.28
     (slope 0.70 [0.65, 0.74]); h from the own phase (sigma_z 0.80 c_s)
