@@ -96,9 +96,20 @@ install_packages() {
     export DEBIAN_FRONTEND=noninteractive
     as_root env DEBIAN_FRONTEND=noninteractive apt-get update -qq >&2 \
         || die "apt-get update failed"
+    # the packages' maintainer scripts start munge, slurmctld and slurmd as
+    # system services (invoke-rc.d), which would outlive this script's
+    # local daemons and the test that started them: a policy-rc.d that
+    # denies every start (exit 101) is in place during the install, unless
+    # the machine already has one
+    local policy=/usr/sbin/policy-rc.d placed=0 rc=0
+    if [[ ! -e $policy ]]; then
+        as_root sh -c "printf '#!/bin/sh\\nexit 101\\n' > $policy && chmod 755 $policy" \
+            && placed=1
+    fi
     as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-        --no-install-recommends "${missing[@]}" >&2 \
-        || die "apt-get install ${missing[*]} failed"
+        --no-install-recommends "${missing[@]}" >&2 || rc=$?
+    ((placed == 0)) || as_root rm -f "$policy"
+    ((rc == 0)) || die "apt-get install ${missing[*]} failed"
 }
 
 write_conf() {
