@@ -52,7 +52,9 @@ pydeps:
 # run is redrawn and re-audited from its committed reduction there, and the
 # report says which.
 PROFILE ?= quick
-RUNS ?= runs
+# the run cache: outside the work tree and the temporary directory, so that
+# checkpoints outlive a fresh checkout and a reboot (dustsph's own default)
+RUNS ?= $(or $(DUSTSPH_RUNS),$(or $(XDG_CACHE_HOME),$(HOME)/.cache)/dustsph)
 BIN = ./target/release/dustsph
 reproduce: deps
 	$(CARGO) build --release

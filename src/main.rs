@@ -37,7 +37,7 @@ enum Command {
         /// array task.
         #[arg(long)]
         id: Option<String>,
-        /// Run cache (default $DUSTSPH_RUNS, else ./runs).
+        /// Run cache (default $DUSTSPH_RUNS, else ~/.cache/dustsph).
         #[arg(long)]
         runs: Option<PathBuf>,
         /// Cores in all (default: all); independent runs share them.
@@ -61,7 +61,7 @@ enum Command {
         /// Profile.
         #[arg(long)]
         profile: Option<String>,
-        /// Run cache (default $DUSTSPH_RUNS, else ./runs).
+        /// Run cache (default $DUSTSPH_RUNS, else ~/.cache/dustsph).
         #[arg(long)]
         runs: Option<PathBuf>,
     },
@@ -82,7 +82,7 @@ enum Command {
         /// Profile.
         #[arg(long)]
         profile: Option<String>,
-        /// Run cache (default $DUSTSPH_RUNS, else ./runs).
+        /// Run cache (default $DUSTSPH_RUNS, else ~/.cache/dustsph).
         #[arg(long)]
         runs: Option<PathBuf>,
         /// Report directory.
@@ -112,7 +112,7 @@ enum Command {
         /// Profile.
         #[arg(long)]
         profile: Option<String>,
-        /// Run cache (default $DUSTSPH_RUNS, else ./runs).
+        /// Run cache (default $DUSTSPH_RUNS, else ~/.cache/dustsph).
         #[arg(long)]
         runs: Option<PathBuf>,
         /// Report directory.
@@ -227,7 +227,7 @@ enum ExportTarget {
         /// Profile (its `slurm:` block sets the resources).
         #[arg(long)]
         profile: Option<String>,
-        /// Run cache the tasks share (default $DUSTSPH_RUNS, else ./runs).
+        /// Run cache the tasks share (default $DUSTSPH_RUNS, else ~/.cache/dustsph).
         #[arg(long)]
         runs: Option<PathBuf>,
         /// Write the script here (default: standard output).

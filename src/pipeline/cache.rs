@@ -118,10 +118,20 @@ pub struct Manifest {
     pub tolerances_sha256: Option<String>,
 }
 
-/// The cache directory: `--runs DIR`, else `$DUSTSPH_RUNS`, else `runs`.
+/// The cache directory: `--runs DIR`, else `$DUSTSPH_RUNS`, else
+/// `$XDG_CACHE_HOME/dustsph`, else `~/.cache/dustsph` (outside any work
+/// tree and the temporary directory, so that a run's checkpoints outlive a
+/// fresh checkout and a reboot), else `./runs` where no home is known.
 pub fn runs_dir(flag: Option<&Path>) -> PathBuf {
+    let var = |k: &str| {
+        std::env::var_os(k)
+            .filter(|v| !v.is_empty())
+            .map(PathBuf::from)
+    };
     flag.map(Path::to_path_buf)
-        .or_else(|| std::env::var_os("DUSTSPH_RUNS").map(PathBuf::from))
+        .or_else(|| var("DUSTSPH_RUNS"))
+        .or_else(|| var("XDG_CACHE_HOME").map(|d| d.join("dustsph")))
+        .or_else(|| var("HOME").map(|d| d.join(".cache").join("dustsph")))
         .unwrap_or_else(|| PathBuf::from("runs"))
 }
 
