@@ -74,6 +74,7 @@ else
 	$(BIN) audit experiments/paper/drift_peak.yaml --profile $(PROFILE) --runs $(RUNS) --reports $(OUT) --report-only
 	mkdir -p $(OUT)/runs
 	@rm -f $(OUT)/verification.txt.tmp; for f in experiments/verification/*.yaml; do \
+	  if grep -q '^stages:' $$f; then echo "== $$f: a study (its test measures it), not one experiment"; continue; fi; \
 	  echo "== $$f"; $(BIN) verify $$f > $(OUT)/line.tmp || exit 1; \
 	  cat $(OUT)/line.tmp; cat $(OUT)/line.tmp >> $(OUT)/verification.txt.tmp; \
 	done; rm -f $(OUT)/line.tmp; mv $(OUT)/verification.txt.tmp $(OUT)/verification.txt
