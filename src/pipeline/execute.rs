@@ -187,7 +187,10 @@ fn run_one(
         Ok(s) => {
             let mut outs = Vec::new();
             for o in &s.outputs {
-                match cache::sha256_file(&o.path) {
+                // the digest the snapshot was sealed with when written
+                // (computed again only where no sidecar records it)
+                let sealed = crate::io::checksum::recorded(&o.path).ok().flatten();
+                match sealed.map_or_else(|| cache::sha256_file(&o.path), Ok) {
                     Ok(sha) => outs.push(OutputRecord {
                         file: o
                             .path

@@ -18,6 +18,7 @@
 //! 1000 times smaller at the same place, which moves with the gas; the
 //! drift is the grain's radius less its tracer's.
 
+use super::upper_median as median;
 use crate::config::Experiment;
 use crate::particles::Vec3;
 use crate::physics::gravity::kepler_omega;
@@ -81,14 +82,6 @@ fn orbit(sim: &Simulation, star: &Star, i: usize) -> (f64, f64, f64) {
 /// `(1 - (v_phi / v_K)^2) / 2`.
 fn eta_of_rotation(r: f64, v_phi: f64, omega: f64) -> f64 {
     0.5 * (1.0 - (v_phi / (omega * r)).powi(2))
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 /// Relax the gas of `relax` (as written), lay grains of radius `size`

@@ -13,6 +13,17 @@ use crate::runner;
 use crate::setup::soundwave::SoundWave;
 use crate::simulation::{Observer, RunError, Simulation};
 
+/// The upper median of a list (the element at `len / 2` once sorted; NaN
+/// when empty): the disk measurements' estimator (`disk_drift`,
+/// `stored_slip`).
+pub(crate) fn upper_median(mut v: Vec<f64>) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
 /// Result of the sound-wave test.
 #[derive(Debug, Clone, Copy)]
 pub struct SoundWaveResult {

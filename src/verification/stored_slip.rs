@@ -19,6 +19,7 @@
 //! difference over the interval, and the stored slip as the mean of the two
 //! states' `u - V`.
 
+use super::upper_median as median;
 use crate::config::Experiment;
 use crate::kernel::{CubicSpline, Kernel};
 use crate::particles::{Phase, Vec3};
@@ -104,14 +105,6 @@ fn grains(sim: &Simulation) -> Vec<GrainState> {
             })
         })
         .collect()
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 /// Relax the gas of `relax`, lay each of the grain radii `sizes` (code
