@@ -60,6 +60,27 @@ use std::path::{Path, PathBuf};
 ///   (they have no drag): their bits are those of 5.
 pub const RESULTS_VERSION: u32 = 8;
 
+/// The results version of runs without drag (the gas relaxations): what
+/// their run ids hash in place of [`RESULTS_VERSION`]. A change of the drag
+/// alone then leaves every relaxation in the cache (a 160 000-gas one costs
+/// hours). Their bits have not moved since 5; this stays at 8, the value
+/// their ids were pinned with, and is raised by any change that moves a
+/// gas-only run's bits (raise [`RESULTS_VERSION`] with it: it is never
+/// below this).
+pub const GAS_RESULTS_VERSION: u32 = 8;
+
+const _: () = assert!(GAS_RESULTS_VERSION <= RESULTS_VERSION);
+
+/// The results version a run's id and manifest carry:
+/// [`GAS_RESULTS_VERSION`] for a run without drag, else [`RESULTS_VERSION`].
+pub fn results_version(e: &Experiment) -> u32 {
+    if e.physics.drag.is_none() {
+        GAS_RESULTS_VERSION
+    } else {
+        RESULTS_VERSION
+    }
+}
+
 fn d_seed() -> u64 {
     1
 }
@@ -345,7 +366,7 @@ pub fn is_study(text: &str) -> bool {
     text.lines().any(|l| l.starts_with("stages:"))
 }
 
-/// The run id: SHA-256 of the crate version, [`RESULTS_VERSION`], the
+/// The run id: SHA-256 of the crate version, the run's [`results_version`], the
 /// upstream id and the resolved config written exactly in code units
 /// (without its name, description and checkpoint intervals).
 pub fn run_id(e: &Experiment, upstream: Option<&str>) -> String {
@@ -362,7 +383,7 @@ pub fn run_id(e: &Experiment, upstream: Option<&str>) -> String {
     let mut h = Sha256::new();
     h.update(env!("CARGO_PKG_VERSION").as_bytes());
     h.update(b"\0");
-    h.update(RESULTS_VERSION.to_le_bytes());
+    h.update(results_version(&e).to_le_bytes());
     h.update(upstream.unwrap_or("").as_bytes());
     h.update(b"\0");
     h.update(yaml.as_bytes());

@@ -8,7 +8,7 @@
 //! so a crash leaves the previous manifest and a resumable checkpoint, or
 //! nothing.
 
-use crate::config::study::{RunSpec, RESULTS_VERSION};
+use crate::config::study::{results_version, RunSpec};
 use crate::io::atomic;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -219,7 +219,11 @@ pub fn new_manifest(study: &str, run: &RunSpec) -> Manifest {
         stage: run.stage.clone(),
         point: run.point.clone(),
         upstream: run.upstream.clone(),
-        version: format!("{}+r{RESULTS_VERSION}", env!("CARGO_PKG_VERSION")),
+        version: format!(
+            "{}+r{}",
+            env!("CARGO_PKG_VERSION"),
+            results_version(&run.experiment)
+        ),
         config: run.experiment.to_yaml(),
         config_code: with_style(Style::Code, || run.experiment.to_yaml()),
         commit: current_commit(),

@@ -621,6 +621,27 @@ fn the_paper_studies_keep_the_run_ids_of_their_committed_results() {
 }
 
 #[test]
+fn a_relaxation_keys_on_the_gas_results_version_and_a_dust_run_on_the_whole_one() {
+    // a change of the drag alone raises RESULTS_VERSION and renames every
+    // dust run, but must not rename (and so recompute) a relaxation
+    use dustsph::config::study::{results_version, Study, GAS_RESULTS_VERSION, RESULTS_VERSION};
+    let p = crate::common::root().join("experiments/paper/lowres.yaml");
+    let study = Study::load(&p, Some("smoke")).unwrap();
+    let mut seen = (0, 0);
+    for r in &study.runs {
+        let want = if r.stage == "relax" {
+            seen.0 += 1;
+            GAS_RESULTS_VERSION
+        } else {
+            seen.1 += 1;
+            RESULTS_VERSION
+        };
+        assert_eq!(results_version(&r.experiment), want, "{}", r.label());
+    }
+    assert!(seen.0 == 1 && seen.1 >= 1, "{seen:?}");
+}
+
+#[test]
 fn every_resolved_config_parses_back_as_the_snapshot_stores_it() {
     // a snapshot's /Provenance/Config is `Experiment::to_yaml` of the run's
     // resolved config (physical units, `null` for what is unset): a user
