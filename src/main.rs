@@ -54,6 +54,23 @@ enum Command {
         #[arg(long, requires = "out")]
         resume: bool,
     },
+    /// Ship a study's finished relaxation with the repository: its final
+    /// snapshot, reduced to what the dust stage reads and compressed, into
+    /// reference/relaxed/<id>.h5 with its SHA-256 and provenance. A cache
+    /// without the relaxation then starts the dust runs from it.
+    Ship {
+        /// Study YAML file.
+        experiment: PathBuf,
+        /// Profile.
+        #[arg(long)]
+        profile: Option<String>,
+        /// Run cache (default $DUSTSPH_RUNS, else ~/.cache/dustsph).
+        #[arg(long)]
+        runs: Option<PathBuf>,
+        /// Where to write (default reference/relaxed).
+        #[arg(long, default_value = dustsph::io::shipped::DIR)]
+        to: PathBuf,
+    },
     /// Each run of a study in the cache: state, wall time, ETA.
     Status {
         /// Study or experiment YAML file.
@@ -272,6 +289,10 @@ fn run_study(
                 cached += 1;
                 "cached".to_string()
             }
+            Outcome::Shipped(path) => {
+                cached += 1;
+                format!("shipped ({}), not recomputed", path.display())
+            }
             Outcome::Computed { wall_s, resumed } => {
                 computed += 1;
                 format!(
@@ -334,10 +355,12 @@ fn audit_study(
             only_id: None,
         };
         let res = execute::execute(&study, &opts)?;
-        if let Some((id, o)) = res
-            .iter()
-            .find(|(_, o)| !matches!(o, Outcome::Cached | Outcome::Computed { .. }))
-        {
+        if let Some((id, o)) = res.iter().find(|(_, o)| {
+            !matches!(
+                o,
+                Outcome::Cached | Outcome::Computed { .. } | Outcome::Shipped(_)
+            )
+        }) {
             return Err(format!("run {id} did not finish: {o:?}"));
         }
     }
@@ -452,6 +475,28 @@ fn main() -> ExitCode {
         Command::Disk { snapshot } => {
             dustsph::diagnostics::disk_report_of(&snapshot).map(|r| print!("{}", r.table()))
         }
+        Command::Ship {
+            experiment,
+            profile,
+            runs,
+            to,
+        } => Study::load(&experiment, profile.as_deref())
+            .map_err(|e| e.to_string())
+            .and_then(|s| {
+                let dir = dustsph::pipeline::cache::runs_dir(runs.as_deref());
+                for p in dustsph::pipeline::execute::ship(&s, &dir, &to)? {
+                    let rec = dustsph::io::shipped::record(&p)?;
+                    let bytes = std::fs::metadata(&p).map(|m| m.len()).unwrap_or(0);
+                    println!(
+                        "{}  {:.1} MB  sha256 {}  (from final.h5 {})",
+                        p.display(),
+                        bytes as f64 / 1e6,
+                        rec.sha256,
+                        &rec.final_sha256[..16]
+                    );
+                }
+                Ok(())
+            }),
         Command::Status {
             experiment,
             profile,

@@ -334,7 +334,8 @@ pub fn build(exp: &Experiment) -> Result<Simulation, RunError> {
 }
 
 /// The snapshot a `setup.path` names: a file, or `run:<id>`, the final
-/// snapshot of that run in the run cache `runs`.
+/// snapshot of that run in the run cache `runs`, or, where the cache lacks
+/// it, the run's shipped initial condition ([`crate::io::shipped`]).
 pub fn snapshot_source(path: &str, runs: Option<&Path>) -> Result<PathBuf, RunError> {
     match path.strip_prefix("run:") {
         Some(id) => {
@@ -343,7 +344,14 @@ pub fn snapshot_source(path: &str, runs: Option<&Path>) -> Result<PathBuf, RunEr
                     "setup.path `{path}` names a run of the cache, and no cache was given"
                 ))
             })?;
-            Ok(dir.join(id).join(FINAL_SNAPSHOT))
+            let cached = dir.join(id).join(FINAL_SNAPSHOT);
+            if !cached.is_file() {
+                if let Some(shipped) = crate::io::shipped::find(id) {
+                    crate::io::shipped::verify(&shipped).map_err(RunError::Setup)?;
+                    return Ok(shipped);
+                }
+            }
+            Ok(cached)
         }
         None => Ok(PathBuf::from(path)),
     }

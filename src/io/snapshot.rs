@@ -95,7 +95,44 @@ fn write_file(
     prov: &Provenance,
 ) -> hdf5::Result<()> {
     let f = hdf5::File::create(path)?;
-    let p = &sim.particles;
+    let state = State {
+        particles: &sim.particles,
+        star: sim.star.as_ref(),
+        time: sim.time,
+        domain: sim.domain,
+    };
+    write_state(&f, &state, None)?;
+    let pg = f.create_group("Provenance")?;
+    attr_str(&pg, "Config", &exp.to_yaml())?;
+    attr_str(&pg, "GitCommit", env!("DUSTSPH_GIT_COMMIT"))?;
+    attr_str(&pg, "GitDirty", env!("DUSTSPH_GIT_DIRTY"))?;
+    attr_str(&pg, "CrateVersion", env!("CARGO_PKG_VERSION"))?;
+    pg.new_attr::<u64>()
+        .create("Seed")?
+        .write_scalar(&exp.seed)?;
+    attr_str(&pg, "CommandLine", &prov.command_line)?;
+    pg.new_attr::<u64>()
+        .create("Threads")?
+        .write_scalar(&(rayon::current_num_threads() as u64))?;
+    pg.new_attr::<u64>()
+        .create("Step")?
+        .write_scalar(&sim.step)?;
+    f.close()?;
+    Ok(())
+}
+
+/// What a snapshot holds besides its provenance.
+struct State<'a> {
+    particles: &'a crate::particles::Particles,
+    star: Option<&'a crate::simulation::Star>,
+    time: f64,
+    domain: crate::domain::Domain,
+}
+
+/// The header, units, particle groups and star of a snapshot; with
+/// `only`, just those fields of the schema, compressed (shuffle + deflate).
+fn write_state(f: &hdf5::File, st: &State, only: Option<&[&str]>) -> hdf5::Result<()> {
+    let p = st.particles;
     let mut counts = [0u32; 6];
     let mut idx: [Vec<usize>; 6] = Default::default();
     for i in 0..p.len() {
@@ -103,19 +140,19 @@ fn write_file(
         counts[t] += 1;
         idx[t].push(i);
     }
-    if sim.star.is_some() {
+    if st.star.is_some() {
         counts[STAR_PART_TYPE] = 1;
     }
     let header = f.create_group("Header")?;
-    attr_f64(&header, "Time", sim.time)?;
+    attr_f64(&header, "Time", st.time)?;
     attr_arr(&header, "NumPart_ThisFile", &counts)?;
     attr_arr(&header, "NumPart_Total", &counts)?;
     attr_arr(&header, "NumPart_Total_HighWord", &[0u32; 6])?;
     attr_arr(&header, "MassTable", &[0.0f64; 6])?;
     let boxsize: Vec<f64> = (0..3)
         .map(|d| {
-            if sim.domain.periodic[d] {
-                sim.domain.length(d)
+            if st.domain.periodic[d] {
+                st.domain.length(d)
             } else {
                 0.0
             }
@@ -175,22 +212,43 @@ fn write_file(
         }
         let g = f.create_group(&format!("PartType{t}"))?;
         for field in SCHEMA {
+            if only.is_some_and(|o| !o.contains(&field.name)) {
+                continue;
+            }
+            let packed = only.is_some();
             let ds = match (field.extract)(p, &idx[t]) {
+                Column::F64(v) if packed => g
+                    .new_dataset_builder()
+                    .with_data(&v)
+                    .shuffle()
+                    .deflate(9)
+                    .create(field.name)?,
                 Column::F64(v) => g.new_dataset_builder().with_data(&v).create(field.name)?,
+                Column::U64(v) if packed => g
+                    .new_dataset_builder()
+                    .with_data(&v)
+                    .shuffle()
+                    .deflate(9)
+                    .create(field.name)?,
                 Column::U64(v) => g.new_dataset_builder().with_data(&v).create(field.name)?,
                 Column::Vec3(v) => {
                     let flat: Vec<f64> = v.iter().flat_map(|a| a.iter().copied()).collect();
                     let arr = ndarray::Array2::from_shape_vec((v.len(), 3), flat)
                         .map_err(|e| hdf5::Error::from(e.to_string().as_str()))?;
-                    g.new_dataset_builder().with_data(&arr).create(field.name)?
+                    let b = g.new_dataset_builder().with_data(&arr);
+                    if packed {
+                        b.shuffle().deflate(9).create(field.name)?
+                    } else {
+                        b.create(field.name)?
+                    }
                 }
             };
             describe(&ds, field.unit, (field.cgs)(), field.description)?;
         }
     }
 
-    if let Some(s) = sim.star {
-        write_star_particle(&f, &s)?;
+    if let Some(s) = st.star {
+        write_star_particle(f, s)?;
         let g = f.create_group("Star")?;
         attr_arr(&g, "Position", s.pos.as_slice())?;
         attr_arr(&g, "Velocity", s.vel.as_slice())?;
@@ -211,24 +269,64 @@ fn write_file(
             .write_scalar(&t.count)?;
         attr_arr(&g, "TestParticlesAccretedMomentum", t.momentum.as_slice())?;
     }
-
-    let pg = f.create_group("Provenance")?;
-    attr_str(&pg, "Config", &exp.to_yaml())?;
-    attr_str(&pg, "GitCommit", env!("DUSTSPH_GIT_COMMIT"))?;
-    attr_str(&pg, "GitDirty", env!("DUSTSPH_GIT_DIRTY"))?;
-    attr_str(&pg, "CrateVersion", env!("CARGO_PKG_VERSION"))?;
-    pg.new_attr::<u64>()
-        .create("Seed")?
-        .write_scalar(&exp.seed)?;
-    attr_str(&pg, "CommandLine", &prov.command_line)?;
-    pg.new_attr::<u64>()
-        .create("Threads")?
-        .write_scalar(&(rayon::current_num_threads() as u64))?;
-    pg.new_attr::<u64>()
-        .create("Step")?
-        .write_scalar(&sim.step)?;
-    f.close()?;
     Ok(())
+}
+
+/// The fields [`read`] takes from a snapshot to start a run from it: all a
+/// later stage needs of the stage before (a shipped relaxation holds only
+/// these, [`write_initial_condition`]).
+pub const READ_FIELDS: &[&str] = &[
+    "Coordinates",
+    "Velocities",
+    "Masses",
+    "SmoothingLength",
+    "ParticleIDs",
+    "GrainSize",
+    "GrainDensity",
+    "SoundSpeed",
+];
+
+/// Write, atomically and sealed with its SHA-256 sidecar, the initial
+/// condition a later stage starts from: the snapshot `from` reduced to
+/// [`READ_FIELDS`], compressed, with its provenance (the run's config,
+/// commit, seed, ...) copied and `ReducedFrom` recording the SHA-256 of
+/// `from`. [`read`] gives bitwise the particles and star it gives for
+/// `from`. Returns the new file's SHA-256.
+pub fn write_initial_condition(from: &Path, to: &Path) -> Result<String, String> {
+    let loaded = read(from)?;
+    let digest = checksum::sha256_file(from)?;
+    let _ = std::fs::remove_file(checksum::sidecar(to));
+    atomic::write_with(to, |tmp| -> hdf5::Result<()> {
+        let src = hdf5::File::open(from)?;
+        let f = hdf5::File::create(tmp)?;
+        let state = State {
+            particles: &loaded.particles,
+            star: loaded.star.as_ref(),
+            time: loaded.time,
+            domain: loaded.domain,
+        };
+        write_state(&f, &state, Some(READ_FIELDS))?;
+        let pg = f.create_group("Provenance")?;
+        let sp = src.group("Provenance")?;
+        for name in [
+            "Config",
+            "GitCommit",
+            "GitDirty",
+            "CrateVersion",
+            "CommandLine",
+        ] {
+            attr_str(&pg, name, &read_str(&sp, name))?;
+        }
+        for name in ["Seed", "Threads", "Step"] {
+            let v: u64 = sp.attr(name)?.read_scalar()?;
+            pg.new_attr::<u64>().create(name)?.write_scalar(&v)?;
+        }
+        attr_str(&pg, "ReducedFrom", &format!("sha256:{digest}"))?;
+        attr_str(&pg, "ReducedTo", &READ_FIELDS.join(" "))?;
+        f.close()?;
+        Ok(())
+    })?;
+    checksum::seal(to)
 }
 
 /// A code unit in the EAGLE/GADGET notation that pynbody parses from a

@@ -35,6 +35,9 @@ pub struct ExecOptions {
 pub enum Outcome {
     /// Found done in the cache.
     Cached,
+    /// Not in the cache; its shipped initial condition (a relaxation
+    /// committed in [`crate::io::shipped::DIR`]) stands in for it.
+    Shipped(PathBuf),
     /// Computed (resumed: from a checkpoint), with its wall seconds.
     Computed {
         /// Wall seconds of this process's part.
@@ -231,6 +234,35 @@ fn run_one(
     outcome
 }
 
+/// The shipped file that stands in for run `r`, when the cache has not
+/// started it and every selected run that needs it only starts from it: a
+/// relaxation shipped with the repository is taken, verified, instead of
+/// recomputed. A run the cache holds part of (a checkpoint) is resumed
+/// instead.
+fn shipped_stand_in(
+    r: &RunSpec,
+    selected: &[&RunSpec],
+    runs: &Path,
+) -> Result<Option<PathBuf>, String> {
+    let Some(path) = crate::io::shipped::find(&r.id) else {
+        return Ok(None);
+    };
+    let dir = RunDir::new(runs, &r.id);
+    if crate::io::checkpoint::exists(&dir.checkpoint()) {
+        return Ok(None);
+    }
+    // selected alone (`--only stage=relax`), the user asks for the run
+    // itself, not for what follows it
+    if !selected
+        .iter()
+        .any(|x| x.upstream.as_deref() == Some(r.id.as_str()))
+    {
+        return Ok(None);
+    }
+    crate::io::shipped::verify(&path)?;
+    Ok(Some(path))
+}
+
 /// Run what is missing; report each selected run's outcome in order.
 pub fn execute(study: &Study, opts: &ExecOptions) -> Result<Vec<(String, Outcome)>, String> {
     let runs = selected(study, opts)?;
@@ -243,13 +275,23 @@ pub fn execute(study: &Study, opts: &ExecOptions) -> Result<Vec<(String, Outcome
             if !opts.quiet {
                 eprintln!("{} {}: cached", &r.id[..8], r.label());
             }
+        } else if let Some(path) = shipped_stand_in(r, &runs, &opts.runs)? {
+            if !opts.quiet {
+                eprintln!(
+                    "{} {}: shipped ({}), not recomputed",
+                    &r.id[..8],
+                    r.label(),
+                    path.display()
+                );
+            }
+            outcome.insert(r.id.clone(), Outcome::Shipped(path));
         }
     }
     if let Some(id) = &opts.only_id {
         // a single run (a Slurm array task): its upstream must be done
         let r = runs[0];
         if let Some(u) = &r.upstream {
-            if !RunDir::new(&opts.runs, u).is_done() {
+            if !RunDir::new(&opts.runs, u).is_done() && crate::io::shipped::find(u).is_none() {
                 return Err(format!(
                     "run {id} ({}) starts from run {u}, which is not done in {}",
                     r.label(),
@@ -284,7 +326,9 @@ pub fn execute(study: &Study, opts: &ExecOptions) -> Result<Vec<(String, Outcome
                 });
                 match up {
                     None => ready.push(r),
-                    Some(Some(Outcome::Cached | Outcome::Computed { .. })) => ready.push(r),
+                    Some(Some(
+                        Outcome::Cached | Outcome::Computed { .. } | Outcome::Shipped(_),
+                    )) => ready.push(r),
                     Some(Some(_)) => {
                         outcome.insert(r.id.clone(), Outcome::Skipped);
                     }
@@ -381,6 +425,9 @@ pub fn status(study: &Study, runs: &Path) -> Vec<StatusLine> {
             let d = RunDir::new(runs, &r.id);
             let m = d.manifest().ok().flatten();
             let (state, wall_s, eta_s) = match &m {
+                None if crate::io::shipped::find(&r.id).is_some() => {
+                    ("shipped".to_string(), 0.0, None)
+                }
                 None => ("pending".to_string(), 0.0, None),
                 Some(m) => {
                     let mut s = m.state.name().to_string();
@@ -437,4 +484,53 @@ pub fn status_table(study: &Study, runs: &Path) -> String {
         ));
     }
     s
+}
+
+/// Ship a study's finished relaxations (its runs without upstream that the
+/// cache holds done) into `to` ([`crate::io::shipped::ship`]). Returns the
+/// shipped files.
+pub fn ship(study: &Study, runs: &Path, to: &Path) -> Result<Vec<PathBuf>, String> {
+    let mut out = Vec::new();
+    for r in study.runs.iter().filter(|r| r.upstream.is_none()) {
+        let d = RunDir::new(runs, &r.id);
+        let m = match d.manifest()? {
+            Some(m) if m.state == State::Done && d.is_done() => m,
+            _ => {
+                return Err(format!(
+                    "{} ({}) is not done in {}: run it first (dustsph run {} --only stage={})",
+                    r.id,
+                    r.label(),
+                    runs.display(),
+                    study.file.display(),
+                    r.stage
+                ))
+            }
+        };
+        let rec = crate::io::shipped::ShippedRecord {
+            id: r.id.clone(),
+            study: study.name.clone(),
+            stage: r.stage.clone(),
+            version: m.version.clone(),
+            commit: m.commit.clone(),
+            ended: m.ended.clone(),
+            wall_s: m.wall_s,
+            final_sha256: String::new(),
+            sha256: String::new(),
+            fields: Vec::new(),
+            command: format!(
+                "dustsph ship {}{}",
+                study.file.display(),
+                study
+                    .profile
+                    .as_ref()
+                    .map_or(String::new(), |p| format!(" --profile {p}"))
+            ),
+        };
+        out.push(crate::io::shipped::ship(
+            &d.dir.join(runner::FINAL_SNAPSHOT),
+            to,
+            rec,
+        )?);
+    }
+    Ok(out)
 }

@@ -31,6 +31,7 @@ mod pipeline;
 mod readers;
 mod restart;
 mod robustness;
+mod shipped;
 mod shock_tube;
 mod snapshot_io;
 mod sound_wave;
