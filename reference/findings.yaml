@@ -14,8 +14,19 @@
     mass); what is left is unresolved (median h/H 8.3 and 3.1 there), so its
     SPH density is Sigma smeared over h >> H. The highest gas density,
     2.1e-12 g/cm^3, is 24x below the paper's 5e-11 and ~600x below the
-    model's midplane density at 0.5 AU (1.2e-9)
-  measured_by: "the report's table of the gas disk after the relaxation (reports/paper/report.md), from reports/paper/reduced/15678f26a0d0ba6d.audit.json.gz; the initial counts from the model's mass fractions, (sqrt(r2) - sqrt(r1)) / (sqrt(300) - sqrt(0.5))"
+    model's midplane density at 0.5 AU (1.2e-9). The drain is the SPH
+    artificial viscosity's: with nu = alpha_SPH c_s h / 10 (alpha 0.1,
+    beta 0) and each particle's own h and c_s in the initial disk, the
+    viscous time R^2 / nu is 2.2e3 yr in 0.5-2 AU (h/H 2.6), 1.5e4 yr in
+    2-6 AU and 8.3e4 yr in 6-20 AU, against the 8000-yr relaxation; the
+    fraction of particles a band keeps follows it, 0.04, 0.26 and 0.69
+    (0.94-0.95 in 20-150 AU, 4.6e5-2.1e6 yr). The densest gas of the
+    initial 25 000-particle disk is 8.8e-10 g/cm^3 (at 0.59 AU), and
+    4.9e-11 in 2-6 AU: the paper's 5e-11 lies between the initial and the
+    relaxed disk's peak at this resolution, so which disk it was read from
+    is not decided here (the high-resolution relaxation, whose h is 1.9x
+    smaller, drains less)
+  measured_by: "the report's table of the gas disk after the relaxation (reports/paper/report.md), from reports/paper/reduced/15678f26a0d0ba6d.audit.json.gz; the initial counts from the model's mass fractions, (sqrt(r2) - sqrt(r1)) / (sqrt(300) - sqrt(0.5)); the viscous times and densities from the relaxation's initial.h5 and final.h5 (run e251a5b5115967eb, RESULTS_VERSION 8, bitwise that of 5): python3 scripts/viscous_drain.py ~/.cache/dustsph/e251a5b5115967eb (reports/issue33/viscous_drain_lowres.txt)"
 - check: settling_slope[1 mm
   study: lowres
   profile: paper
