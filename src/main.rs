@@ -396,6 +396,13 @@ fn audit_reduced(
             red.read_back.join(", ")
         );
     }
+    if !red.earlier_engine.is_empty() {
+        eprintln!(
+            "{}: of those, read from the reduction of the same run by an earlier engine (renamed by a RESULTS_VERSION since, not yet run again): {}",
+            study.file.display(),
+            red.earlier_engine.join(", ")
+        );
+    }
     if !red.missing.is_empty() {
         eprintln!(
             "{}: neither run nor reduced (left out of the figures; their checks are missing): {}",

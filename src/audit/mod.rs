@@ -590,6 +590,10 @@ pub struct StudyReduction {
     pub missing: Vec<String>,
     /// The runs read back from reductions rather than measured: label.
     pub read_back: Vec<String>,
+    /// Of those, the ones read from the reduction of an earlier engine's run
+    /// of the same config (renamed by a `RESULTS_VERSION` since, not yet
+    /// run again): label.
+    pub earlier_engine: Vec<String>,
 }
 
 /// A run's reduction from `dir`, if there is one of this layout for it.
@@ -625,6 +629,7 @@ pub fn reduce(study: &Study, runs: &Path, dir: Option<&Path>) -> Result<StudyRed
         .find(|r| r.upstream.is_none())
         .ok_or("no relaxation run")?;
     let mut read_back = Vec::new();
+    let mut earlier_engine = Vec::new();
     let done = |id: &str| -> Result<Option<crate::pipeline::cache::Manifest>, String> {
         Ok(RunDir::new(runs, id)
             .manifest()?
@@ -640,9 +645,12 @@ pub fn reduce(study: &Study, runs: &Path, dir: Option<&Path>) -> Result<StudyRed
             Some(r)
         }
         None => {
-            let r = read_reduction(dir, &relax.id)?;
+            let (r, earlier) = read_reduction_or_earlier(dir, study, relax)?;
             if r.is_some() {
                 read_back.push(relax.label());
+            }
+            if earlier {
+                earlier_engine.push(relax.label());
             }
             r
         }
@@ -667,12 +675,15 @@ pub fn reduce(study: &Study, runs: &Path, dir: Option<&Path>) -> Result<StudyRed
                 }
                 out.push(red);
             }
-            _ => match read_reduction::<RunReduction>(dir, &r.id)? {
-                Some(red) => {
+            _ => match read_reduction_or_earlier::<RunReduction>(dir, study, r)? {
+                (Some(red), earlier) => {
                     read_back.push(r.label());
+                    if earlier {
+                        earlier_engine.push(r.label());
+                    }
                     out.push(red);
                 }
-                None => missing.push(label),
+                (None, _) => missing.push(label),
             },
         }
     }
@@ -681,7 +692,28 @@ pub fn reduce(study: &Study, runs: &Path, dir: Option<&Path>) -> Result<StudyRed
         runs: out,
         missing,
         read_back,
+        earlier_engine,
     })
+}
+
+/// Run `r`'s reduction from `dir`, or, where `dir` has none of its own, the
+/// reduction of the same run by an earlier engine
+/// ([`reduction::earlier_engine_id`]; then `true`).
+fn read_reduction_or_earlier<T: serde::de::DeserializeOwned>(
+    dir: Option<&Path>,
+    study: &Study,
+    r: &crate::config::study::RunSpec,
+) -> Result<(Option<T>, bool), String> {
+    if let Some(v) = read_reduction(dir, &r.id)? {
+        return Ok((Some(v), false));
+    }
+    match dir
+        .map(|d| reduction::earlier_engine_id(d, study, r))
+        .transpose()?
+    {
+        Some(Some(id)) => Ok((read_reduction(dir, &id)?, true)),
+        _ => Ok((None, false)),
+    }
 }
 
 /// Compute every check of a study whose runs are done in `runs`.

@@ -125,6 +125,87 @@ pub fn through_encoding<T: Serialize + DeserializeOwned>(v: &T) -> Result<T, Str
     ciborium::from_reader(&to_cbor(v)?[..]).map_err(|e| format!("decoding a reduction: {e}"))
 }
 
+/// The id whose reductions in `dir` stand in for run `run` of `study`
+/// when `dir` holds none of its own: the same stage and point with the same
+/// resolved config from the same upstream, run by an earlier engine (a
+/// `RESULTS_VERSION` raised since renamed it, and it has not run again),
+/// the latest such by its manifest's version. Found by the manifests the
+/// audit reductions record; none when `dir` holds the run's own.
+pub fn earlier_engine_id(
+    dir: &Path,
+    study: &crate::config::study::Study,
+    run: &crate::config::study::RunSpec,
+) -> Result<Option<String>, String> {
+    if path(dir, &run.id, "audit").exists() || !dir.is_dir() {
+        return Ok(None);
+    }
+    let results = |v: &str| -> u32 {
+        v.rsplit_once("+r")
+            .and_then(|(_, n)| n.parse().ok())
+            .unwrap_or(0)
+    };
+    let mut best: Option<(u32, String)> = None;
+    let mut names: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.to_string_lossy().ends_with(".audit.cbor.gz"))
+        .collect();
+    names.sort();
+    for p in names {
+        let m = read_gz::<Head>(&p)?.manifest;
+        if same_run(dir, study, &m, run)?
+            && best.as_ref().is_none_or(|(v, _)| results(&m.version) > *v)
+        {
+            best = Some((results(&m.version), m.id));
+        }
+    }
+    Ok(best.map(|(_, id)| id))
+}
+
+/// The part of a reduction the stand-in search reads.
+#[derive(Deserialize)]
+struct Head {
+    manifest: Manifest,
+}
+
+/// Whether manifest `m` (another id) records run `run` of `study`: its
+/// study, stage, point and resolved config, and an upstream that is the
+/// run's own or, by its reduction in `dir`, the same run of it.
+fn same_run(
+    dir: &Path,
+    study: &crate::config::study::Study,
+    m: &Manifest,
+    run: &crate::config::study::RunSpec,
+) -> Result<bool, String> {
+    if m.id == run.id || m.study != study.name || m.stage != run.stage || m.point != run.point {
+        return Ok(false);
+    }
+    let code = crate::config::quantity::with_style(crate::config::quantity::Style::Code, || {
+        run.experiment.to_yaml()
+    });
+    match (&m.upstream, &run.upstream) {
+        (None, None) => Ok(m.config_code == code),
+        (Some(old), Some(new)) => {
+            // the config names its upstream (`run:<id>`)
+            let config = m
+                .config_code
+                .replace(&format!("run:{old}"), &format!("run:{new}"));
+            if config != code {
+                return Ok(false);
+            }
+            if old == new {
+                return Ok(true);
+            }
+            let (p, up) = (path(dir, old, "audit"), study.run(new));
+            match up {
+                Some(up) if p.exists() => same_run(dir, study, &read_gz::<Head>(&p)?.manifest, up),
+                _ => Ok(false),
+            }
+        }
+        _ => Ok(false),
+    }
+}
+
 /// The file of run `id`'s reduction of kind `kind` (`audit`, `figures`)
 /// in `dir`.
 pub fn path(dir: &Path, id: &str, kind: &str) -> PathBuf {
@@ -278,5 +359,68 @@ mod tests {
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&b.x), bits(&m.x));
         assert_eq!(bits(&b.y), bits(&m.y));
+    }
+
+    #[test]
+    fn an_earlier_engine_s_reduction_stands_in_only_for_the_same_config() {
+        // a RESULTS_VERSION raised renames a run; until it runs again its
+        // committed reduction under the old id is read, and only for the
+        // same stage, point and resolved config
+        use crate::config::study::Study;
+        #[derive(Serialize)]
+        struct Head {
+            version: u32,
+            manifest: Manifest,
+        }
+        let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("experiments/paper/lowres.yaml");
+        let study = Study::load(&file, Some("smoke")).unwrap();
+        let run = study.runs.iter().find(|r| r.stage == "dust").unwrap();
+        let other = study.runs.iter().rfind(|r| r.stage == "dust").unwrap();
+        assert_ne!(run.id, other.id);
+        let dir = std::env::temp_dir().join(format!("dustsph_earlier_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let write = |id: &str, version: &str, r: &crate::config::study::RunSpec| {
+            let mut m = crate::pipeline::cache::new_manifest(&study.name, r);
+            m.id = id.into();
+            m.version = version.into();
+            if let Some(u) = &r.upstream {
+                m.upstream = Some("0000000000relax5".into());
+                m.config_code = m.config_code.replace(u.as_str(), "0000000000relax5");
+            }
+            write_gz(
+                &path(&dir, id, "audit"),
+                &Head {
+                    version: REDUCTION_VERSION,
+                    manifest: m,
+                },
+            )
+            .unwrap();
+        };
+        assert_eq!(earlier_engine_id(&dir, &study, run).unwrap(), None);
+        // the dust run's upstream, the relaxation, as the earlier engine
+        // named it (its config names it too)
+        let relax = study.runs.iter().find(|r| r.stage == "relax").unwrap();
+        write("0000000000relax5", "0.1.0+r5", relax);
+        write("00000000000000r5", "0.1.0+r5", run);
+        write("00000000000000r4", "0.1.0+r4", run);
+        write("00000000000000zz", "0.1.0+r7", other);
+        assert_eq!(
+            earlier_engine_id(&dir, &study, run).unwrap().as_deref(),
+            Some("00000000000000r5")
+        );
+        assert_eq!(
+            earlier_engine_id(&dir, &study, relax).unwrap().as_deref(),
+            Some("0000000000relax5")
+        );
+        // an upstream whose earlier run was of another config: none
+        let mut moved = relax.clone();
+        moved.experiment.seed += 1;
+        write("0000000000relax5", "0.1.0+r5", &moved);
+        assert_eq!(earlier_engine_id(&dir, &study, run).unwrap(), None);
+        write("0000000000relax5", "0.1.0+r5", relax);
+        // its own reduction present: no stand-in
+        write(&run.id, "0.1.0+r8", run);
+        assert_eq!(earlier_engine_id(&dir, &study, run).unwrap(), None);
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

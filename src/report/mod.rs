@@ -301,8 +301,15 @@ pub fn figure_reductions(
         .iter()
         .filter(|r| r.experiment.add_dust.is_some())
     {
-        let p = red::path(dir, &r.id, "figures");
-        match audit::load_dust_run(r, runs)? {
+        let mut p = red::path(dir, &r.id, "figures");
+        let loaded = audit::load_dust_run(r, runs)?;
+        if loaded.is_none() && !p.exists() {
+            // the same run by an earlier engine, as the audit reads it
+            if let Some(id) = red::earlier_engine_id(dir, study, r)? {
+                p = red::path(dir, &id, "figures");
+            }
+        }
+        match loaded {
             Some(d) => {
                 let f = red::through_encoding(&FigureReduction {
                     version: REDUCTION_VERSION,
@@ -460,7 +467,12 @@ pub fn write(
                 m.state.name(),
                 m.wall_s,
                 m.commit,
-                if read_back.contains(&label) {
+                if red.earlier_engine.contains(&label) {
+                    format!(
+                        "committed reduction of the run by engine {} (not yet run again by this one, whose id for it differs), measured at {measured_at}",
+                        m.version
+                    )
+                } else if read_back.contains(&label) {
                     format!("committed reduction, measured at {measured_at}")
                 } else {
                     "run cache".to_string()
