@@ -51,7 +51,15 @@ pydeps:
 # and their reductions rewritten under reports/paper/reduced; every other
 # run is redrawn and re-audited from its committed reduction there, and the
 # report says which.
+#
+# At any other PROFILE (the default), the paper-resolution report is also
+# redrawn, from the committed reductions alone (PAPER_RUNS, a run cache
+# that does not exist, so nothing is measured or run): a new user's first
+# command shows the paper's figures at its resolution beside the quick
+# profile's. `make reproduce PAPER_RUNS=$$RUNS` measures the paper runs
+# done in the cache instead.
 PROFILE ?= quick
+PAPER_RUNS ?= $(OUT)/paper/.no-run-cache
 # the run cache: outside the work tree and the temporary directory, so that
 # checkpoints outlive a fresh checkout and a reboot (dustsph's own default)
 RUNS ?= $(or $(DUSTSPH_RUNS),$(or $(XDG_CACHE_HOME),$(HOME)/.cache)/dustsph)
@@ -78,7 +86,10 @@ else
 	  echo "== $$f"; $(BIN) verify $$f > $(OUT)/line.tmp || exit 1; \
 	  cat $(OUT)/line.tmp; cat $(OUT)/line.tmp >> $(OUT)/verification.txt.tmp; \
 	done; rm -f $(OUT)/line.tmp; mv $(OUT)/verification.txt.tmp $(OUT)/verification.txt
-	@echo "reproduce: report in $(OUT)/$(PROFILE)/index.html (and report.md); verification errors in $(OUT)/verification.txt"
+	@echo "reproduce: redrawing the paper-resolution report from $(OUT)/paper/reduced (no run)"
+	$(BIN) report --profile paper --runs $(PAPER_RUNS) --reports $(OUT)
+	$(BIN) audit experiments/paper/drift_peak.yaml --profile paper --runs $(PAPER_RUNS) --reports $(OUT) --report-only --no-run
+	@echo "reproduce: report in $(OUT)/$(PROFILE)/index.html (and report.md), the paper's resolution in $(OUT)/paper/index.html; verification errors in $(OUT)/verification.txt"
 endif
 
 # headless Chromium renders the smoke report in the test suite; splash

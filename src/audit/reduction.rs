@@ -169,7 +169,7 @@ struct Head {
 }
 
 /// Whether manifest `m` (another id) records run `run` of `study`: its
-/// study, stage, point and resolved config, and an upstream that is the
+/// stage, point and resolved config, and an upstream that is the
 /// run's own or, by its reduction in `dir`, the same run of it.
 fn same_run(
     dir: &Path,
@@ -177,19 +177,31 @@ fn same_run(
     m: &Manifest,
     run: &crate::config::study::RunSpec,
 ) -> Result<bool, String> {
-    if m.id == run.id || m.study != study.name || m.stage != run.stage || m.point != run.point {
+    // the study's name only labels a run (two studies share a relaxation
+    // and the sizes they have in common)
+    if m.id == run.id || m.stage != run.stage || m.point != run.point {
         return Ok(false);
     }
-    let code = crate::config::quantity::with_style(crate::config::quantity::Style::Code, || {
-        run.experiment.to_yaml()
-    });
+    // the config without its top-level name and description, which label
+    // it (as the run id leaves them out)
+    let unlabelled = |yaml: &str| -> String {
+        yaml.lines()
+            .filter(|l| !l.starts_with("name:") && !l.starts_with("description:"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let code = unlabelled(&crate::config::quantity::with_style(
+        crate::config::quantity::Style::Code,
+        || run.experiment.to_yaml(),
+    ));
     match (&m.upstream, &run.upstream) {
-        (None, None) => Ok(m.config_code == code),
+        (None, None) => Ok(unlabelled(&m.config_code) == code),
         (Some(old), Some(new)) => {
             // the config names its upstream (`run:<id>`)
-            let config = m
-                .config_code
-                .replace(&format!("run:{old}"), &format!("run:{new}"));
+            let config = unlabelled(
+                &m.config_code
+                    .replace(&format!("run:{old}"), &format!("run:{new}")),
+            );
             if config != code {
                 return Ok(false);
             }
