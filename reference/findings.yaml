@@ -26,7 +26,7 @@
     relaxed disk's peak at this resolution, so which disk it was read from
     is not decided here (the high-resolution relaxation, whose h is 1.9x
     smaller, drains less)
-  measured_by: "the report's table of the gas disk after the relaxation (reports/paper/report.md), from reports/paper/reduced/15678f26a0d0ba6d.audit.json.gz; the initial counts from the model's mass fractions, (sqrt(r2) - sqrt(r1)) / (sqrt(300) - sqrt(0.5)); the viscous times and densities from the relaxation's initial.h5 and final.h5 (run e251a5b5115967eb, RESULTS_VERSION 8, bitwise that of 5): python3 scripts/viscous_drain.py ~/.cache/dustsph/e251a5b5115967eb (reports/issue33/viscous_drain_lowres.txt)"
+  measured_by: "the report's table of the gas disk after the relaxation (reports/paper/report.md), from reports/paper/reduced/e251a5b5115967eb.audit.cbor.gz (RESULTS_VERSION 8, bitwise the relaxation 15678f26a0d0ba6d of 5); the initial counts from the model's mass fractions, (sqrt(r2) - sqrt(r1)) / (sqrt(300) - sqrt(0.5)); the viscous times and densities from the relaxation's initial.h5 and final.h5 (run e251a5b5115967eb, RESULTS_VERSION 8, bitwise that of 5): python3 scripts/viscous_drain.py ~/.cache/dustsph/e251a5b5115967eb (reports/issue33/viscous_drain_lowres.txt)"
 - check: settling_slope[1 mm
   study: lowres
   profile: paper
