@@ -601,9 +601,10 @@ fn the_paper_studies_keep_the_run_ids_of_their_committed_results() {
             .map(|r| format!("{} {}", r.id, r.label()))
             .collect::<Vec<_>>()
     };
-    // RESULTS_VERSIONs 7 and 8 (issue 31) renamed every run: the
-    // reductions in reports/paper are those of 5 until the matrices run
-    // again (issue 32); the 25 000-gas relaxation of 8 is bitwise that of 5
+    // RESULTS_VERSIONs 7 and 8 (issue 31) renamed every run: reports/paper
+    // holds 8's reductions of the runs made again (issue 32) and 5's of the
+    // others, which stand in for them; the 25 000-gas relaxation of 8 is
+    // bitwise that of 5 (and is shipped, reference/relaxed)
     let paper = ids("lowres.yaml", Some("paper"));
     for want in [
         "e251a5b5115967eb relax",
