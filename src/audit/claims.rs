@@ -459,7 +459,7 @@ pub fn checks(cx: &Context) -> Vec<Check> {
         checks.push(not_assessable(
             n.into(),
             what,
-            "not turned into a number yet (see the closing note of issue 14)",
+            "not turned into a number yet (reference/paper_reading.md sect. 4 names the quantity that would judge it)",
         ));
     }
     checks
