@@ -273,6 +273,9 @@ fn colour_bar<DB: DrawingBackend>(
     range: (f64, f64),
     label: &str,
 ) -> Res {
+    if !(range.0.is_finite() && range.1.is_finite() && range.1 > range.0) {
+        return Err(format!("colour bar `{label}`: no finite range {range:?}"));
+    }
     let mut chart = ChartBuilder::on(area)
         .margin_top(40)
         .margin_bottom(50)
@@ -325,6 +328,10 @@ fn log_range(maps: &[Map], decades: f64) -> (f64, f64) {
         .flat_map(|m| m.log_rho.iter().copied())
         .filter(|v| v.is_finite())
         .fold(f64::NEG_INFINITY, f64::max);
+    // no map with dust (no run done or reduced): any finite range, so that
+    // the colour bar's axis has key points (plotters looped on an infinite
+    // range, and `dustsph report` with every run missing never finished)
+    let hi = if hi.is_finite() { hi } else { 0.0 };
     (hi - decades, hi)
 }
 

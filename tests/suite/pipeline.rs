@@ -643,3 +643,46 @@ fn the_smoke_audit_fails_when_a_snapshot_says_the_physics_is_wrong() {
     }
     let _ = std::fs::remove_dir_all(&broken);
 }
+
+#[test]
+fn a_report_with_no_run_done_or_reduced_finishes_and_says_what_is_missing() {
+    // with every run missing the figures have no data: the colour bars'
+    // range was infinite and plotters looked for its key points forever
+    let (runs, out) = (scratch("no_runs"), scratch("no_runs_reports"));
+    let mut child = Command::new(bin())
+        .args([
+            "report",
+            "--profile",
+            "smoke",
+            "--runs",
+            runs.to_str().unwrap(),
+            "--reports",
+            out.to_str().unwrap(),
+        ])
+        // to a file: a full pipe would block the child
+        .stdout(std::fs::File::create(out.join("stdout.txt")).unwrap())
+        .stderr(std::fs::File::create(out.join("stderr.txt")).unwrap())
+        .spawn()
+        .unwrap();
+    let t0 = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break Some(s);
+        }
+        if t0.elapsed() > Duration::from_secs(120) {
+            let _ = child.kill();
+            let _ = child.wait();
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    let read = |f: &str| std::fs::read_to_string(out.join(f)).unwrap_or_default();
+    let text = format!("{}{}", read("stdout.txt"), read("stderr.txt"));
+    let _ = std::fs::remove_dir_all(&runs);
+    let _ = std::fs::remove_dir_all(&out);
+    assert!(
+        status.is_some(),
+        "dustsph report did not finish in 120 s:\n{text}"
+    );
+    assert!(text.contains("neither run nor reduced"), "{text}");
+}
