@@ -592,6 +592,8 @@ fn fig4_draw<DB: DrawingBackend>(
             .flat_map(|x| x.1.iter().map(|p| p.1))
             .filter(|v| v.is_finite())
             .fold(0.0f64, f64::max);
+        // no curve (no run done or reduced): an empty frame
+        let hi = if hi > 0.0 { hi } else { 1.0 };
         (hi * 1e-4, hi * 2.0)
     };
     log_lines(
@@ -944,6 +946,12 @@ fn fig8_draw<DB: DrawingBackend>(
         .collect();
     let lo = all.iter().copied().fold(f64::INFINITY, f64::min) * 0.5;
     let hi = all.iter().copied().fold(0.0f64, f64::max) * 2.0;
+    // no point (no run done or reduced): an empty frame of 0.01-100 yr
+    let (lo, hi) = if lo.is_finite() && hi > lo {
+        (lo, hi)
+    } else {
+        (1e-2, 1e2)
+    };
     let mut chart = ChartBuilder::on(root)
         .caption(
             "realised t_s (drag acceleration / slip, per size and (R, z) bin) vs eq. 19 at the SPH gas density",
