@@ -116,9 +116,9 @@ pub fn ship(final_h5: &Path, out_dir: &Path, record: ShippedRecord) -> Result<Pa
     std::fs::create_dir_all(out_dir)
         .map_err(|e| format!("{}: cannot create: {e}", out_dir.display()))?;
     let to = out_dir.join(format!("{}.h5", record.id));
-    let sha = super::snapshot::write_initial_condition(final_h5, &to)?;
+    let (sha, final_sha) = super::snapshot::write_initial_condition(final_h5, &to)?;
     let rec = ShippedRecord {
-        final_sha256: checksum::sha256_file(final_h5)?,
+        final_sha256: final_sha,
         sha256: sha,
         fields: super::snapshot::READ_FIELDS
             .iter()

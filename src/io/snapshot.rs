@@ -215,32 +215,26 @@ fn write_state(f: &hdf5::File, st: &State, only: Option<&[&str]>) -> hdf5::Resul
             if only.is_some_and(|o| !o.contains(&field.name)) {
                 continue;
             }
+            // a shipped initial condition (`only`) is compressed
             let packed = only.is_some();
-            let ds = match (field.extract)(p, &idx[t]) {
-                Column::F64(v) if packed => g
-                    .new_dataset_builder()
-                    .with_data(&v)
-                    .shuffle()
-                    .deflate(9)
-                    .create(field.name)?,
-                Column::F64(v) => g.new_dataset_builder().with_data(&v).create(field.name)?,
-                Column::U64(v) if packed => g
-                    .new_dataset_builder()
-                    .with_data(&v)
-                    .shuffle()
-                    .deflate(9)
-                    .create(field.name)?,
-                Column::U64(v) => g.new_dataset_builder().with_data(&v).create(field.name)?,
-                Column::Vec3(v) => {
-                    let flat: Vec<f64> = v.iter().flat_map(|a| a.iter().copied()).collect();
-                    let arr = ndarray::Array2::from_shape_vec((v.len(), 3), flat)
-                        .map_err(|e| hdf5::Error::from(e.to_string().as_str()))?;
-                    let b = g.new_dataset_builder().with_data(&arr);
+            macro_rules! create {
+                ($data:expr) => {{
+                    let b = g.new_dataset_builder().with_data($data);
                     if packed {
                         b.shuffle().deflate(9).create(field.name)?
                     } else {
                         b.create(field.name)?
                     }
+                }};
+            }
+            let ds = match (field.extract)(p, &idx[t]) {
+                Column::F64(v) => create!(&v),
+                Column::U64(v) => create!(&v),
+                Column::Vec3(v) => {
+                    let flat: Vec<f64> = v.iter().flat_map(|a| a.iter().copied()).collect();
+                    let arr = ndarray::Array2::from_shape_vec((v.len(), 3), flat)
+                        .map_err(|e| hdf5::Error::from(e.to_string().as_str()))?;
+                    create!(&arr)
                 }
             };
             describe(&ds, field.unit, (field.cgs)(), field.description)?;
@@ -291,8 +285,8 @@ pub const READ_FIELDS: &[&str] = &[
 /// [`READ_FIELDS`], compressed, with its provenance (the run's config,
 /// commit, seed, ...) copied and `ReducedFrom` recording the SHA-256 of
 /// `from`. [`read`] gives bitwise the particles and star it gives for
-/// `from`. Returns the new file's SHA-256.
-pub fn write_initial_condition(from: &Path, to: &Path) -> Result<String, String> {
+/// `from`. Returns the SHA-256 of the new file and of `from`.
+pub fn write_initial_condition(from: &Path, to: &Path) -> Result<(String, String), String> {
     let loaded = read(from)?;
     let digest = checksum::sha256_file(from)?;
     let _ = std::fs::remove_file(checksum::sidecar(to));
@@ -326,7 +320,7 @@ pub fn write_initial_condition(from: &Path, to: &Path) -> Result<String, String>
         f.close()?;
         Ok(())
     })?;
-    checksum::seal(to)
+    Ok((checksum::seal(to)?, digest))
 }
 
 /// A code unit in the EAGLE/GADGET notation that pynbody parses from a

@@ -44,7 +44,7 @@ fn smoke(cmd: &[&str], file: &Path, runs: &Path, extra: &[&str]) -> (bool, Strin
     dustsph(&args)
 }
 
-fn scratch(name: &str) -> PathBuf {
+pub(crate) fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("dustsph_pipeline_{name}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
@@ -648,7 +648,7 @@ fn the_smoke_audit_fails_when_a_snapshot_says_the_physics_is_wrong() {
 fn a_report_with_no_run_done_or_reduced_finishes_and_says_what_is_missing() {
     // with every run missing the figures have no data: the colour bars'
     // range was infinite and plotters looked for its key points forever
-    let (runs, out) = (scratch("no_runs"), scratch("no_runs_reports"));
+    let (runs, out) = (scratch("empty_cache"), scratch("empty_cache_reports"));
     let mut child = Command::new(bin())
         .args([
             "report",

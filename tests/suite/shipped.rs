@@ -4,6 +4,7 @@
 //! dust runs started from it; the committed ones are the outputs of the
 //! relaxations whose ids they carry.
 use crate::common::root;
+use crate::pipeline::scratch;
 use dustsph::config::study::{run_id, Study};
 use dustsph::config::Experiment;
 use std::path::{Path, PathBuf};
@@ -11,13 +12,6 @@ use std::process::Command;
 
 fn lowres() -> PathBuf {
     root().join("experiments/paper/lowres.yaml")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("dustsph_shipped_{name}_{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 fn dustsph(args: &[&str], shipped: &Path) -> (bool, String) {
