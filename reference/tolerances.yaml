@@ -79,6 +79,16 @@ dustybox_velocity_vs_exact:
   source: "issue 3 bar (1e-3) against the continuum exact decay exp(-t/t_s) (Laibe & Price 2011)"
   reason: "WIDENED from 1e-3 with this reason: the SPH drag sum on the lattice relaxes at 0.99660 x the continuum rate (lattice sum of the M4 kernel at h = 0.95 dx, computed independently), which alone gives max_t |e^-0.9966t - e^-t| = 0.0034/e = 1.25e-3 of dv0; the time integration adds <= 7e-4 (previous entry). Measured <= 1.6e-3 over the matrix. A wrong sigma gives 0.68."
 
+stokes_box_slip:
+  value: 6.0e-3
+  source: "exact: the slip of a Stokes-regime grain in still gas under the paper's C_D (eqs. 5-7: 24 Re^-0.6 above Re = 1, 24/Re below), closed form in src/analytic/stokes_decay.rs; experiments/verification/stokes_box.yaml (10 m grain, lambda 28 cm, Re 20 down through 1), max |dv - dv_exact| / |dv0| over grains and steps; measured 3.84e-3 at dt x rate0 = 0.094 (8.31e-3 at 0.19, 2.25e-3 at 0.047)"
+  reason: "the integrated coupling takes the law's rate at the slip the step opens with, an error first order in dt on the nonlinear branch; measured value + 55%. The Reynolds number x 1000 (scripts/mutations.py reynolds_x1000: the Stokes branch chosen wrongly) gives 0.61"
+
+subcycled_box_velocity:
+  value: 8.832e-3
+  source: "analytic: the paper's operator-split drag (sect. 3.4) sub-cycles 100 um grains 5 times per half step, each sub-step implicit (backward Euler), so at t_s = dt, dust-to-gas 1 each phase's velocity errs by 0.5 max_k |(1 + 1/10)^(-10 k) - e^-k| = 0.5 |1.1^-10 - e^-1| = 8.832e-3 of dv0 (k = 1 is the largest); experiments/verification/subcycled_box.yaml; measured 7.58e-3"
+  reason: "the bound of the scheme the paper states, not a fit: the pair sweeps of the SPH sum come in just under it. One sub-step instead (scripts/mutations.py subcycles_off) gives the n = 1 bound's 0.5 |1.5^-2 - e^-1| = 3.8e-2; measured 3.15e-2"
+
 drag_momentum_roundoff:
   value: 1.0e-13
   source: "exact: every pair update kicks dust and gas by equal and opposite momenta (Monaghan 1997)"

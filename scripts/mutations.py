@@ -208,6 +208,16 @@ VERIFY = [
     ("settling_small", "verify.settling_small_vs_terminal",
      r"settled fraction relative to tracers / terminal at the end (\S+) / (\S+),",
      "settling_small_grains_vs_terminal", lambda g: abs(float(g[0]) / float(g[1]) - 1.0)),
+    # the witnesses of three mutants no disk check sees (issue 33 item 2):
+    # Stokes-regime grains (the Reynolds number), grains with t_s = dt under
+    # the operator-split coupling (the sub-cycles), a momentum budget across
+    # block levels (the pair kicks)
+    ("stokes_box", "verify.stokes_box_slip", r"max \|dv - dv_exact\|/\|dv0\| (\S+)", "stokes_box_slip",
+     lambda g: float(g[0])),
+    ("subcycled_box", "verify.subcycled_box_velocity", r"max \|v - v_exact\|/\|dv0\| (\S+),", "subcycled_box_velocity",
+     lambda g: float(g[0])),
+    ("block_momentum", "verify.block_momentum", r"\|dP\|/sum m\|v\| (\S+)", "block_disk_linear_momentum",
+     lambda g: float(g[0])),
 ]
 
 

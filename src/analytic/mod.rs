@@ -7,3 +7,4 @@ pub mod dustybox;
 pub mod dustywave;
 pub mod isothermal_riemann;
 pub mod settling;
+pub mod stokes_decay;

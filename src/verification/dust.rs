@@ -141,6 +141,107 @@ pub fn dusty_box(exp: &Experiment) -> Result<DustyBoxResult, RunError> {
     })
 }
 
+/// Result of the Stokes box: a grain of the Stokes regime slowing down in
+/// still gas under the paper's drag coefficients (eqs. 5-7).
+#[derive(Debug, Clone, Copy)]
+pub struct StokesBoxResult {
+    /// The initial Reynolds number of the exact solution.
+    pub reynolds0: f64,
+    /// The time the exact slip reaches Re = 1, over the run's end.
+    pub re1_at: f64,
+    /// Largest |dv - dv_exact| over dust particles and steps, over |dv0|.
+    pub max_slip_error: f64,
+    /// The step over the shortest decay time of the exact solution
+    /// (1 / its rate at the initial slip).
+    pub dt_rate: f64,
+    /// Steps taken.
+    pub steps: u64,
+}
+
+struct StokesRecorder {
+    exact: crate::analytic::stokes_decay::StokesDecay,
+    v_gas: f64,
+    max_err: f64,
+}
+
+impl Observer for StokesRecorder {
+    fn observe(&mut self, sim: &Simulation) -> Result<(), String> {
+        let want = self.exact.slip(sim.time);
+        let p = &sim.particles;
+        for i in (0..p.len()).filter(|&i| p.phase[i] == Phase::Dust) {
+            let err = (p.vel[i][0] - self.v_gas - want).abs() / self.exact.dv0;
+            self.max_err = self.max_err.max(err);
+        }
+        Ok(())
+    }
+}
+
+/// Run the Stokes box (a dusty box with the physical drag law, grains in
+/// the Stokes regime, back-reaction off) and compare every grain's slip
+/// with the exact nonlinear decay after every step.
+pub fn stokes_box(exp: &Experiment) -> Result<StokesBoxResult, RunError> {
+    use crate::analytic::stokes_decay::{StokesDecay, StokesGrain};
+    let bad = |m: &str| RunError::Observer(format!("the Stokes box: {m}"));
+    let SetupConfig::DustyBox {
+        rho_gas,
+        v_gas,
+        v_dust,
+        grains: Some(grains),
+        ..
+    } = exp.setup
+    else {
+        return Err(bad("needs a dusty_box setup with grains"));
+    };
+    let Some(DragConfig {
+        law:
+            DragLawConfig::Physical {
+                convention,
+                mean_molecular_weight,
+                cross_section,
+            },
+        back_reaction: false,
+        ..
+    }) = exp.physics.drag
+    else {
+        return Err(bad("needs the physical drag law without back-reaction"));
+    };
+    let EosConfig::Isothermal { sound_speed } = exp.physics.eos else {
+        return Err(bad("needs an isothermal gas"));
+    };
+    let dv0 = v_dust[0] - v_gas[0];
+    if dv0 <= 0.0 || v_dust[1] != v_gas[1] || v_dust[2] != v_gas[2] {
+        return Err(bad("needs the dust moving along +x relative to the gas"));
+    }
+    let exact = StokesDecay::new(
+        &StokesGrain {
+            grain_size: grains.size,
+            grain_density: grains.density,
+            rho_gas,
+            molecular_speed: convention.molecular_speed(sound_speed),
+            molecule_mass: mean_molecular_weight * crate::units::M_H_G / crate::units::MASS_G,
+            cross_section,
+        },
+        dv0,
+    )
+    .map_err(|e| bad(&e))?;
+    let mut sim = runner::build(exp)?;
+    let dt = sim.dt_next;
+    let mut rec = StokesRecorder {
+        exact,
+        v_gas: v_gas[0],
+        max_err: 0.0,
+    };
+    sim.run_until(exp.integrator.t_end, &mut [&mut rec])?;
+    let rate0 = exact.rate_linear * exact.reynolds0().max(1.0).powf(0.4);
+    Ok(StokesBoxResult {
+        reynolds0: exact.reynolds0(),
+        re1_at: exact.time_to_re1() / exp.integrator.t_end,
+        max_slip_error: rec.max_err,
+        dt_rate: dt * rate0,
+        steps: sim.step,
+    })
+}
+
 /// Mean over dust particles of the rate at which the discrete SPH drag
 /// relaxes a uniform x-velocity difference: the pair sums' `sum_b m_b s_ib
 /// x_ib^2`, or, with the integrated coupling at the law's rate, the law's
@@ -649,6 +750,21 @@ pub fn report(exp: &Experiment) -> Result<String, RunError> {
             format!(
                 "terminal velocity: {:.6e} vs a t_s {:.6e}, relative error {:.3e}",
                 r.measured, r.exact, r.relative_error
+            )
+        }
+        SetupConfig::DustyBox { .. }
+            if matches!(
+                exp.physics.drag,
+                Some(DragConfig {
+                    law: DragLawConfig::Physical { .. },
+                    ..
+                })
+            ) =>
+        {
+            let r = stokes_box(exp)?;
+            format!(
+                "stokes box: Re0 {:.3e}, Re = 1 at {:.3} of the run, {} steps, dt x rate0 {:.3e}: max |dv - dv_exact|/|dv0| {:.3e}",
+                r.reynolds0, r.re1_at, r.steps, r.dt_rate, r.max_slip_error
             )
         }
         SetupConfig::DustyBox { .. } => {

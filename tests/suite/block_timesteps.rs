@@ -173,6 +173,27 @@ fn block_disk_conserves_momentum_and_matches_the_global_disk() {
     );
 }
 
+/// experiments/verification/block_momentum.yaml, the experiment
+/// `dustsph verify` runs (and scripts/mutations.py with each mutant): the
+/// same disk under block steps conserves total linear momentum to
+/// round-off across its bins.
+#[test]
+fn the_block_momentum_experiment_conserves_momentum_to_round_off() {
+    let e = experiment("experiments/verification/block_momentum.yaml");
+    assert!(matches!(
+        e.integrator.timesteps,
+        TimestepsConfig::Block { .. }
+    ));
+    let r = dustsph::verification::orbit(&e).unwrap();
+    println!("{r:?}");
+    assert!(r.accreted > 0);
+    assert!(
+        r.momentum_drift < tol("block_disk_linear_momentum"),
+        "|dP| / sum m|v| = {:e}",
+        r.momentum_drift
+    );
+}
+
 #[test]
 fn block_run_is_bitwise_identical_on_one_and_two_threads() {
     let go = |threads: usize| {

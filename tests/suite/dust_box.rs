@@ -233,3 +233,61 @@ fn implicit_drag_is_stable_at_dt_over_ts_1e4_and_locks_dust_to_gas() {
         assert!(r[10] < tol("drag_stiff_locked"), "{scheme:?}: {r:?}");
     }
 }
+
+/// A 10 m grain in gas dense enough for the Stokes regime (mean free path
+/// 28 cm < 4 s / 9) slows from Re ~ 20 through Re = 1 as the paper's drag
+/// coefficients say (eqs. 5-7): its slip follows the closed-form solution
+/// on both branches (src/analytic/stokes_decay.rs).
+#[test]
+fn a_stokes_grain_slows_down_as_the_paper_s_drag_coefficients_say() {
+    let e = experiment("experiments/verification/stokes_box.yaml");
+    let r = dust::stokes_box(&e).unwrap();
+    println!("{r:?}");
+    // both branches are crossed within the run
+    assert!(
+        r.reynolds0 > 10.0 && r.reynolds0 < 800.0,
+        "Re0 {}",
+        r.reynolds0
+    );
+    assert!(r.re1_at > 0.2 && r.re1_at < 0.8, "Re = 1 at {}", r.re1_at);
+    assert!(
+        r.max_slip_error < tol("stokes_box_slip"),
+        "max |dv - dv_exact|/|dv0| {}",
+        r.max_slip_error
+    );
+}
+
+/// The paper's operator-split drag with its sub-cycles (sect. 3.4) on
+/// grains with t_s = dt: 100 um grains take 5 implicit sub-steps per half
+/// step, and the velocities err by no more than those sub-steps' analytic
+/// error, 0.5 max_k |(1 + dt / (10 t_s))^(-10 k) - exp(-k dt / t_s)| of dv0.
+#[test]
+fn operator_split_drag_at_ts_equal_dt_errs_no_more_than_the_paper_s_five_implicit_substeps() {
+    let e = experiment("experiments/verification/subcycled_box.yaml");
+    let r = dust::dusty_box(&e).unwrap();
+    println!("{r:?}");
+    assert!(
+        (r.dt_over_ts - 1.0).abs() < 1e-12,
+        "dt/t_s {}",
+        r.dt_over_ts
+    );
+    assert_eq!(r.substeps, 5, "the paper's count for 100 um");
+    let x = r.dt_over_ts;
+    let bound = (1..=r.steps)
+        .map(|k| {
+            let k = k as f64;
+            0.5 * ((1.0 + x / 10.0).powf(-10.0 * k) - (-k * x).exp()).abs()
+        })
+        .fold(0.0f64, f64::max);
+    // the tolerance is this bound, written out in reference/tolerances.yaml
+    assert!(
+        (bound / tol("subcycled_box_velocity") - 1.0).abs() < 1e-3,
+        "{bound}"
+    );
+    assert!(
+        r.max_velocity_error <= bound,
+        "max |v - v_exact|/|dv0| {} above the implicit-Euler bound {bound}",
+        r.max_velocity_error
+    );
+    assert!(r.momentum_drift < tol("drag_momentum_roundoff"));
+}
