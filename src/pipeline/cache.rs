@@ -242,7 +242,9 @@ pub fn new_manifest(study: &str, run: &RunSpec) -> Manifest {
     }
 }
 
-/// Whether process `pid` is alive (Linux: /proc).
-pub fn process_alive(pid: u32) -> bool {
-    Path::new(&format!("/proc/{pid}")).exists()
+/// Whether process `pid` is alive and a dustsph (its command line names
+/// it: a pid reused by another program does not hold a run).
+pub fn dustsph_alive(pid: u32) -> bool {
+    std::fs::read(format!("/proc/{pid}/cmdline"))
+        .is_ok_and(|c| c.windows(7).any(|w| w == b"dustsph"))
 }

@@ -138,6 +138,20 @@ fn run_one(
 ) -> Outcome {
     let dir = RunDir::new(&opts.runs, &run.id);
     let previous = dir.manifest().ok().flatten();
+    // a run another live process is computing is not started twice (two
+    // processes would write one directory's checkpoints and outputs)
+    if let Some(p) = &previous {
+        if let Some(pid) = p.pid.filter(|&pid| {
+            p.state == State::Running && pid != std::process::id() && cache::dustsph_alive(pid)
+        }) {
+            return Outcome::Failed(format!(
+                "{} {} is already running in process {pid} (its manifest: {}); not started twice: wait for it to finish, or stop it (kill {pid}: it keeps its checkpoint) and run again to resume",
+                &run.id[..8],
+                run.label(),
+                dir.dir.join("manifest.json").display()
+            ));
+        }
+    }
     let mut m = cache::new_manifest(&study.name, run);
     if let Some(p) = &previous {
         m.started = p.started.clone();
@@ -434,7 +448,7 @@ pub fn status(study: &Study, runs: &Path) -> Vec<StatusLine> {
                     if m.state == State::Done && !d.is_done() {
                         s = "corrupt (checksum)".into();
                     }
-                    let alive = m.pid.is_some_and(cache::process_alive);
+                    let alive = m.pid.is_some_and(cache::dustsph_alive);
                     if m.state == State::Running && !alive {
                         s = "running (stale: process gone; resumes)".into();
                     }

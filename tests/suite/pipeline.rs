@@ -686,3 +686,48 @@ fn a_report_with_no_run_done_or_reduced_finishes_and_says_what_is_missing() {
     );
     assert!(text.contains("neither run nor reduced"), "{text}");
 }
+
+/// A run whose manifest says another live dustsph process is computing it
+/// is refused with what to do, not computed a second time into the same
+/// directory (the two would write one run's checkpoints and outputs);
+/// `dustsph status` shows it running, not stale.
+#[test]
+fn a_run_another_live_dustsph_is_computing_is_not_started_twice() {
+    use dustsph::pipeline::cache::{self, RunDir, State};
+    let runs = scratch("busy");
+    let study = Study::load(&lowres(), Some("smoke")).unwrap();
+    let relax = study.runs.iter().find(|r| r.upstream.is_none()).unwrap();
+    // a process whose command line names dustsph, as a real run's does
+    let mut other = Command::new("bash")
+        .args(["-c", "exec -a dustsph-other-run sleep 120"])
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(200));
+    let mut m = cache::new_manifest(&study.name, relax);
+    m.state = State::Running;
+    m.pid = Some(other.id());
+    RunDir::new(&runs, &relax.id).write_manifest(&m).unwrap();
+    let (st_ok, st) = smoke(&["status"], &lowres(), &runs, &[]);
+    let t = Instant::now();
+    let (ok, out) = smoke(&["run"], &lowres(), &runs, &["--only", "stage=relax"]);
+    let _ = other.kill();
+    let _ = other.wait();
+    let _ = std::fs::remove_dir_all(&runs);
+    assert!(st_ok, "{st}");
+    assert!(
+        st.lines()
+            .any(|l| l.contains(&relax.id) && l.contains("running") && !l.contains("stale")),
+        "{st}"
+    );
+    assert!(!ok, "started a second time:\n{out}");
+    assert!(
+        out.contains(&format!("already running in process {}", m.pid.unwrap()))
+            && out.contains("not started twice")
+            && out.contains("resume"),
+        "{out}"
+    );
+    assert!(
+        t.elapsed() < Duration::from_secs(30),
+        "it computed instead of refusing"
+    );
+}
