@@ -75,3 +75,23 @@
     against the slow mode's 0.997 in 400 yr), too small an effect to judge
     Garaud's law by. 10 um passes, 0.96 [0.90, 1.01]
   measured_by: "RESULTS_VERSION 8: dustsph run experiments/paper/lowres.yaml --profile paper --only grain_size=1um (run 31cd45e24fe5dd9a) and lowres_400yr_quiet.yaml (f40e3d761a62a20b); dustsph audit ... --no-run --report-only (reports/issue31/audit_lowres_r8.txt, audit_lowres_400yr_quiet_r8.txt); the followed heights in reports/issue31/injection_transient.md"
+- check: claim11.inner_pileup[1 m
+  study: lowres
+  profile: paper
+  cause: >-
+    no size-1 m pile-up forms at this resolution: Sigma_d(8000 yr) /
+    Sigma_d(0) falls monotonically inward, 1.01-1.05 beyond 93 AU, 0.95 in
+    39-52 AU, 0.71 in 16-22 AU and 0.38 in 5-7 AU (9% of the bodies
+    accreted). Every 1 m body is in the Epstein regime: the relaxed disk's
+    densest gas is 2.1e-12 g/cm^3 (claim4.rho_gas_max, the drained inner
+    disk), below the 3.8e-11 at which the mean free path of H2 falls to
+    4 s / 9 = 44 cm. For St >> 1 in the Epstein regime the drift speed
+    2 eta v_K / St of this disk (Sigma ∝ r^-3/2, T ∝ r^-3/8) goes as
+    r^-1.375, faster inward: a diverging flow, which depletes the inner disk
+    as measured. A converging flow, and so a pile-up, needs the drift to
+    slow inward, as it does in the linear Stokes regime (St ∝ r^-1.31,
+    drift ∝ r^1.44), which 1 m bodies enter only where the gas is denser
+    than 3.8e-11 g/cm^3, as in the paper's inner disk (its peak 5e-11,
+    claim 4). Not yet run: a relaxed disk whose inner gas reaches that
+    density
+  measured_by: "python3 scripts/sigma_ratio_profile.py ~/.cache/dustsph/cb70e2c384ced07b (reports/issue33/sigma_ratio_profiles_r8.txt, run cb70e2c384ced07b, RESULTS_VERSION 8); the Epstein fraction and the densest gas from the paper report's claim4 checks (reports/paper/report.md); the drift exponents from eqs. 19-20 and Nakagawa's drift with the model's power laws (src/analytic/disk_model.rs)"

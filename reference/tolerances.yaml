@@ -275,6 +275,46 @@ audit_drift_rate_factor:
   source: "Nakagawa et al. 1986 v_r = -2 eta v_K / (St + 1/St), minus the St^2/(1+St^2) part of the gas's radial velocity a grain does not follow (Takeuchi & Lin 2002), median over the grains of a band with each grain's St (eq. 19 at the audit's SPH gas density) and eta from the rotation of the gas interpolated at the grains (against the circular speed at their height); measured: the dust's median radial velocity minus the gas's, mean over the outputs after the transient (issue 21)"
   reason: "assessed only where the expected drift exceeds 5 standard errors of the measurement, so a missing drift fails; the measured/expected ratio of the unmutated mutation-profile runs is 0.74 (1 mm, 80-150 AU), and the median over grains of a nonlinear function of St is not the function of the median: a factor 2 (it was 3 against the model's eta at the band's centre, which a drift against the wrong eta passed)"
 
+audit_claim8_ratio:
+  value: 1.0
+  source: "paper sect. 5, Fig. 3, claim 8: inside mu > 1 the bigger grains sink and leave a very thin layer close in, the smaller ones a thicker one"
+  reason: "an ordering, not a size: z_rms/H of the mu > 1 grains of the bigger size over the smaller's, its 95% upper bound (the two bootstrap intervals combined in quadrature) below 1"
+
+audit_claim9_noise:
+  value: 1.0
+  source: "paper sect. 5, claim 9: the runs cannot give the dust layer's thickness, the velocity scatter of the SPH particles sets the resolution"
+  reason: "the layer's thickness is unresolved where the scatter of the grains' v_z about the settling speed z Omega^2 t_s of eq. 22 is at least that speed at the layer's height: rms(v_z + z Omega^2 t_s) / rms(z Omega^2 t_s) >= 1 at its 95% lower bound"
+
+audit_claim11_pileup:
+  value: 1.0
+  source: "paper sect. 5, Figs. 1-2, claim 11: 1 m bodies settle in the inner disk, hardly drift, and their density goes up toward the inner edge"
+  reason: "a rise is Sigma_d(end)/Sigma_d(0) above 1 in the innermost trusted band at the 95% lower bound of the counting interval; settled is the dust's z_rms/H upper bound below the gas's"
+
+audit_claim12_order:
+  value: 1.0
+  source: "paper sect. 5, Figs. 1-2, claims 12-13: 10 cm drifts onto the star and gains less density than 1 m; 1 cm piles up and gains most"
+  reason: "an ordering of the peak Sigma_d(end)/Sigma_d(0) of the trusted disk: the counting intervals must lie apart (the factor multiplies the lower one's upper bound); 1.0 is plain separation"
+
+audit_claim16_flared:
+  value: 0.6
+  source: "paper sect. 5, claim 16: above 1 m and below 10 um the dust keeps a flared disk; from 10 um to 10 cm it moves differently from the gas"
+  reason: "a population that keeps its orbits keeps the gas's shape, but not its thickness: grains released at rest at height z0 swing as z0 cos(Omega t), whose phase average is z0 / sqrt 2, so a decoupled size's z_rms/H is ~0.71 of the gas's. Flared is the lowest of the three outer bands' lower bounds above 0.6 (1/sqrt 2 less 15% for the gas's own change of z_rms/H over the dust phase, ~10%); not flared, one band's upper bound below it. The innermost trusted band is left out (the paper: 'except near the centre'). A first threshold of 0.8 overlooked the phase average: measured at the paper's resolution, 10 m gave 0.69 (lower bound 0.67); changed with this reason"
+
+audit_claim19_ks:
+  value: 0.05
+  source: "paper sect. 5, Fig. 5, claim 19 (after Garaud & Lin 2004): at 150 AU the 100 um profile contracts with a self-similar shape"
+  reason: "self-similar: the two-sample Kolmogorov-Smirnov test of z/z_rms at the start and the end (135-165 AU) does not reject one shape at the 5% level; contraction: z_rms(end)/z_rms(0) upper bound below 1"
+
+audit_claim21_crossed:
+  value: 0.2
+  source: "paper sect. 5, claim 21: early on 1 cm and 10 cm grains swing through the midplane on perturbed Kepler orbits, damped by the gas"
+  reason: "of the trusted grains added at |z| > H/2, the fraction on the other side of the midplane at 400 yr: a grain released at rest swinging as z0 cos(Omega t) is across it half the time once the radii's phases mix (~0.5, less as the swings damp), an overdamped one creeps toward it at z Omega^2 t_s and crosses only by noise (1 mm and 100 um are reported beside); 0.2 lies between. Damped: the vertical energy sum (w^2 + Omega^2 z^2), w the vertical slip, at the end over 400 yr, upper bound below 1. Two first forms did not separate the sizes and were replaced before any verdict was drawn from them: the fraction of grains whose slip points away from the midplane (1 cm 0.40, 1 mm 0.33, 100 um 0.26) and the kinetic share of the vertical energy (1 cm 0.55, 1 mm 0.47): at 400 yr the gas's velocity noise sets both"
+
+audit_claim22_depletion:
+  value: 1.0
+  source: "paper sect. 5, Fig. 2, claim 22 (as Garaud et al. 2004): at a given height the intermediate sizes are depleted"
+  reason: "the fraction of the dust above one scale height at the end over the start (second trusted band): its minimum over the eight sizes at a size between the extremes, its upper bound below both extremes' lower bounds (the factor multiplies it; 1.0 is plain separation)"
+
 audit_claim10_increase:
   value: 1.5
   source: "paper Figs. 1-2, claim 10: 10 m grains show no density increase"

@@ -62,6 +62,10 @@ pub struct ClaimSamples {
     /// Claim 17: the largest midplane dust/gas volume density ratio over
     /// log-R bins at the end.
     pub dust_to_gas_max: f64,
+    /// Claims 8, 9, 11-13, 16, 19, 21, 22 (None in reductions measured
+    /// before them).
+    #[serde(default)]
+    pub shape: Option<super::claim_shapes::ShapeSamples>,
 }
 
 /// What the claims read of the relaxed gas.
@@ -105,6 +109,7 @@ pub fn measure_relaxed(model: &PowerLawDisk, relaxed: &SnapshotData) -> RelaxedC
 pub fn measure(
     model: &PowerLawDisk,
     d: &DustRun,
+    gas400: &[GasAtGrain],
     last_gas: &[GasAtGrain],
     r_trust: f64,
 ) -> ClaimSamples {
@@ -204,6 +209,9 @@ pub fn measure(
         ],
         claim15,
         dust_to_gas_max,
+        shape: Some(super::claim_shapes::measure(
+            model, d, gas400, last_gas, r_trust,
+        )),
     }
 }
 
@@ -447,20 +455,6 @@ pub fn checks(cx: &Context) -> Vec<Check> {
             (ratio_max / 10.0).ln().abs() <= f.ln(),
         )
     });
-    for (n, what) in [
-        ("claim8", "large grains in mu > 1 settle and accrete fast; pile-up of smaller grains (qualitative)"),
-        ("claim9", "dust-layer thickness not predictable (no number)"),
-        ("claim11-13", "1 m / 10 cm / 1 cm settling and pile-up (qualitative, Figs. 1-2)"),
-        ("claim16", "flared dust disk for s > 1 m and s < 10 um (qualitative thresholds)"),
-        ("claim19", "100 um self-similar settling at 150 AU (Fig. 5)"),
-        ("claim21", "1-10 cm grains oscillate about the midplane until damped"),
-        ("claim22", "intermediate sizes depleted at a given height (Fig. 2)"),
-    ] {
-        checks.push(not_assessable(
-            n.into(),
-            what,
-            "not turned into a number yet (reference/paper_reading.md sect. 4 names the quantity that would judge it)",
-        ));
-    }
+    checks.extend(super::claim_shapes::checks(cx));
     checks
 }

@@ -25,6 +25,7 @@
 //!   measured eta;
 //! - [`claims`]: the paper's claims, from primitives.
 
+pub mod claim_shapes;
 pub mod claims;
 pub mod coupling;
 pub mod disk_state;

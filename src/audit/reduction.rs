@@ -90,7 +90,7 @@ pub fn measure_run(
         coupling: coupling::measure(model, d, &at400),
         settling: settling::measure(model, d, &at400),
         drift: drift::measure(model, d)?,
-        claims: claims::measure(model, d, &last, r_trust),
+        claims: claims::measure(model, d, &at400, &last, r_trust),
         star_mass: verification::measure_star_mass(model, d, &first, &last),
     })
 }

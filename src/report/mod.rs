@@ -382,7 +382,7 @@ pub fn write(
             title: "Fig. 1: face-on dust density, low resolution".into(),
             paper: "Dust density contours, disk face-on, at the end of the low-resolution runs; one quadrant per grain size; a colour bar in g cm^-3 (reference/paper_reading.md, Fig. 1). Claims 10-15: 10 m no density increase; 1 m inner settling and pile-up; 10 cm efficient loss to the star; 1 cm strong enhancement; 1 mm outer disk depleted; 1 um indistinguishable from the initial distribution.",
             files: figures::fig1(out, &l)?,
-            checks: &["claim10", "claim11", "claim14", "claim15"],
+            checks: &["claim10", "claim11", "claim12", "claim13", "claim14", "claim15"],
         },
         Figure {
             title: "Fig. 2: edge-on dust density, low resolution".into(),
