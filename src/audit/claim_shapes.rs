@@ -98,10 +98,14 @@ fn rms(v: &[f64], ix: &[usize]) -> f64 {
     (ix.iter().map(|&i| v[i] * v[i]).sum::<f64>() / ix.len().max(1) as f64).sqrt()
 }
 
+/// [`rms`] over every element.
+fn rms_all(v: &[f64]) -> f64 {
+    rms(v, &(0..v.len()).collect::<Vec<_>>())
+}
+
 fn rms_interval(v: &[f64], seed: u64) -> Interval {
-    let all: Vec<usize> = (0..v.len()).collect();
     let (lo, hi) = bootstrap_interval(v.len(), REPS, seed, |ix| rms(v, ix));
-    (rms(v, &all), lo, hi)
+    (rms_all(v), lo, hi)
 }
 
 /// Measure one run (`gas400`, `last_gas`: the gas at each grain of
@@ -131,6 +135,10 @@ pub fn measure(
     let mass = |p: &super::snapshot_data::PhaseData, ix: &[usize]| -> f64 {
         ix.iter().map(|&i| p.mass[i]).sum()
     };
+    // Sigma_d(end) / Sigma_d(0) in [lo, hi), with its counting interval
+    let sigma_ratio = |i0: &[usize], i1: &[usize]| {
+        count_ratio(mass(last, i1), mass(first, i0), i1.len(), i0.len())
+    };
     let e4 = edges(4);
     let bands = e4
         .windows(2)
@@ -147,8 +155,8 @@ pub fn measure(
                 r_au: (w[0] / AU, w[1] / AU),
                 n: (i0.len(), i1.len()),
                 zrms_dust: rms_interval(&zd, seed(80 + b as u64)),
-                zrms_gas: rms(&zg, &(0..zg.len()).collect::<Vec<_>>()),
-                sigma_ratio: count_ratio(mass(last, &i1), mass(first, &i0), i1.len(), i0.len()),
+                zrms_gas: rms_all(&zg),
+                sigma_ratio: sigma_ratio(&i0, &i1),
                 above_h: (
                     above(first, &i0) as f64 / i0.len().max(1) as f64,
                     wilson(above(last, &i1), i1.len()),
@@ -178,11 +186,10 @@ pub fn measure(
             .map(|(&i, s)| last.vel[i][2] - s)
             .collect();
         let ratio = |ix: &[usize]| rms(&dev, ix) / rms(&settle, ix);
-        let all: Vec<usize> = (0..dev.len()).collect();
         let (lo, hi) = bootstrap_interval(dev.len(), REPS, seed(90), ratio);
         (
             Some((mu_ix.len(), rms_interval(&zd, seed(91)))),
-            Some((ratio(&all), lo, hi)),
+            Some((rms_all(&dev) / rms_all(&settle), lo, hi)),
         )
     } else {
         (None, None)
@@ -193,10 +200,7 @@ pub fn measure(
         .windows(2)
         .map(|w| {
             let (i0, i1) = (in_band(first, w[0], w[1]), in_band(last, w[0], w[1]));
-            (
-                (w[0] * w[1]).sqrt() / AU,
-                count_ratio(mass(last, &i1), mass(first, &i0), i1.len(), i0.len()),
-            )
+            ((w[0] * w[1]).sqrt() / AU, sigma_ratio(&i0, &i1))
         })
         .filter(|(_, r)| r.0.is_finite())
         .fold((f64::NAN, (f64::NAN, f64::NAN, f64::NAN)), |best, x| {
@@ -215,8 +219,7 @@ pub fn measure(
         (i0.len() >= 30 && i1.len() >= 30).then(|| {
             let z0: Vec<f64> = i0.iter().map(|&i| first.pos[i][2]).collect();
             let z1: Vec<f64> = i1.iter().map(|&i| last.pos[i][2]).collect();
-            let all = |v: &[f64]| (0..v.len()).collect::<Vec<_>>();
-            let (w0, w1) = (rms(&z0, &all(&z0)), rms(&z1, &all(&z1)));
+            let (w0, w1) = (rms_all(&z0), rms_all(&z1));
             let scaled = |v: &[f64], w: f64| {
                 let mut s: Vec<f32> = v.iter().map(|z| (z / w) as f32).collect();
                 s.sort_by(f32::total_cmp);

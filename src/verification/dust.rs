@@ -192,16 +192,21 @@ pub fn stokes_box(exp: &Experiment) -> Result<StokesBoxResult, RunError> {
     else {
         return Err(bad("needs a dusty_box setup with grains"));
     };
-    let Some(DragConfig {
-        law:
-            DragLawConfig::Physical {
-                convention,
-                mean_molecular_weight,
-                cross_section,
-            },
-        back_reaction: false,
-        ..
-    }) = exp.physics.drag
+    let Some(
+        drag @ DragConfig {
+            back_reaction: false,
+            ..
+        },
+    ) = exp.physics.drag
+    else {
+        return Err(bad("needs the physical drag law without back-reaction"));
+    };
+    // the law's constants in code units, as the engine reads the config
+    let crate::simulation::drag_step::DragLaw::Physical {
+        convention,
+        molecule_mass,
+        cross_section,
+    } = runner::drag_params_of(&drag).law
     else {
         return Err(bad("needs the physical drag law without back-reaction"));
     };
@@ -218,7 +223,7 @@ pub fn stokes_box(exp: &Experiment) -> Result<StokesBoxResult, RunError> {
             grain_density: grains.density,
             rho_gas,
             molecular_speed: convention.molecular_speed(sound_speed),
-            molecule_mass: mean_molecular_weight * crate::units::M_H_G / crate::units::MASS_G,
+            molecule_mass,
             cross_section,
         },
         dv0,
