@@ -86,10 +86,11 @@ else
 	  echo "== $$f"; $(BIN) verify $$f > $(OUT)/line.tmp || exit 1; \
 	  cat $(OUT)/line.tmp; cat $(OUT)/line.tmp >> $(OUT)/verification.txt.tmp; \
 	done; rm -f $(OUT)/line.tmp; mv $(OUT)/verification.txt.tmp $(OUT)/verification.txt
+	$(BIN) verification --reports $(OUT)
 	@echo "reproduce: redrawing the paper-resolution report from $(OUT)/paper/reduced (no run)"
 	$(BIN) report --profile paper --runs $(PAPER_RUNS) --reports $(OUT)
 	$(BIN) audit experiments/paper/drift_peak.yaml --profile paper --runs $(PAPER_RUNS) --reports $(OUT) --report-only --no-run
-	@echo "reproduce: report in $(OUT)/$(PROFILE)/index.html (and report.md), the paper's resolution in $(OUT)/paper/index.html; verification errors in $(OUT)/verification.txt"
+	@echo "reproduce: report in $(OUT)/$(PROFILE)/index.html (and report.md), the paper's resolution in $(OUT)/paper/index.html; verification errors in $(OUT)/verification.txt, figures in $(OUT)/verification/index.html"
 endif
 
 # headless Chromium renders the smoke report in the test suite; splash

@@ -412,3 +412,18 @@ phantom_export_sigma_map:
   value: 5.0e-2
   source: "issue 23 item 3: the sarracen surface density map (column projection of rho) of the exported relaxed smoke disk against dustsph's SPH map (report::maps::Field integrated over z), median over 8 logarithmic annuli 20-250 AU"
   reason: "the issue's bar, kept though far above what is measured (relaxed smoke disk: median 3e-4, worst annulus 7e-4; gas of the 1 mm smoke run, also judged: median 1.1e-2, worst 2.3e-2; the maps differ by their sampling, pixels against polar points and z quadrature, and where there is dust by their h, the dump's own-phase h against dustsph's raw h); a wrong umass or udist is off by orders of magnitude, a lost gas particle type by 100%. Against the mass-binned sigma_profile instead the same map differs by up to 20% per annulus at 1000 particles (particle noise), so the map, not the binning, is the reference"
+
+dustyshock_fraction_of_static:
+  value: 0.3333333333333333
+  source: "issue 34's bar for the strong-drag DUSTYSHOCK (K = 1000, dust-to-gas 1; Laibe & Price 2012a): at the finest resolution L1(rho_g + rho_d) at most a third of a state that does not move (the initial step at the particles' initial positions). Measured with the parcel drag: 1.68e-2 against 1.27e-1 at resolution 64 (0.13 of it); the pair drag at 32: 1.43e-1 against 1.26e-1"
+  reason: "the bar itself: a run must beat standing still by a wide margin to verify anything; the pair drag's viscosity h^2/t_s fails it, the parcel drag passes with a factor 2.5 to spare"
+
+convergence_order_shock_min:
+  value: 0.5
+  source: "the L1 error of a captured discontinuity falls at most at first order (LeVeque 2002, Finite Volume Methods for Hyperbolic Problems, sect. 8.7): SPH's viscosity spreads the shock over a fixed number of h. Measured over resolutions 16, 32, 64: the isothermal shock tube 0.68 (density) and 0.89 (velocity), the strong-drag dusty shock 0.77 and 0.78"
+  reason: "expected 1, measured 0.68-0.89 (the rarefaction's corners and the post-shock wiggles fall slower than the shock's width); a lower bound of 0.5 fails a scheme that does not converge (the pair drag at K = 1000 does not fall below the static state) while leaving room for the measured sub-first order"
+
+convergence_order_smooth:
+  value: 0.3
+  source: "issue 34's bar: measured orders within 0.3 of the expected 2 in smooth flow (the M4 kernel's O(h^2) smoothing error and the leapfrog's O(dt^2)). Measured over 16, 32, 64 cells per wavelength: the sound speed's observed order 1.87 (to an offset of 2.15e-2, the M4 lattice stiffness at eta = 1.2; fitted against c_s: 0.42), DUSTYWAVE K = 1 with the parcel drag: damping fitted 2.27 (the pair drag: 0.90 over 8-32)"
+  reason: "the bar itself. The sound wave's order is the observed order of three grids (Roache 1998), which measures convergence to the scheme's limit; that limit's offset from c_s is bounded separately by sound_wave_speed"

@@ -136,6 +136,18 @@ enum Command {
         #[arg(long, default_value = "reports")]
         reports: PathBuf,
     },
+    /// Run the verification suite's tests (the convergence studies at three
+    /// resolutions, DUSTYBOX, the settling column), draw each against its
+    /// exact answer and its errors against resolution, and write
+    /// `<reports>/verification/` (PNG, SVG, report.md, index.html).
+    Verification {
+        /// Directory holding experiments/verification/.
+        #[arg(long, default_value = ".")]
+        root: PathBuf,
+        /// Report directory.
+        #[arg(long, default_value = "reports")]
+        reports: PathBuf,
+    },
     /// Export a study for a batch system, or a snapshot for Phantom's tools.
     Export {
         #[command(subcommand)]
@@ -178,6 +190,11 @@ enum Command {
     Verify {
         /// Experiment YAML file (sound_wave, shock_tube or an orbiting disk).
         experiment: PathBuf,
+        /// Run it at each of these resolutions (lattice cells per unit
+        /// length or per wavelength, e.g. 16,32,64) and print the errors
+        /// and their fitted orders, instead of the one run.
+        #[arg(long, value_delimiter = ',')]
+        resolutions: Vec<usize>,
     },
     /// Summarise a snapshot.
     Inspect {
@@ -640,9 +657,28 @@ fn main() -> ExitCode {
         } => Study::load(&experiment, profile.as_deref())
             .map(|s| print!("{}", dustsph::config::check_report(&s)))
             .map_err(|e| e.to_string()),
-        Command::Verify { experiment } => Experiment::load(&experiment)
+        Command::Verify {
+            experiment,
+            resolutions,
+        } => Experiment::load(&experiment)
             .map_err(|e| e.to_string())
-            .and_then(|exp| dustsph::verification::report(&exp).map(|s| println!("{s}"))),
+            .and_then(|exp| {
+                if resolutions.is_empty() {
+                    dustsph::verification::report(&exp).map(|s| println!("{s}"))
+                } else {
+                    dustsph::verification::convergence::run(&exp, &resolutions)
+                        .map(|c| print!("{}", c.table()))
+                }
+            }),
+        Command::Verification { root, reports } => {
+            dustsph::report::verification::write(&reports, &root).map(|files| {
+                println!(
+                    "verification: {} files in {}",
+                    files.len(),
+                    reports.join("verification").display()
+                )
+            })
+        }
         Command::Inspect { snapshot } => snapshot::inspect(&snapshot).map(|s| print!("{s}")),
         Command::Bench {
             study,

@@ -144,6 +144,13 @@ fn write_file(path: &Path, sim: &Simulation, exp: &Experiment) -> hdf5::Result<(
     g.new_dataset_builder().with_data(&s).create("pair_s")?;
     let w: Vec<f64> = dp.pairs.iter().map(|q| q.w).collect();
     g.new_dataset_builder().with_data(&w).create("pair_w")?;
+    // the parcel scheme's per-grain rate and eps (written only with it)
+    if !dp.parcel.is_empty() {
+        let pc: Vec<f64> = dp.parcel.iter().flat_map(|&(a, b)| [a, b]).collect();
+        g.new_dataset_builder()
+            .with_data(&pc)
+            .create("pair_parcel")?;
+    }
     // the last: the candidates per list entry of the last density pass
     // (the block integrator's tree-degradation test reads it)
     let mut scalars = vec![
@@ -473,7 +480,14 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
         _ => None,
     };
     let step: Vec<u64> = g.dataset("step").and_then(|d| d.read_raw()).map_err(h)?;
-    let pairs = DragPairs {
+    let parcel: Vec<(f64, f64)> = match g.dataset("pair_parcel") {
+        Ok(d) => {
+            let v: Vec<f64> = d.read_raw().map_err(h)?;
+            v.chunks_exact(2).map(|c| (c[0], c[1])).collect()
+        }
+        Err(_) => Vec::new(),
+    };
+    let mut pairs = DragPairs {
         start: start.iter().map(|&x| x as usize).collect(),
         pairs: gas
             .iter()
@@ -484,7 +498,16 @@ fn read_file(path: &Path, sim: &mut Simulation, exp: &Experiment) -> Result<(), 
             .collect(),
         max_rate: sc[2],
         min_grain_size_cm: sc[3],
+        parcel,
+        gas_start: Vec::new(),
+        gas_pairs: Vec::new(),
     };
+    if !pairs.parcel.is_empty() {
+        if pairs.parcel.len() != pairs.start.len().saturating_sub(1) {
+            return Err("inconsistent pair array lengths".into());
+        }
+        pairs.build_gas_side(pairs.parcel.len());
+    }
     let n = p.pos.len();
     let lens = [
         p.vel.len(),

@@ -22,6 +22,7 @@ use crate::particles::{Particles, Phase, Vec3, NO_REGIME};
 use crate::physics::drag::exponential_pair::ExponentialPair;
 use crate::physics::drag::implicit_monaghan_1997::ImplicitMonaghan1997;
 use crate::physics::drag::law::{self, Convention, GrainState};
+use crate::physics::drag::parcel;
 use crate::physics::drag::slip::{self, Coupling, SlipStep};
 use crate::physics::drag::{pair, OneWayDenominator, PairScheme, PairState};
 use crate::physics::gravity;
@@ -60,6 +61,14 @@ pub enum DragScheme {
     Monaghan1997,
     /// Exact exponential decay per pair (Loren-Aguilar & Bate 2014).
     Exponential,
+    /// Each grain against the SPH gas velocity at its position and the gas
+    /// mass it displaces, exactly, the gas sharing the opposite impulse by
+    /// its kernel weights ([`crate::physics::drag::parcel`]): no drag
+    /// viscosity of order h^2 / t_s where t_s << h / c_s (the strong-drag
+    /// dusty shock). Operator-split like the pair schemes; with the
+    /// integrated coupling, which already relaxes each grain to the gas at
+    /// its position, it is the exact solution as `exponential`.
+    Parcel,
 }
 
 /// Sub-steps of each half-step drag operator.
@@ -238,6 +247,10 @@ struct DustDrag {
     regime: u8,
     garaud_mu: f64,
     relative_rate: f64,
+    /// The single grain's rate 1 / t_s against still gas.
+    rate: f64,
+    /// rho_d / rho_g at the grain (0 without back-reaction).
+    eps: f64,
 }
 
 /// The pairs of every dust particle, in particle order.
@@ -251,6 +264,15 @@ pub struct DragPairs {
     pub max_rate: f64,
     /// Smallest grain radius, cm (0 without physical grains).
     pub min_grain_size_cm: f64,
+    /// [`DragScheme::Parcel`]: each particle's single-grain rate and its
+    /// rho_d / rho_g (0 for gas and for grains without pairs).
+    pub parcel: Vec<(f64, f64)>,
+    /// [`DragScheme::Parcel`] with back-reaction, the pairs by gas
+    /// particle: `gas_pairs[gas_start[b]..gas_start[b + 1]]` are the
+    /// (dust particle, pair index) of gas particle b, in dust order.
+    pub gas_start: Vec<usize>,
+    /// See `gas_start`.
+    pub gas_pairs: Vec<(u32, u32)>,
 }
 
 /// What the build needs besides the particles.
@@ -314,11 +336,19 @@ impl DragPairs {
             .zip(per.par_iter())
             .with_min_len(16)
             .for_each(|(dst, (_, v))| dst.copy_from_slice(v));
+        let parcel_scheme = dp.scheme == DragScheme::Parcel;
         let mut out = DragPairs {
             start,
             pairs,
             max_rate: 0.0,
             min_grain_size_cm: f64::INFINITY,
+            parcel: if parcel_scheme {
+                vec![(0.0, 0.0); n]
+            } else {
+                Vec::new()
+            },
+            gas_start: Vec::new(),
+            gas_pairs: Vec::new(),
         };
         for (&i, (d, _)) in grains.iter().zip(&per) {
             p.rho_other[i] = d.rho_gas;
@@ -326,6 +356,9 @@ impl DragPairs {
             p.reynolds[i] = d.reynolds;
             p.drag_regime[i] = d.regime;
             p.garaud_mu[i] = d.garaud_mu;
+            if parcel_scheme {
+                out.parcel[i] = (d.rate, d.eps);
+            }
             out.max_rate = out.max_rate.max(d.relative_rate);
             if p.grain_size[i] > 0.0 {
                 out.min_grain_size_cm = out
@@ -345,7 +378,34 @@ impl DragPairs {
         if !out.min_grain_size_cm.is_finite() {
             out.min_grain_size_cm = 0.0;
         }
+        if parcel_scheme && dp.back_reaction {
+            out.build_gas_side(n);
+        }
         out
+    }
+
+    /// The transpose of the pairs, by gas particle, each gas particle's in
+    /// dust order (a counting sort over the pairs in their order: the same
+    /// for any thread count).
+    pub fn build_gas_side(&mut self, n: usize) {
+        let mut count = vec![0usize; n + 1];
+        for pr in &self.pairs {
+            count[pr.gas as usize + 1] += 1;
+        }
+        for b in 0..n {
+            count[b + 1] += count[b];
+        }
+        let mut next = count.clone();
+        let mut gas_pairs = vec![(0u32, 0u32); self.pairs.len()];
+        for i in 0..n {
+            for k in self.start[i]..self.start[i + 1] {
+                let b = self.pairs[k].gas as usize;
+                gas_pairs[next[b]] = (i as u32, k as u32);
+                next[b] += 1;
+            }
+        }
+        self.gas_start = count;
+        self.gas_pairs = gas_pairs;
     }
 
     /// Sub-steps for a drag operator of length `dt`.
@@ -390,9 +450,76 @@ impl DragPairs {
             match dp.scheme {
                 DragScheme::Monaghan1997 => self.sweep::<ImplicitMonaghan1997>(vel, mass, ds, dp),
                 DragScheme::Exponential => self.sweep::<ExponentialPair>(vel, mass, ds, dp),
+                DragScheme::Parcel => self.sweep_parcel(vel, mass, |_| ds, dp),
             }
         }
         n
+    }
+
+    /// [`DragScheme::Parcel`] over one sub-step of `ds(i)` for each dust
+    /// particle i (0: untouched): every grain's kick from the velocities at
+    /// the sub-step's start (a gather over its pairs, in parallel), then,
+    /// with back-reaction, each gas particle's share of the opposite
+    /// impulses (a gather over its pairs in dust order). Each pair's
+    /// momentum is conserved to round-off; the result does not depend on
+    /// the thread count.
+    fn sweep_parcel<D: Fn(usize) -> f64 + Sync>(
+        &self,
+        vel: &mut [Vec3],
+        mass: &[f64],
+        ds: D,
+        dp: &DragParams,
+    ) {
+        let n_dust = self.start.len() - 1;
+        let v: &[Vec3] = vel;
+        // each grain's velocity change and 1 / sum w (the weights' normaliser)
+        let kicks: Vec<(Vec3, f64)> = (0..n_dust)
+            .into_par_iter()
+            .with_min_len(256)
+            .map(|i| {
+                let pairs = &self.pairs[self.start[i]..self.start[i + 1]];
+                let dt = if pairs.is_empty() { 0.0 } else { ds(i) };
+                if dt <= 0.0 {
+                    return (Vec3::zeros(), 0.0);
+                }
+                let (mut w_sum, mut wv) = (0.0, Vec3::zeros());
+                for pr in pairs {
+                    w_sum += pr.w;
+                    wv += v[pr.gas as usize] * pr.w;
+                }
+                if w_sum <= 0.0 {
+                    return (Vec3::zeros(), 0.0);
+                }
+                let (rate, eps) = self.parcel[i];
+                (
+                    parcel::grain_kick(v[i], wv / w_sum, rate, eps, dt),
+                    1.0 / w_sum,
+                )
+            })
+            .collect();
+        let gas_dv: Vec<Vec3> = if dp.back_reaction {
+            (0..n_dust)
+                .into_par_iter()
+                .with_min_len(256)
+                .map(|b| {
+                    let mut p_b = Vec3::zeros();
+                    for &(i, k) in &self.gas_pairs[self.gas_start[b]..self.gas_start[b + 1]] {
+                        let (dv, inv_w) = kicks[i as usize];
+                        // the pair's share of the grain's impulse, opposite
+                        p_b -= dv * (mass[i as usize] * self.pairs[k as usize].w * inv_w);
+                    }
+                    p_b / mass[b]
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        for (i, (dv, _)) in kicks.iter().enumerate() {
+            vel[i] += dv;
+        }
+        for (b, dv) in gas_dv.iter().enumerate() {
+            vel[b] += dv;
+        }
     }
 
     /// Block timesteps: integrate each dust particle's pairs over its own
@@ -415,6 +542,18 @@ impl DragPairs {
                 self.sweep_per_dust::<ImplicitMonaghan1997>(vel, mass, dt, dp)
             }
             DragScheme::Exponential => self.sweep_per_dust::<ExponentialPair>(vel, mass, dt, dp),
+            DragScheme::Parcel => {
+                // the step's sub-steps are those of the stiffest grain woken
+                let n = (0..self.start.len() - 1)
+                    .filter(|&i| dt[i] > 0.0 && self.start[i + 1] > self.start[i])
+                    .map(|i| self.substeps(dt[i], dp))
+                    .max()
+                    .unwrap_or(0);
+                for _ in 0..n {
+                    self.sweep_parcel(vel, mass, |i| dt[i] / n as f64, dp);
+                }
+                n
+            }
         }
     }
 
@@ -621,7 +760,7 @@ impl DragPairs {
         dp: &DragParams,
     ) -> (SlipStep, u32) {
         match dp.scheme {
-            DragScheme::Exponential => (slip::exact(c, u0, dt), 1),
+            DragScheme::Exponential | DragScheme::Parcel => (slip::exact(c, u0, dt), 1),
             DragScheme::Monaghan1997 => {
                 let n = self.substeps_of(p, i, dt, dp);
                 (slip::backward_euler(c, u0, dt, n), n)
@@ -982,6 +1121,12 @@ fn dust_pairs(
             regime,
             garaud_mu,
             relative_rate,
+            rate,
+            eps: if dp.back_reaction && rho_g > 0.0 {
+                rho_d / rho_g
+            } else {
+                0.0
+            },
         },
         pairs,
     )

@@ -1,6 +1,7 @@
 //! Measurements of the dusty-gas verification problems against their
 //! exact answers: DUSTYBOX, DUSTYWAVE, DUSTYSHOCK and the terminal velocity.
 
+use super::figure::{Panel, Series, Style};
 use crate::analysis;
 use crate::analytic::dustybox::DustyBox as ExactBox;
 use crate::analytic::dustywave::DustyWave as Dispersion;
@@ -27,7 +28,7 @@ fn constant_k(exp: &Experiment) -> Result<(f64, bool), RunError> {
 }
 
 /// Result of DUSTYBOX.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct DustyBoxResult {
     /// Largest |v_x - v_exact| over particles and steps, over |dv0|.
     pub max_velocity_error: f64,
@@ -47,6 +48,8 @@ pub struct DustyBoxResult {
     pub steps: u64,
     /// Drag sub-steps per half step (last step).
     pub substeps: u32,
+    /// Mean gas and dust velocities against time, and the exact decay.
+    pub panels: Vec<Panel>,
 }
 
 struct BoxRecorder {
@@ -58,6 +61,8 @@ struct BoxRecorder {
     max_err: f64,
     max_err_discrete: f64,
     max_dp: f64,
+    /// (t, mean v_x of the gas, of the dust) after each step.
+    series: Vec<[f64; 3]>,
 }
 
 impl BoxRecorder {
@@ -65,6 +70,14 @@ impl BoxRecorder {
         let (vg, vd) = self.exact.velocities(sim.time);
         let (vg2, vd2) = self.discrete.velocities(sim.time);
         let p = &sim.particles;
+        let mean = |ph: Phase| {
+            let (s, n) = (0..p.len())
+                .filter(|&i| p.phase[i] == ph)
+                .fold((0.0, 0usize), |(s, n), i| (s + p.vel[i][0], n + 1));
+            s / n.max(1) as f64
+        };
+        self.series
+            .push([sim.time, mean(Phase::Gas), mean(Phase::Dust)]);
         for i in 0..p.len() {
             let gas = p.phase[i] == Phase::Gas;
             let ve = if gas { vg } else { vd };
@@ -126,10 +139,26 @@ pub fn dusty_box(exp: &Experiment) -> Result<DustyBoxResult, RunError> {
         max_err: 0.0,
         max_err_discrete: 0.0,
         max_dp: 0.0,
+        series: Vec::new(),
     };
+    rec.record(&sim);
     let dt = sim.dt_next;
     sim.run_until(exp.integrator.t_end, &mut [&mut rec])?;
+    let col = |k: usize| rec.series.iter().map(|r| r[k]).collect::<Vec<f64>>();
+    let t_end = exp.integrator.t_end;
+    let panels = vec![Panel::new(
+        "DUSTYBOX: mean velocities",
+        "t [code]",
+        "v_x [code]",
+        vec![
+            Series::new("SPH gas", col(0), col(1), Style::Points),
+            Series::new("SPH dust", col(0), col(2), Style::Points),
+            Series::curve("exact gas", (0.0, t_end), 200, |t| exact.velocities(t).0),
+            Series::curve("exact dust", (0.0, t_end), 200, |t| exact.velocities(t).1),
+        ],
+    )];
     Ok(DustyBoxResult {
+        panels,
         max_velocity_error: rec.max_err,
         max_velocity_error_discrete: rec.max_err_discrete,
         rate_factor,
@@ -316,7 +345,7 @@ pub fn terminal_velocity(exp: &Experiment) -> Result<TerminalVelocityResult, Run
 }
 
 /// Result of DUSTYWAVE.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct DustyWaveResult {
     /// Exact rate s of the least-damped mode (continuum sound speed).
     pub exact: Complex<f64>,
@@ -333,6 +362,9 @@ pub struct DustyWaveResult {
     pub damping_error_discrete: f64,
     /// Phase-speed error against the discrete-SPH rate.
     pub speed_error_discrete: f64,
+    /// The gas-velocity mode's log amplitude and phase against time,
+    /// measured and exact.
+    pub panels: Vec<Panel>,
 }
 
 struct ModeRecorder {
@@ -401,7 +433,46 @@ pub fn dusty_wave(exp: &Experiment) -> Result<DustyWaveResult, RunError> {
     .map(|m| m.s)
     .unwrap_or(Complex::new(f64::NAN, f64::NAN));
     let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    let t_end = rec.t.last().copied().unwrap_or(0.0);
+    let (a0, ph) = (rec.log_amp[0], analysis::unwrap_phase(&rec.phase));
+    let ph0 = ph[0];
+    let (s_exact, s_disc) = (mode.s, disc);
+    let dashed = |c: Series| Series {
+        style: Style::Dashed,
+        ..c
+    };
+    let panels = vec![
+        Panel::new(
+            "DUSTYWAVE: gas-velocity mode amplitude",
+            "t [code]",
+            "ln |v_g mode| [code]",
+            vec![
+                Series::new("SPH", rec.t.clone(), rec.log_amp.clone(), Style::Points),
+                Series::curve("exact (dispersion relation)", (0.0, t_end), 64, |t| {
+                    a0 + s_exact.re * t
+                }),
+                dashed(Series::curve("discrete-SPH c", (0.0, t_end), 64, |t| {
+                    a0 + s_disc.re * t
+                })),
+            ],
+        ),
+        Panel::new(
+            "DUSTYWAVE: gas-velocity mode phase",
+            "t [code]",
+            "phase [rad]",
+            vec![
+                Series::new("SPH", rec.t.clone(), ph, Style::Points),
+                Series::curve("exact (dispersion relation)", (0.0, t_end), 64, |t| {
+                    ph0 + s_exact.im * t
+                }),
+                dashed(Series::curve("discrete-SPH c", (0.0, t_end), 64, |t| {
+                    ph0 + s_disc.im * t
+                })),
+            ],
+        ),
+    ];
     Ok(DustyWaveResult {
+        panels,
         exact: mode.s,
         exact_discrete: disc,
         measured,
@@ -413,7 +484,7 @@ pub fn dusty_wave(exp: &Experiment) -> Result<DustyWaveResult, RunError> {
 }
 
 /// Result of DUSTYSHOCK.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct DustyShockResult {
     /// Mean |rho_g + rho_d - exact| / rho_total,L over gas particles with |x| < 0.4.
     pub l1_density: f64,
@@ -426,6 +497,9 @@ pub struct DustyShockResult {
     pub l1_velocity_static: f64,
     /// Particles compared.
     pub compared: usize,
+    /// Total density and velocities against x, the particles and the
+    /// strong-drag limit's solution.
+    pub panels: Vec<Panel>,
 }
 
 /// Run DUSTYSHOCK and compare the total density at the gas particles with
@@ -446,6 +520,12 @@ pub fn dusty_shock(exp: &Experiment) -> Result<DustyShockResult, RunError> {
         ));
     };
     let mut sim = runner::build(exp)?;
+    // the state that does not move: each particle where it was laid, with
+    // its side's initial density and no velocity
+    let x0: Vec<f64> = (0..sim.particles.len())
+        .filter(|&i| sim.particles.phase[i] == Phase::Gas)
+        .map(|i| sim.particles.pos[i][0])
+        .collect();
     sim.run_until(exp.integrator.t_end, &mut [])?;
     let f = 1.0 + dust_to_gas;
     let exact = IsothermalRiemann::solve(
@@ -462,13 +542,21 @@ pub fn dusty_shock(exp: &Experiment) -> Result<DustyShockResult, RunError> {
     let t = sim.time;
     let c_eff = c / f.sqrt();
     let p = &sim.particles;
-    let (mut dr, mut dv, mut dr0, mut dv0, mut n) = (0.0, 0.0, 0.0, 0.0, 0usize);
+    let (mut dr, mut dv, mut n) = (0.0, 0.0, 0usize);
     for i in (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas) {
         let x = p.pos[i][0];
         if x.abs() < 0.4 {
             let s = exact.sample(x / t);
             dr += (p.rho[i] + p.rho_other[i] - s.rho).abs();
             dv += (p.vel[i][0] - s.u).abs();
+            n += 1;
+        }
+    }
+    // the static state over the gas particles laid in |x| < 0.4
+    let (mut dr0, mut dv0, mut n0) = (0.0, 0.0, 0usize);
+    for &x in &x0 {
+        if x.abs() < 0.4 {
+            let s = exact.sample(x / t);
             let rho_static = if x < 0.0 {
                 rho_left * f
             } else {
@@ -476,16 +564,40 @@ pub fn dusty_shock(exp: &Experiment) -> Result<DustyShockResult, RunError> {
             };
             dr0 += (rho_static - s.rho).abs();
             dv0 += s.u.abs();
-            n += 1;
+            n0 += 1;
         }
     }
-    let nf = n as f64;
+    let (nf, n0f) = (n as f64, n0 as f64);
+    let set = |phase: Phase, with_rho: bool| -> Vec<[f64; 3]> {
+        (0..p.len())
+            .filter(|&i| p.phase[i] == phase)
+            .map(|i| {
+                let rho = if with_rho {
+                    p.rho[i] + p.rho_other[i]
+                } else {
+                    f64::NAN
+                };
+                [p.pos[i][0], rho, p.vel[i][0]]
+            })
+            .collect()
+    };
+    let panels = super::tube_panels(
+        "DUSTYSHOCK, K = 1000",
+        t,
+        &[
+            ("SPH gas", set(Phase::Gas, true)),
+            ("SPH dust", set(Phase::Dust, false)),
+        ],
+        &exact,
+        "rho_g + rho_d [code]",
+    );
     Ok(DustyShockResult {
         l1_density: dr / nf / (rho_left * f),
         l1_velocity: dv / nf / c_eff,
-        l1_density_static: dr0 / nf / (rho_left * f),
-        l1_velocity_static: dv0 / nf / c_eff,
+        l1_density_static: dr0 / n0f / (rho_left * f),
+        l1_velocity_static: dv0 / n0f / c_eff,
         compared: n,
+        panels,
     })
 }
 

@@ -1,8 +1,10 @@
 //! Measurements of the verification experiments against their exact
 //! answers. Tests assert on these numbers; `dustsph verify` prints them.
 
+pub mod convergence;
 pub mod disk_drift;
 pub mod dust;
+pub mod figure;
 pub mod stored_slip;
 
 use crate::analysis;
@@ -25,7 +27,7 @@ pub(crate) fn upper_median(mut v: Vec<f64>) -> f64 {
 }
 
 /// Result of the sound-wave test.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct SoundWaveResult {
     /// Measured phase speed.
     pub speed: f64,
@@ -37,6 +39,8 @@ pub struct SoundWaveResult {
     /// root of the ratio of the SPH acceleration of the initial
     /// displacement to the continuum one (the lattice-sum "stiffness").
     pub discrete_speed: f64,
+    /// The v_x mode's phase against time, measured and exact.
+    pub panels: Vec<figure::Panel>,
 }
 
 struct PhaseRecorder {
@@ -89,16 +93,38 @@ pub fn sound_wave(exp: &Experiment) -> Result<SoundWaveResult, RunError> {
     let ph = analysis::unwrap_phase(&rec.phase);
     let (slope, _) = analysis::linear_fit(&rec.t, &ph);
     let speed = -slope / SoundWave::K;
+    let discrete_speed = sound_speed * stiffness.sqrt();
+    let t_end = rec.t.last().copied().unwrap_or(0.0);
+    let ph0 = ph.first().copied().unwrap_or(0.0);
+    let k = SoundWave::K;
+    let panels = vec![figure::Panel::new(
+        "sound wave: phase of the v_x mode",
+        "t [code]",
+        "phase [rad]",
+        vec![
+            figure::Series::new("SPH", rec.t.clone(), ph, figure::Style::Points),
+            figure::Series::curve("exact, c_s", (0.0, t_end), 64, |t| {
+                ph0 - k * sound_speed * t
+            }),
+            figure::Series {
+                style: figure::Style::Dashed,
+                ..figure::Series::curve("discrete-SPH c", (0.0, t_end), 64, |t| {
+                    ph0 - k * discrete_speed * t
+                })
+            },
+        ],
+    )];
     Ok(SoundWaveResult {
         speed,
         exact: sound_speed,
         relative_error: (speed - sound_speed).abs() / sound_speed,
-        discrete_speed: sound_speed * stiffness.sqrt(),
+        discrete_speed,
+        panels,
     })
 }
 
 /// Result of the shock-tube test.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct ShockTubeResult {
     /// Mean |rho - rho_exact| over particles with |x| < 0.4, divided by
     /// the left density.
@@ -107,6 +133,66 @@ pub struct ShockTubeResult {
     pub l1_velocity: f64,
     /// Particles compared.
     pub compared: usize,
+    /// Density and velocity against x, the particles and the exact solution.
+    pub panels: Vec<figure::Panel>,
+}
+
+/// The density and velocity panels of a tube at time `t`: the particles
+/// `(x, rho, v)` (of each named set) and the exact solution's curves.
+pub fn tube_panels(
+    name: &str,
+    t: f64,
+    sets: &[(&str, Vec<[f64; 3]>)],
+    exact: &IsothermalRiemann,
+    rho_label: &str,
+) -> Vec<figure::Panel> {
+    let span = (-1.0, 1.0);
+    let n = 801;
+    let col = |v: &Vec<[f64; 3]>, k: usize| v.iter().map(|r| r[k]).collect::<Vec<f64>>();
+    let mut rho = Vec::new();
+    let mut vel = Vec::new();
+    for (label, v) in sets {
+        if v.iter().any(|r| r[1].is_finite()) {
+            rho.push(figure::Series::new(
+                label,
+                col(v, 0),
+                col(v, 1),
+                figure::Style::Points,
+            ));
+        }
+        vel.push(figure::Series::new(
+            label,
+            col(v, 0),
+            col(v, 2),
+            figure::Style::Points,
+        ));
+    }
+    // the exact solution in |x| < 0.5, where the mirrored interface's
+    // waves have not arrived
+    let inside = |x: f64| x.abs() <= 0.5;
+    let ex = |f: &dyn Fn(f64) -> f64| {
+        let mut c = figure::Series::curve("exact", span, n, f);
+        let keep: Vec<usize> = (0..c.x.len()).filter(|&k| inside(c.x[k])).collect();
+        c.x = keep.iter().map(|&k| c.x[k]).collect();
+        c.y = keep.iter().map(|&k| c.y[k]).collect();
+        c
+    };
+    rho.push(ex(&|x| exact.sample(x / t).rho));
+    vel.push(ex(&|x| exact.sample(x / t).u));
+    vec![
+        figure::Panel::new(
+            &format!("{name}: density, t = {t:.2}"),
+            "x [code]",
+            rho_label,
+            rho,
+        ),
+        figure::Panel::new(
+            &format!("{name}: velocity, t = {t:.2}"),
+            "x [code]",
+            "v_x [code]",
+            vel,
+        ),
+    ]
 }
 
 /// Run the shock tube and compare with the exact isothermal solution.
@@ -144,10 +230,14 @@ pub fn shock_tube(exp: &Experiment) -> Result<ShockTubeResult, RunError> {
             n += 1;
         }
     }
+    let pts: Vec<[f64; 3]> = (0..p.len())
+        .map(|i| [p.pos[i][0], p.rho[i], p.vel[i][0]])
+        .collect();
     Ok(ShockTubeResult {
         l1_density: dr / n as f64 / rho_left,
         l1_velocity: du / n as f64 / c,
         compared: n,
+        panels: tube_panels("shock tube", t, &[("SPH gas", pts)], &exact, "rho [code]"),
     })
 }
 

@@ -40,11 +40,21 @@ fn dusty_runs_are_bitwise_identical_on_one_and_two_threads() {
     // the dusty wave: drag with back-reaction (serial pair sweep) plus the
     // hydro passes; the dusty shock with back-reaction off would sweep in
     // parallel, so run the wave both ways
-    for back_reaction in [true, false] {
+    // and the parcel drag (grains in parallel, then each gas particle's
+    // share gathered in dust order) both ways
+    use dustsph::simulation::drag_step::DragScheme;
+    for (back_reaction, scheme) in [
+        (true, DragScheme::Monaghan1997),
+        (false, DragScheme::Monaghan1997),
+        (true, DragScheme::Parcel),
+        (false, DragScheme::Parcel),
+    ] {
         let run = |threads: usize| {
             on_threads(threads, || {
                 let mut e = experiment("experiments/verification/dustywave.yaml");
-                e.physics.drag.as_mut().unwrap().back_reaction = back_reaction;
+                let d = e.physics.drag.as_mut().unwrap();
+                d.back_reaction = back_reaction;
+                d.scheme = scheme;
                 let mut sim = runner::build(&e).unwrap();
                 sim.run_until(0.1, &mut []).unwrap();
                 sim
@@ -55,7 +65,7 @@ fn dusty_runs_are_bitwise_identical_on_one_and_two_threads() {
         assert_eq!(a.step, b.step);
         assert!(
             state_bits(&a) == state_bits(&b),
-            "back-reaction {back_reaction}: 1- and 2-thread runs differ"
+            "back-reaction {back_reaction}, {scheme:?}: 1- and 2-thread runs differ"
         );
     }
 }

@@ -1,13 +1,7 @@
-//! DUSTYSHOCK at K = 1000. What this suite can claim: the strongly coupled
-//! shock tube with back-reaction conserves momentum to round-off.
-//!
-//! What it cannot claim (measured, see the issue note and `dustsph verify
-//! experiments/verification/dustyshock.yaml`): agreement with the
-//! strong-drag limit. At h/(c_s t_s) = 75 the two-fluid scheme is
-//! over-damped, L1(rho_g + rho_d)/rho_L = 0.143 against 0.127 for a state
-//! that does not move at all, and dropping the dust's drag kick scores
-//! better (0.116), so an L1 bound here could not fail with the physics
-//! broken and is not asserted.
+//! DUSTYSHOCK at K = 1000: the strongly coupled shock tube with
+//! back-reaction (the parcel drag) conserves momentum to round-off. Its
+//! agreement with the strong-drag limit, and its convergence, are
+//! tests/suite/convergence.rs's.
 use crate::common::{experiment, tol};
 use dustsph::runner;
 

@@ -7,6 +7,7 @@ mod common;
 mod analytic_disk;
 mod block_timesteps;
 mod config_errors;
+mod convergence;
 mod determinism;
 mod disk_diagnostics;
 mod disk_ics;

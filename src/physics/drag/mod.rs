@@ -14,6 +14,7 @@ pub mod exponential_pair;
 pub mod implicit_monaghan_1997;
 pub mod law;
 pub mod pair;
+pub mod parcel;
 pub mod slip;
 
 use crate::particles::Vec3;

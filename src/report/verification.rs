@@ -1,0 +1,484 @@
+//! `dustsph verification`: the verification tests drawn against their
+//! exact answers, and their errors against resolution, into
+//! `<reports>/verification/` (PNG and SVG per figure, `report.md`,
+//! `index.html`).
+//!
+//! Each test runs its experiment file from `experiments/verification/`: the
+//! convergence studies at three resolutions (the figure of the test is the
+//! finest), DUSTYBOX and the settling column at the file's own.
+
+use super::figures::register_font;
+use crate::config::Experiment;
+use crate::verification::convergence::{self, Convergence};
+use crate::verification::figure::{Panel, Series, Style};
+use crate::verification::{dust, figure};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+const FONT: &str = "sans-serif";
+
+/// A convergence study of the suite: its file, resolutions, the errors
+/// drawn and the order expected of them, with its source.
+struct Study {
+    file: &'static str,
+    resolutions: &'static [usize],
+    drawn: &'static [usize],
+    expected: f64,
+    why: &'static str,
+}
+
+const STUDIES: &[Study] = &[
+    Study {
+        file: "soundwave.yaml",
+        resolutions: &[16, 32, 64],
+        drawn: &[0],
+        expected: 2.0,
+        why: "smooth flow: the kernel's O(h^2) and the leapfrog's O(dt^2); the speed converges at it to an offset, the M4 lattice stiffness at eta = 1.2 (the observed order of the finest three, Roache 1998)",
+    },
+    Study {
+        file: "shocktube.yaml",
+        resolutions: &[16, 32, 64],
+        drawn: &[0, 1],
+        expected: 1.0,
+        why: "a captured discontinuity converges at most at first order in L1 (LeVeque 2002, sect. 8.7)",
+    },
+    Study {
+        file: "dustyshock.yaml",
+        resolutions: &[16, 32, 64],
+        drawn: &[0, 1],
+        expected: 1.0,
+        why: "as the shock tube: the strong-drag limit is a single isothermal gas with c_s / sqrt(1 + eps) (Laibe & Price 2012a)",
+    },
+    Study {
+        file: "dustywave_parcel.yaml",
+        resolutions: &[16, 32, 64],
+        drawn: &[0, 1],
+        expected: 2.0,
+        why: "smooth flow; the phase speed converges to the gas's lattice offset, as the sound wave's",
+    },
+    Study {
+        file: "dustywave.yaml",
+        resolutions: &[8, 16, 32],
+        drawn: &[0, 1],
+        expected: 2.0,
+        why: "smooth flow; the pair drag's damping converges at first order only (the parcel drag's at second)",
+    },
+];
+
+fn err<E: std::fmt::Debug>(e: E) -> String {
+    format!("{e:?}")
+}
+
+/// `(lo, hi)` of the finite values of `v` (positive ones on a log axis),
+/// padded by 5% (a decade's 5% on a log axis).
+fn range(v: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for x in v.filter(|x| x.is_finite() && (!log || *x > 0.0)) {
+        lo = lo.min(x);
+        hi = hi.max(x);
+    }
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    if log {
+        let (a, b) = (lo.log10(), hi.log10().max(lo.log10() + 0.1));
+        let pad = 0.05 * (b - a);
+        return (10f64.powf(a - pad), 10f64.powf(b + pad));
+    }
+    let pad = 0.05 * (hi - lo).max(1e-12 * hi.abs().max(1.0));
+    (lo - pad, hi + pad)
+}
+
+/// Labelled points of a log axis over `(lo, hi)`: 1, 2 and 5 times the
+/// powers of ten inside it, and the ends where that leaves fewer than three.
+fn log_keys((lo, hi): (f64, f64)) -> Vec<f64> {
+    let mut k = Vec::new();
+    let (a, b) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+    for e in a..=b {
+        for m in [1.0, 2.0, 5.0] {
+            let v = m * 10f64.powi(e);
+            if v >= lo && v <= hi {
+                k.push(v);
+            }
+        }
+    }
+    if k.len() < 3 {
+        k.push(lo);
+        k.push(hi);
+        k.sort_by(f64::total_cmp);
+    }
+    k
+}
+
+fn colour(k: usize) -> RGBColor {
+    const C: [RGBColor; 6] = [
+        RGBColor(31, 119, 180),
+        RGBColor(214, 39, 40),
+        RGBColor(44, 160, 44),
+        RGBColor(148, 103, 189),
+        RGBColor(255, 127, 14),
+        RGBColor(23, 190, 207),
+    ];
+    C[k % C.len()]
+}
+
+/// One panel into `area`.
+fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &Panel) -> Result<(), String> {
+    let xs = range(p.series.iter().flat_map(|s| s.x.iter().copied()), p.log);
+    let ys = range(p.series.iter().flat_map(|s| s.y.iter().copied()), p.log);
+    let mut b = ChartBuilder::on(area);
+    b.caption(&p.title, (FONT, 16))
+        .margin(12)
+        .x_label_area_size(42)
+        .y_label_area_size(70);
+    // the colour of each series: an exact curve takes the colour of the
+    // measurement before it where one is, so that the pair reads as one
+    let mut colours = Vec::with_capacity(p.series.len());
+    let mut k_meas = 0;
+    for s in &p.series {
+        match s.style {
+            Style::Points => {
+                colours.push(colour(k_meas));
+                k_meas += 1;
+            }
+            Style::Line => colours.push(BLACK),
+            Style::Dashed => colours.push(RGBColor(120, 120, 120)),
+        }
+    }
+    macro_rules! body {
+        ($chart:expr) => {{
+            let mut chart = $chart;
+            chart
+                .configure_mesh()
+                .x_desc(p.x_label.as_str())
+                .y_desc(p.y_label.as_str())
+                .label_style((FONT, 12))
+                .axis_desc_style((FONT, 13))
+                .draw()
+                .map_err(err)?;
+            for (s, &c) in p.series.iter().zip(&colours) {
+                let pts: Vec<(f64, f64)> =
+                    s.x.iter()
+                        .zip(&s.y)
+                        .filter(|(x, y)| {
+                            x.is_finite() && y.is_finite() && (!p.log || (**x > 0.0 && **y > 0.0))
+                        })
+                        .map(|(&x, &y)| (x, y))
+                        .collect();
+                match s.style {
+                    Style::Points => {
+                        let r = if pts.len() > 2000 { 1 } else { 3 };
+                        chart
+                            .draw_series(
+                                pts.iter().map(|&q| Circle::new(q, r, c.mix(0.6).filled())),
+                            )
+                            .map_err(err)?
+                            .label(s.label.clone())
+                            .legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
+                    }
+                    Style::Line => {
+                        chart
+                            .draw_series(std::iter::once(PathElement::new(pts, c.stroke_width(2))))
+                            .map_err(err)?
+                            .label(s.label.clone())
+                            .legend(move |(x, y)| {
+                                PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                            });
+                    }
+                    Style::Dashed => {
+                        chart
+                            .draw_series(DashedLineSeries::new(pts, 6, 4, c.stroke_width(2)))
+                            .map_err(err)?
+                            .label(s.label.clone())
+                            .legend(move |(x, y)| {
+                                PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1))
+                            });
+                    }
+                }
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .label_font((FONT, 12))
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .draw()
+                .map_err(err)?;
+        }};
+    }
+    if p.log {
+        let xk = log_keys(xs);
+        let yk = log_keys(ys);
+        body!(b
+            .build_cartesian_2d(
+                (xs.0..xs.1).log_scale().with_key_points(xk),
+                (ys.0..ys.1).log_scale().with_key_points(yk)
+            )
+            .map_err(err)?);
+    } else {
+        body!(b.build_cartesian_2d(xs.0..xs.1, ys.0..ys.1).map_err(err)?);
+    }
+    Ok(())
+}
+
+fn draw_all<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: &[Panel],
+) -> Result<(), String> {
+    root.fill(&WHITE).map_err(err)?;
+    let areas = root.split_evenly((1, panels.len().max(1)));
+    for (a, p) in areas.iter().zip(panels) {
+        draw_panel(a, p)?;
+    }
+    Ok(())
+}
+
+/// `panels` side by side into `<dir>/<stem>.png` and `.svg` (each written
+/// beside its name, then renamed).
+pub fn draw(dir: &Path, stem: &str, panels: &[Panel]) -> Result<Vec<PathBuf>, String> {
+    register_font();
+    let size = (560 * panels.len().max(1) as u32, 460);
+    let mut out = Vec::new();
+    for ext in ["png", "svg"] {
+        let path = dir.join(format!("{stem}.{ext}"));
+        let tmp = dir.join(format!(".{stem}.{}.tmp.{ext}", std::process::id()));
+        if ext == "png" {
+            let root = BitMapBackend::new(&tmp, size).into_drawing_area();
+            draw_all(&root, panels)?;
+            root.present().map_err(err)?;
+        } else {
+            let root = SVGBackend::new(&tmp, size).into_drawing_area();
+            draw_all(&root, panels)?;
+            root.present().map_err(err)?;
+        }
+        std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
+        out.push(path);
+    }
+    Ok(out)
+}
+
+/// One section of the report: its heading, text and figure stems.
+struct Section {
+    heading: String,
+    text: String,
+    figures: Vec<String>,
+}
+
+fn convergence_text(c: &Convergence, s: &Study) -> String {
+    let mut t = String::from("| resolution |");
+    for q in &c.quantities {
+        let _ = write!(t, " {q} |");
+    }
+    t += "\n|---|";
+    t += &"---|".repeat(c.quantities.len());
+    t += "\n";
+    for p in &c.points {
+        let _ = write!(t, "| {} |", p.resolution);
+        for e in &p.errors {
+            let _ = write!(t, " {e:.3e} |");
+        }
+        t += "\n";
+    }
+    t += "| fitted order |";
+    for q in 0..c.quantities.len() {
+        let _ = write!(t, " {:.2} |", c.order(q));
+    }
+    t += "\n| observed order, finest three |";
+    for q in 0..c.quantities.len() {
+        let _ = write!(t, " {:.2} |", c.observed_order(q));
+    }
+    t += "\n| ... converging to an error of |";
+    for q in 0..c.quantities.len() {
+        let _ = write!(t, " {:.2e} |", c.limit(q));
+    }
+    t += "\n";
+    if let Some(last) = c.points.last() {
+        if !last.static_errors.is_empty() {
+            let st: Vec<String> = last
+                .static_errors
+                .iter()
+                .map(|e| format!("{e:.3e}"))
+                .collect();
+            let _ = write!(
+                t,
+                "\nA state that does not move scores {} at the finest resolution.\n",
+                st.join(", ")
+            );
+        }
+    }
+    let _ = write!(t, "\nExpected order {}: {}.\n", s.expected, s.why);
+    t
+}
+
+/// Run the suite's tests, draw them and write the report into
+/// `<reports>/verification/`. Returns the files written.
+pub fn write(reports: &Path, root: &Path) -> Result<Vec<PathBuf>, String> {
+    let dir = reports.join("verification");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let exp_dir = root.join("experiments/verification");
+    let load = |f: &str| Experiment::load(&exp_dir.join(f)).map_err(|e| e.to_string());
+    let mut sections = Vec::new();
+    let mut files = Vec::new();
+    for s in STUDIES {
+        let exp = load(s.file)?;
+        eprintln!("verification: {} at {:?}", s.file, s.resolutions);
+        let c = convergence::run(&exp, s.resolutions)?;
+        let stem = exp.name.clone();
+        files.extend(draw(&dir, &stem, &c.finest)?);
+        let conv = format!("{stem}_convergence");
+        files.extend(draw(&dir, &conv, &[c.panel(s.drawn, s.expected)])?);
+        sections.push(Section {
+            heading: format!(
+                "{} (`experiments/verification/{}`)",
+                exp.description, s.file
+            ),
+            text: convergence_text(&c, s),
+            figures: vec![stem, conv],
+        });
+    }
+    // DUSTYBOX and the settling column, at their files' resolutions
+    let bx = load("dustybox.yaml")?;
+    eprintln!("verification: dustybox.yaml");
+    let r = dust::dusty_box(&bx).map_err(|e| e.to_string())?;
+    files.extend(draw(&dir, "dustybox", &r.panels)?);
+    sections.push(Section {
+        heading: format!(
+            "{} (`experiments/verification/dustybox.yaml`)",
+            bx.description
+        ),
+        text: format!(
+            "dt / t_s = {:.3e}: largest |v - v_exact| / |dv0| {:.3e}, momentum drift {:.3e}.\n",
+            r.dt_over_ts, r.max_velocity_error, r.momentum_drift
+        ),
+        figures: vec!["dustybox".into()],
+    });
+    let st = load("settling.yaml")?;
+    eprintln!("verification: settling.yaml");
+    let r = dust::settling(&st, 3.0, 1.5, st.integrator.t_end / 8.0, true)
+        .map_err(|e| e.to_string())?;
+    let panel = figure::Panel::new(
+        "settling column: rms height of the grains",
+        "t [code]",
+        "z_rms / H",
+        vec![
+            Series::new(
+                "SPH dust",
+                r.time.clone(),
+                r.measured.clone(),
+                Style::Points,
+            ),
+            Series::new(
+                "terminal-velocity settling",
+                r.time.clone(),
+                r.predicted.clone(),
+                Style::Line,
+            ),
+            Series::new(
+                "full equation of motion",
+                r.time.clone(),
+                r.predicted_full.clone(),
+                Style::Dashed,
+            ),
+        ],
+    );
+    files.extend(draw(&dir, "settling", &[panel])?);
+    sections.push(Section {
+        heading: format!("{} (`experiments/verification/settling.yaml`)", st.description),
+        text: format!(
+            "Largest relative error against terminal-velocity settling {:.3e}, against the full equation {:.3e} (Stokes number at the midplane {:.3e}, {} grains).\n",
+            r.max_relative_error, r.max_relative_error_full, r.stokes_midplane, r.tracked
+        ),
+        figures: vec!["settling".into()],
+    });
+    files.extend(write_pages(&dir, &sections)?);
+    Ok(files)
+}
+
+fn write_pages(dir: &Path, sections: &[Section]) -> Result<Vec<PathBuf>, String> {
+    let mut md = String::from(
+        "# Verification: each test against its exact answer\n\n\
+         Drawn by `dustsph verification` (`make reproduce`) from the experiment files in \
+         `experiments/verification/`. Each convergence study runs at three resolutions; \
+         its first figure is the finest run against the exact answer, its second the \
+         errors against resolution on log axes with the expected slope dashed. The \
+         same numbers are asserted by `tests/suite/convergence.rs` with the tolerances \
+         of `reference/tolerances.yaml`.\n",
+    );
+    let mut html = String::from(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>dustsph verification</title>\
+         <style>body{font-family:sans-serif;max-width:1200px;margin:auto}img{max-width:100%}\
+         table{border-collapse:collapse}td,th{border:1px solid #999;padding:2px 6px}</style></head><body>\n\
+         <h1>Verification: each test against its exact answer</h1>\n\
+         <p>Drawn by <code>dustsph verification</code> (<code>make reproduce</code>); the numbers are \
+         asserted by <code>tests/suite/convergence.rs</code>. <a href=\"report.md\">report.md</a></p>\n",
+    );
+    for s in sections {
+        let _ = write!(md, "\n## {}\n\n{}\n", s.heading, s.text);
+        let _ = write!(
+            html,
+            "<h2>{}</h2>\n{}\n",
+            escape(&s.heading),
+            md_table_to_html(&s.text)
+        );
+        for f in &s.figures {
+            let _ = writeln!(md, "![{f}]({f}.png)\n");
+            let _ = writeln!(
+                html,
+                "<p><a href=\"{f}.svg\"><img src=\"{f}.png\" alt=\"{f}\"></a></p>"
+            );
+        }
+    }
+    html += "</body></html>\n";
+    let mut out = Vec::new();
+    for (name, text) in [("report.md", md), ("index.html", html)] {
+        let path = dir.join(name);
+        crate::io::atomic::write_bytes(&path, text.as_bytes())
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        out.push(path);
+    }
+    Ok(out)
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('`', "")
+}
+
+/// The section's markdown (a pipe table and paragraphs) as HTML.
+fn md_table_to_html(text: &str) -> String {
+    let mut out = String::new();
+    let mut in_table = false;
+    for line in text.lines() {
+        if line.starts_with('|') {
+            if line.starts_with("|---") {
+                continue;
+            }
+            if !in_table {
+                out += "<table>\n";
+                in_table = true;
+            }
+            let cells: Vec<&str> = line.trim_matches('|').split('|').map(str::trim).collect();
+            out += "<tr>";
+            for c in cells {
+                let _ = write!(out, "<td>{}</td>", escape(c));
+            }
+            out += "</tr>\n";
+        } else {
+            if in_table {
+                out += "</table>\n";
+                in_table = false;
+            }
+            if !line.trim().is_empty() {
+                let _ = writeln!(out, "<p>{}</p>", escape(line));
+            }
+        }
+    }
+    if in_table {
+        out += "</table>\n";
+    }
+    out
+}
