@@ -427,3 +427,13 @@ convergence_order_smooth:
   value: 0.3
   source: "issue 34's bar: measured orders within 0.3 of the expected 2 in smooth flow (the M4 kernel's O(h^2) smoothing error and the leapfrog's O(dt^2)). Measured over 16, 32, 64 cells per wavelength: the sound speed's observed order 1.87 (to an offset of 2.15e-2, the M4 lattice stiffness at eta = 1.2; fitted against c_s: 0.42), DUSTYWAVE K = 1 with the parcel drag: damping fitted 2.27 (the pair drag: 0.90 over 8-32)"
   reason: "the bar itself. The sound wave's order is the observed order of three grids (Roache 1998), which measures convergence to the scheme's limit; that limit's offset from c_s is bounded separately by sound_wave_speed"
+
+convergence_order_dustybox_dt:
+  value: 0.3
+  source: "backward Euler (Monaghan 1997), one drag step per half step, is first order in dt; measured over 5, 10, 20, 40 steps per decay time against the exact decay at the discrete SPH rate: fitted 0.98 (the exponential pair scheme, swept pair by pair, 0.98 too)"
+  reason: "the same deviation the issue allows the smooth orders; a scheme of the wrong order (a forward step, or a drag that does not decay) leaves it"
+
+dustybox_parcel_dt_spread:
+  value: 0.1
+  source: "the parcel drag solves each grain's decay exactly over its step, so its DUSTYBOX error (against the continuum decay) does not fall with dt: measured 3.68e-4 at 5 and 3.90e-4 at 40 steps per decay time (6%), what is left being the SPH estimate of the gas velocity and eps at the grain on the lattice"
+  reason: "a 10% band around a constant: a scheme first order in dt changes its error 8x over the same range (backward Euler here: 7.48e-3 to 1.52e-3)"

@@ -191,8 +191,9 @@ enum Command {
         /// Experiment YAML file (sound_wave, shock_tube or an orbiting disk).
         experiment: PathBuf,
         /// Run it at each of these resolutions (lattice cells per unit
-        /// length or per wavelength, e.g. 16,32,64) and print the errors
-        /// and their fitted orders, instead of the one run.
+        /// length or per wavelength, e.g. 16,32,64; for a dusty box, steps
+        /// per decay time) and print the errors and their fitted orders,
+        /// instead of the one run.
         #[arg(long, value_delimiter = ',')]
         resolutions: Vec<usize>,
     },
@@ -665,6 +666,9 @@ fn main() -> ExitCode {
             .and_then(|exp| {
                 if resolutions.is_empty() {
                     dustsph::verification::report(&exp).map(|s| println!("{s}"))
+                } else if matches!(exp.setup, dustsph::config::SetupConfig::DustyBox { .. }) {
+                    dustsph::verification::convergence::run_in_dt(&exp, &resolutions)
+                        .map(|c| print!("{}", c.table()))
                 } else {
                     dustsph::verification::convergence::run(&exp, &resolutions)
                         .map(|c| print!("{}", c.table()))

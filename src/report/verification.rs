@@ -4,8 +4,9 @@
 //! `index.html`).
 //!
 //! Each test runs its experiment file from `experiments/verification/`: the
-//! convergence studies at three resolutions (the figure of the test is the
-//! finest), DUSTYBOX and the settling column at the file's own.
+//! convergence studies at three resolutions or more (the figure of the test
+//! is the finest; DUSTYBOX's in the step), the settling column at the
+//! file's own.
 
 use super::figures::register_font;
 use crate::config::Experiment;
@@ -18,11 +19,16 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 const FONT: &str = "sans-serif";
+/// Markers drawn per series at most (the SVG stays small).
+const MAX_POINTS: usize = 3000;
 
 /// A convergence study of the suite: its file, resolutions, the errors
 /// drawn and the order expected of them, with its source.
 struct Study {
     file: &'static str,
+    /// In the step (steps per decay time, a dusty box) instead of the
+    /// resolution.
+    in_dt: bool,
     resolutions: &'static [usize],
     drawn: &'static [usize],
     expected: f64,
@@ -31,7 +37,16 @@ struct Study {
 
 const STUDIES: &[Study] = &[
     Study {
+        file: "dustybox.yaml",
+        in_dt: true,
+        resolutions: &[5, 10, 20, 40],
+        drawn: &[0, 1],
+        expected: 1.0,
+        why: "one backward-Euler drag step per half step (Monaghan 1997) is first order in dt; against the continuum rate the error falls to the lattice drag sum's offset",
+    },
+    Study {
         file: "soundwave.yaml",
+        in_dt: false,
         resolutions: &[16, 32, 64],
         drawn: &[0],
         expected: 2.0,
@@ -39,6 +54,7 @@ const STUDIES: &[Study] = &[
     },
     Study {
         file: "shocktube.yaml",
+        in_dt: false,
         resolutions: &[16, 32, 64],
         drawn: &[0, 1],
         expected: 1.0,
@@ -46,6 +62,7 @@ const STUDIES: &[Study] = &[
     },
     Study {
         file: "dustyshock.yaml",
+        in_dt: false,
         resolutions: &[16, 32, 64],
         drawn: &[0, 1],
         expected: 1.0,
@@ -53,6 +70,7 @@ const STUDIES: &[Study] = &[
     },
     Study {
         file: "dustywave_parcel.yaml",
+        in_dt: false,
         resolutions: &[16, 32, 64],
         drawn: &[0, 1],
         expected: 2.0,
@@ -60,6 +78,7 @@ const STUDIES: &[Study] = &[
     },
     Study {
         file: "dustywave.yaml",
+        in_dt: false,
         resolutions: &[8, 16, 32],
         drawn: &[0, 1],
         expected: 2.0,
@@ -105,11 +124,28 @@ fn log_keys((lo, hi): (f64, f64)) -> Vec<f64> {
         }
     }
     if k.len() < 3 {
-        k.push(lo);
-        k.push(hi);
-        k.sort_by(f64::total_cmp);
+        k.clear();
+        for e in a..=b {
+            for m in [1.0, 1.5, 2.0, 3.0, 5.0, 7.0] {
+                let v = m * 10f64.powi(e);
+                if v >= lo && v <= hi {
+                    k.push(v);
+                }
+            }
+        }
     }
     k
+}
+
+/// A tick label: an integer as such, otherwise three significant digits.
+fn tick(v: &f64) -> String {
+    if (v - v.round()).abs() < 1e-9 * v.abs().max(1.0) && v.abs() < 1e6 {
+        format!("{}", v.round())
+    } else if v.abs() >= 1e-2 && v.abs() < 1e4 {
+        format!("{}", (v * 1e3).round() / 1e3)
+    } else {
+        format!("{v:.1e}")
+    }
 }
 
 fn colour(k: usize) -> RGBColor {
@@ -152,6 +188,8 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &Panel) -> R
             let mut chart = $chart;
             chart
                 .configure_mesh()
+                .x_label_formatter(&tick)
+                .y_label_formatter(&tick)
                 .x_desc(p.x_label.as_str())
                 .y_desc(p.y_label.as_str())
                 .label_style((FONT, 12))
@@ -169,7 +207,11 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &Panel) -> R
                         .collect();
                 match s.style {
                     Style::Points => {
-                        let r = if pts.len() > 2000 { 1 } else { 3 };
+                        // at most MAX_POINTS markers (every k-th particle:
+                        // a tube's particles overlap along x anyway)
+                        let stride = pts.len().div_ceil(MAX_POINTS).max(1);
+                        let pts: Vec<(f64, f64)> = pts.into_iter().step_by(stride).collect();
+                        let r = if pts.len() > 1000 { 1 } else { 3 };
                         chart
                             .draw_series(
                                 pts.iter().map(|&q| Circle::new(q, r, c.mix(0.6).filled())),
@@ -209,7 +251,18 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &Panel) -> R
         }};
     }
     if p.log {
-        let xk = log_keys(xs);
+        // the resolutions run on the x axis: they are its ticks
+        let mut xk: Vec<f64> = p
+            .series
+            .iter()
+            .filter(|s| s.style == Style::Points)
+            .flat_map(|s| s.x.iter().copied())
+            .collect();
+        xk.sort_by(f64::total_cmp);
+        xk.dedup();
+        if xk.len() > 8 || xk.len() < 2 {
+            xk = log_keys(xs);
+        }
         let yk = log_keys(ys);
         body!(b
             .build_cartesian_2d(
@@ -324,7 +377,11 @@ pub fn write(reports: &Path, root: &Path) -> Result<Vec<PathBuf>, String> {
     for s in STUDIES {
         let exp = load(s.file)?;
         eprintln!("verification: {} at {:?}", s.file, s.resolutions);
-        let c = convergence::run(&exp, s.resolutions)?;
+        let c = if s.in_dt {
+            convergence::run_in_dt(&exp, s.resolutions)?
+        } else {
+            convergence::run(&exp, s.resolutions)?
+        };
         let stem = exp.name.clone();
         files.extend(draw(&dir, &stem, &c.finest)?);
         let conv = format!("{stem}_convergence");
@@ -338,22 +395,7 @@ pub fn write(reports: &Path, root: &Path) -> Result<Vec<PathBuf>, String> {
             figures: vec![stem, conv],
         });
     }
-    // DUSTYBOX and the settling column, at their files' resolutions
-    let bx = load("dustybox.yaml")?;
-    eprintln!("verification: dustybox.yaml");
-    let r = dust::dusty_box(&bx).map_err(|e| e.to_string())?;
-    files.extend(draw(&dir, "dustybox", &r.panels)?);
-    sections.push(Section {
-        heading: format!(
-            "{} (`experiments/verification/dustybox.yaml`)",
-            bx.description
-        ),
-        text: format!(
-            "dt / t_s = {:.3e}: largest |v - v_exact| / |dv0| {:.3e}, momentum drift {:.3e}.\n",
-            r.dt_over_ts, r.max_velocity_error, r.momentum_drift
-        ),
-        figures: vec!["dustybox".into()],
-    });
+    // the settling column at its file's resolution
     let st = load("settling.yaml")?;
     eprintln!("verification: settling.yaml");
     let r = dust::settling(&st, 3.0, 1.5, st.integrator.t_end / 8.0, true)

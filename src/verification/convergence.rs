@@ -30,6 +30,8 @@ pub struct Convergence {
     pub points: Vec<Point>,
     /// The finest run against its exact answer.
     pub finest: Vec<Panel>,
+    /// What the resolution counts, with its unit.
+    pub axis: &'static str,
 }
 
 impl Convergence {
@@ -137,6 +139,17 @@ impl Convergence {
                 e.clone(),
                 Style::Points,
             ));
+            // where the error converges to an offset (a lattice stiffness),
+            // the error less that offset, at the observed order
+            let (p, lim) = (self.observed_order(q), self.limit(q));
+            if p.is_finite() && lim > 0.1 * e.last().copied().unwrap_or(0.0) {
+                series.push(Series::new(
+                    &format!("less its limit {lim:.2e} (observed order {p:.2})"),
+                    n.clone(),
+                    e.iter().map(|v| v - lim).collect(),
+                    Style::Points,
+                ));
+            }
             if let (Some(&nf), Some(&ef)) = (n.last(), e.last()) {
                 let ref_y: Vec<f64> = n.iter().map(|&v| ef * (nf / v).powf(expected)).collect();
                 series.push(Series::new(
@@ -149,7 +162,7 @@ impl Convergence {
         }
         Panel {
             title: format!("{}: error against resolution", self.name),
-            x_label: "resolution [cells per unit length or wavelength]".into(),
+            x_label: self.axis.into(),
             y_label: "error".into(),
             series,
             log: true,
@@ -286,6 +299,56 @@ pub fn run(exp: &Experiment, resolutions: &[usize]) -> Result<Convergence, Strin
         quantities,
         points,
         finest,
+        axis: "resolution [lattice cells per unit length or per wavelength]",
+    })
+}
+
+/// DUSTYBOX in time: `exp` run with one drag sub-step per half step and
+/// its step fixed at each of `steps` per decay time of the relative
+/// velocity; the errors are the largest |v - v_exact| / |dv0| against the
+/// exact decay at the discrete SPH rate (the time integration alone) and
+/// at the continuum rate. The "resolution" of each point is its steps per
+/// decay time.
+pub fn run_in_dt(exp: &Experiment, steps: &[usize]) -> Result<Convergence, String> {
+    let SetupConfig::DustyBox { .. } = exp.setup else {
+        return Err(format!(
+            "{}: convergence in dt is defined for dusty_box setups",
+            exp.name
+        ));
+    };
+    let mut st = steps.to_vec();
+    st.sort_unstable();
+    st.dedup();
+    let probe = dust::dusty_box(&{
+        let mut e = exp.clone();
+        e.integrator.t_end = 0.0;
+        e
+    })
+    .map_err(|e| e.to_string())?;
+    let decay = probe.decay_time;
+    let mut points = Vec::with_capacity(st.len());
+    let mut finest = Vec::new();
+    for &n in &st {
+        let mut e = exp.clone();
+        e.name = format!("{}_dt{n}", exp.name);
+        e.integrator.dt_max = Some(decay / n as f64);
+        if let Some(d) = e.physics.drag.as_mut() {
+            d.subcycles = crate::simulation::drag_step::Subcycles::Fixed { count: 1 };
+        }
+        let r = dust::dusty_box(&e).map_err(|e| e.to_string())?;
+        finest = r.panels;
+        points.push(Point {
+            resolution: n,
+            errors: vec![r.max_velocity_error_discrete, r.max_velocity_error],
+            static_errors: vec![],
+        });
+    }
+    Ok(Convergence {
+        name: format!("{} (in dt: steps per decay time)", exp.name),
+        quantities: vec!["|v - v_exact|/|dv0|, discrete rate", "same, continuum rate"],
+        points,
+        finest,
+        axis: "steps per decay time of the relative velocity",
     })
 }
 
@@ -305,6 +368,7 @@ mod tests {
         let n = [16usize, 32, 64];
         let c = Convergence {
             finest: vec![],
+            axis: "n",
             name: "t".into(),
             quantities: vec!["e"],
             points: n

@@ -125,3 +125,28 @@ fn dustywave_damping_converges_at_second_order_with_the_parcel_drag() {
         "order {p}"
     );
 }
+
+/// DUSTYBOX in time: one backward-Euler drag step per half step
+/// (Monaghan 1997) errs at first order in dt against the exact decay at
+/// the discrete SPH rate; the parcel drag, exact in time, errs the same at
+/// 5 and at 40 steps per decay time.
+#[test]
+fn dustybox_errs_at_first_order_in_dt_and_the_parcel_drag_not_at_all() {
+    let e = experiment("experiments/verification/dustybox.yaml");
+    let c = convergence::run_in_dt(&e, &[5, 10, 20, 40]).unwrap();
+    eprint!("{}", c.table());
+    assert!(falls(&c, 0));
+    let p = c.order(0);
+    assert!(
+        (p - 1.0).abs() < tol("convergence_order_dustybox_dt"),
+        "order {p}"
+    );
+    let mut e = e;
+    e.physics.drag.as_mut().unwrap().scheme = DragScheme::Parcel;
+    let c = convergence::run_in_dt(&e, &[5, 40]).unwrap();
+    eprint!("{}", c.table());
+    let (a, b) = (c.points[0].errors[1], c.points[1].errors[1]);
+    let spread = tol("dustybox_parcel_dt_spread");
+    assert!((a - b).abs() < spread * b, "{a} at 5 steps, {b} at 40");
+    assert!(b < tol("dustybox_velocity_vs_discrete"), "{b}");
+}
