@@ -33,6 +33,22 @@ struct Study {
     drawn: &'static [usize],
     expected: f64,
     why: &'static str,
+    /// How its order is judged in tests/suite/convergence.rs.
+    judge: Judge,
+}
+
+/// The bar a study's order meets (the tolerances of
+/// `reference/tolerances.yaml` that tests/suite/convergence.rs applies).
+#[derive(Clone, Copy)]
+enum Judge {
+    /// The fitted order of error 0 within the tolerance of `expected`.
+    Fitted(&'static str),
+    /// The observed order of the finest three of error 0 within it.
+    Observed(&'static str),
+    /// The fitted order of every drawn error above the tolerance.
+    AtLeast(&'static str),
+    /// Not asserted (shown beside another scheme's).
+    Shown,
 }
 
 const STUDIES: &[Study] = &[
@@ -43,6 +59,7 @@ const STUDIES: &[Study] = &[
         drawn: &[0, 1],
         expected: 1.0,
         why: "one backward-Euler drag step per half step (Monaghan 1997) is first order in dt; against the continuum rate the error falls to the lattice drag sum's offset",
+        judge: Judge::Fitted("convergence_order_dustybox_dt"),
     },
     Study {
         file: "soundwave.yaml",
@@ -51,6 +68,7 @@ const STUDIES: &[Study] = &[
         drawn: &[0],
         expected: 2.0,
         why: "smooth flow: the kernel's O(h^2) and the leapfrog's O(dt^2); the speed converges at it to an offset, the M4 lattice stiffness at eta = 1.2 (the observed order of the finest three, Roache 1998)",
+        judge: Judge::Observed("convergence_order_smooth"),
     },
     Study {
         file: "shocktube.yaml",
@@ -59,6 +77,7 @@ const STUDIES: &[Study] = &[
         drawn: &[0, 1],
         expected: 1.0,
         why: "a captured discontinuity converges at most at first order in L1 (LeVeque 2002, sect. 8.7)",
+        judge: Judge::AtLeast("convergence_order_shock_min"),
     },
     Study {
         file: "dustyshock.yaml",
@@ -67,6 +86,7 @@ const STUDIES: &[Study] = &[
         drawn: &[0, 1],
         expected: 1.0,
         why: "as the shock tube: the strong-drag limit is a single isothermal gas with c_s / sqrt(1 + eps) (Laibe & Price 2012a)",
+        judge: Judge::AtLeast("convergence_order_shock_min"),
     },
     Study {
         file: "dustywave_parcel.yaml",
@@ -75,6 +95,7 @@ const STUDIES: &[Study] = &[
         drawn: &[0, 1],
         expected: 2.0,
         why: "smooth flow; the phase speed converges to the gas's lattice offset, as the sound wave's",
+        judge: Judge::Fitted("convergence_order_smooth"),
     },
     Study {
         file: "dustywave.yaml",
@@ -83,6 +104,7 @@ const STUDIES: &[Study] = &[
         drawn: &[0, 1],
         expected: 2.0,
         why: "smooth flow; the pair drag's damping converges at first order only (the parcel drag's at second)",
+        judge: Judge::Shown,
     },
 ];
 
@@ -354,15 +376,54 @@ fn convergence_text(c: &Convergence, s: &Study) -> String {
                 .iter()
                 .map(|e| format!("{e:.3e}"))
                 .collect();
+            let f = crate::tolerances::tol("dustyshock_fraction_of_static");
+            let ratio = last.errors[0] / last.static_errors[0];
             let _ = write!(
                 t,
-                "\nA state that does not move scores {} at the finest resolution.\n",
-                st.join(", ")
+                "\nA state that does not move scores {} at the finest resolution; the run's {} is {ratio:.2} of it (bar: at most {f:.2}, {}).\n",
+                st.join(", "),
+                c.quantities[0],
+                if ratio <= f { "pass" } else { "FAIL" }
             );
         }
     }
     let _ = write!(t, "\nExpected order {}: {}.\n", s.expected, s.why);
-    t
+    let tol = crate::tolerances::tol;
+    let verdict = |ok: bool| if ok { "pass" } else { "FAIL" };
+    let line = match s.judge {
+        Judge::Fitted(name) => {
+            let p = c.order(0);
+            format!(
+                "Bar: fitted order of {} within {} of {}: {p:.2}, {}.",
+                c.quantities[0],
+                tol(name),
+                s.expected,
+                verdict((p - s.expected).abs() < tol(name))
+            )
+        }
+        Judge::Observed(name) => {
+            let p = c.observed_order(0);
+            format!(
+                "Bar: observed order of {} within {} of {}: {p:.2}, {}.",
+                c.quantities[0],
+                tol(name),
+                s.expected,
+                verdict((p - s.expected).abs() < tol(name))
+            )
+        }
+        Judge::AtLeast(name) => {
+            let ps: Vec<f64> = s.drawn.iter().map(|&q| c.order(q)).collect();
+            let shown: Vec<String> = ps.iter().map(|p| format!("{p:.2}")).collect();
+            format!(
+                "Bar: fitted orders above {}: {}, {}.",
+                tol(name),
+                shown.join(", "),
+                verdict(ps.iter().all(|&p| p > tol(name)))
+            )
+        }
+        Judge::Shown => "Not asserted: shown beside the parcel drag's.".into(),
+    };
+    t + "\n" + &line + "\n"
 }
 
 /// Run the suite's tests, draw them and write the report into
@@ -523,4 +584,77 @@ fn md_table_to_html(text: &str) -> String {
         out += "</table>\n";
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_linear_and_a_log_panel_are_drawn_to_png_and_svg_with_nothing_left_beside() {
+        let dir = std::env::temp_dir().join(format!("dustsph_vfig_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let x: Vec<f64> = (1..=50).map(|k| k as f64 / 50.0).collect();
+        let lin = Panel::new(
+            "lin",
+            "x",
+            "y",
+            vec![
+                Series::new(
+                    "measured",
+                    x.clone(),
+                    x.iter().map(|v| v * v).collect(),
+                    Style::Points,
+                ),
+                Series::curve("exact", (0.0, 1.0), 32, |v| v * v),
+            ],
+        );
+        let log = Panel {
+            log: true,
+            ..Panel::new(
+                "log",
+                "n",
+                "error",
+                vec![Series::new(
+                    "e",
+                    vec![16.0, 32.0, 64.0],
+                    vec![4e-2, 1e-2, 2.5e-3],
+                    Style::Points,
+                )],
+            )
+        };
+        let files = draw(&dir, "t", &[lin, log]).unwrap();
+        assert_eq!(files.len(), 2);
+        for f in &files {
+            assert!(
+                std::fs::metadata(f).unwrap().len() > 1000,
+                "{}",
+                f.display()
+            );
+        }
+        let left: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.starts_with('.'))
+            .collect();
+        assert!(left.is_empty(), "{left:?}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_sections_pipe_table_becomes_an_html_table() {
+        let h = md_table_to_html("| n | e |\n|---|---|\n| 16 | 1e-2 |\n\nExpected order 2.\n");
+        assert!(
+            h.contains("<table>")
+                && h.contains("<td>16</td>")
+                && h.contains("<p>Expected order 2.</p>")
+        );
+        assert!(!h.contains("---"));
+    }
+
+    #[test]
+    fn log_ticks_are_the_one_two_fives_inside_the_range() {
+        assert_eq!(log_keys((0.015, 0.6)), vec![0.02, 0.05, 0.1, 0.2, 0.5]);
+        assert!(log_keys((0.02, 0.04)).len() >= 2);
+    }
 }
