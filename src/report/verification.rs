@@ -342,9 +342,11 @@ struct Section {
 }
 
 fn convergence_text(c: &Convergence, s: &Study) -> String {
-    let mut t = String::from("| resolution |");
+    // a quantity's own bars (|v - v_exact|) escaped inside the table
+    let cell = |q: &str| q.replace('|', "\\|");
+    let mut t = format!("| {} |", cell(c.axis));
     for q in &c.quantities {
-        let _ = write!(t, " {q} |");
+        let _ = write!(t, " {} |", cell(q));
     }
     t += "\n|---|";
     t += &"---|".repeat(c.quantities.len());
@@ -564,10 +566,16 @@ fn md_table_to_html(text: &str) -> String {
                 out += "<table>\n";
                 in_table = true;
             }
-            let cells: Vec<&str> = line.trim_matches('|').split('|').map(str::trim).collect();
+            // split on the pipes that are not escaped
+            let inner = line.trim().trim_start_matches('|').trim_end_matches('|');
+            let cells: Vec<String> = inner
+                .replace("\\|", "\u{1}")
+                .split('|')
+                .map(|c| c.trim().replace('\u{1}', "|"))
+                .collect();
             out += "<tr>";
             for c in cells {
-                let _ = write!(out, "<td>{}</td>", escape(c));
+                let _ = write!(out, "<td>{}</td>", escape(&c));
             }
             out += "</tr>\n";
         } else {
