@@ -27,6 +27,23 @@
     is not decided here (the high-resolution relaxation, whose h is 1.9x
     smaller, drains less)
   measured_by: "the report's table of the gas disk after the relaxation (reports/paper/report.md), from reports/paper/reduced/e251a5b5115967eb.audit.cbor.gz (RESULTS_VERSION 8, bitwise the relaxation 15678f26a0d0ba6d of 5); the initial counts from the model's mass fractions, (sqrt(r2) - sqrt(r1)) / (sqrt(300) - sqrt(0.5)); the viscous times and densities from the relaxation's initial.h5 and final.h5 (run e251a5b5115967eb, RESULTS_VERSION 8, bitwise that of 5): python3 scripts/viscous_drain.py ~/.cache/dustsph/e251a5b5115967eb (reports/issue33/viscous_drain_lowres.txt)"
+- check: claim4.rho_gas_max
+  study: highres
+  profile: paper
+  cause: >-
+    the inner disk drained during the 8000-yr relaxation at 160 000 gas as
+    at 25 000, less: 0.5-2 AU keeps 478 of its 6862 particles (7%, against
+    4% at 25 000), 2-6 AU 2949 of 9890 (30%), 6-20 AU 64%, and what is left
+    within 2 AU has median h/H 3.05. The highest gas density, 8.5e-12
+    g/cm^3 (at 1.4 AU), is 4x the 25 000-gas relaxation's (2.1e-12) and 6x
+    below the paper's 5e-11. The SPH viscosity's R^2 / nu in the initial
+    disk is 4.5e3 yr in 0.5-2 AU (h/H 1.29), 2.7e4 yr in 2-6 AU and 1.6e5 yr
+    in 6-20 AU, against the 8000-yr relaxation (twice the 25 000-gas
+    disk's, as h is 1.9x smaller). The initial 160 000-gas disk's densest
+    gas is 3.2e-9 g/cm^3 (0.54 AU) and 8.3e-11 in 2-6 AU: at both
+    resolutions the paper's 5e-11 lies between the initial and the relaxed
+    disk's peak, so it reads as neither relaxed disk's
+  measured_by: "python3 scripts/viscous_drain.py ~/.cache/dustsph/be113d823f202124 (reports/issue33/viscous_drain_highres.txt; the relaxation be113d823f202124, RESULTS_VERSION 8, shipped as reference/relaxed/be113d823f202124.h5); the densest gas from the paper report's highres claim4 check (reports/paper/reduced/be113d823f202124.audit.cbor.gz)"
 - check: settling_slope[1 mm
   study: lowres
   profile: paper
