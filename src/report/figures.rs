@@ -20,7 +20,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::{Path, PathBuf};
 
 const AU: f64 = crate::units::AU_CM;
-const FONT: &str = "sans-serif";
+pub(super) const FONT: &str = "sans-serif";
 /// Map cells without dust (density zero or not finite), Figs. 1 and 2.
 const NO_DATA: RGBColor = RGBColor(190, 190, 190);
 
@@ -57,18 +57,18 @@ macro_rules! legend {
     };
 }
 
-fn err<E: std::fmt::Debug>(e: E) -> String {
+pub(super) fn err<E: std::fmt::Debug>(e: E) -> String {
     format!("{e:?}")
 }
 
 /// Temp name with the final extension (the encoders read it).
-fn temp(path: &Path) -> PathBuf {
+pub(super) fn temp(path: &Path) -> PathBuf {
     let stem = path.file_stem().unwrap_or_default().to_string_lossy();
     let ext = path.extension().unwrap_or_default().to_string_lossy();
     path.with_file_name(format!(".{stem}.{}.tmp.{ext}", std::process::id()))
 }
 
-fn finish(tmp: &Path, path: &Path) -> Res {
+pub(super) fn finish(tmp: &Path, path: &Path) -> Res {
     std::fs::rename(tmp, path).map_err(|e| format!("{}: {e}", path.display()))
 }
 

@@ -8,7 +8,7 @@
 //! is the finest; DUSTYBOX's in the step), the settling column at the
 //! file's own.
 
-use super::figures::register_font;
+use super::figures::{err, finish, register_font, temp, FONT};
 use crate::config::Experiment;
 use crate::verification::convergence::{self, Convergence};
 use crate::verification::figure::{Panel, Series, Style};
@@ -18,7 +18,6 @@ use plotters::prelude::*;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-const FONT: &str = "sans-serif";
 /// Markers drawn per series at most (the SVG stays small).
 const MAX_POINTS: usize = 3000;
 
@@ -107,10 +106,6 @@ const STUDIES: &[Study] = &[
         judge: Judge::Shown,
     },
 ];
-
-fn err<E: std::fmt::Debug>(e: E) -> String {
-    format!("{e:?}")
-}
 
 /// `(lo, hi)` of the finite values of `v` (positive ones on a log axis),
 /// padded by 5% (a decade's 5% on a log axis).
@@ -318,7 +313,7 @@ pub fn draw(dir: &Path, stem: &str, panels: &[Panel]) -> Result<Vec<PathBuf>, St
     let mut out = Vec::new();
     for ext in ["png", "svg"] {
         let path = dir.join(format!("{stem}.{ext}"));
-        let tmp = dir.join(format!(".{stem}.{}.tmp.{ext}", std::process::id()));
+        let tmp = temp(&path);
         if ext == "png" {
             let root = BitMapBackend::new(&tmp, size).into_drawing_area();
             draw_all(&root, panels)?;
@@ -328,7 +323,7 @@ pub fn draw(dir: &Path, stem: &str, panels: &[Panel]) -> Result<Vec<PathBuf>, St
             draw_all(&root, panels)?;
             root.present().map_err(err)?;
         }
-        std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
+        finish(&tmp, &path)?;
         out.push(path);
     }
     Ok(out)

@@ -319,13 +319,9 @@ pub fn run_in_dt(exp: &Experiment, steps: &[usize]) -> Result<Convergence, Strin
     let mut st = steps.to_vec();
     st.sort_unstable();
     st.dedup();
-    let probe = dust::dusty_box(&{
-        let mut e = exp.clone();
-        e.integrator.t_end = 0.0;
-        e
-    })
-    .map_err(|e| e.to_string())?;
-    let decay = probe.decay_time;
+    let decay = dust::exact_box(exp)
+        .map_err(|e| e.to_string())?
+        .decay_time();
     let mut points = Vec::with_capacity(st.len());
     let mut finest = Vec::new();
     for &n in &st {

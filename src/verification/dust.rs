@@ -100,9 +100,8 @@ impl Observer for BoxRecorder {
     }
 }
 
-/// Run DUSTYBOX and compare every particle's velocity with the exact decay
-/// after every step.
-pub fn dusty_box(exp: &Experiment) -> Result<DustyBoxResult, RunError> {
+/// DUSTYBOX's exact solution for the experiment's setup and drag.
+pub fn exact_box(exp: &Experiment) -> Result<ExactBox, RunError> {
     let SetupConfig::DustyBox {
         rho_gas,
         dust_to_gas,
@@ -114,26 +113,32 @@ pub fn dusty_box(exp: &Experiment) -> Result<DustyBoxResult, RunError> {
         return Err(RunError::Observer("not a dusty box".into()));
     };
     let (k, back_reaction) = constant_k(exp)?;
-    let exact = ExactBox {
+    Ok(ExactBox {
         rho_gas,
         rho_dust: rho_gas * dust_to_gas,
         k,
         v_gas0: v_gas[0],
         v_dust0: v_dust[0],
         back_reaction,
-    };
+    })
+}
+
+/// Run DUSTYBOX and compare every particle's velocity with the exact decay
+/// after every step.
+pub fn dusty_box(exp: &Experiment) -> Result<DustyBoxResult, RunError> {
+    let exact = exact_box(exp)?;
     let mut sim = runner::build(exp)?;
     let scale: f64 = (0..sim.particles.len())
         .map(|i| sim.particles.mass[i] * sim.particles.vel[i].norm())
         .sum();
-    let rate_factor = discrete_rate(&sim) / (k / exact.rho_dust);
+    let rate_factor = discrete_rate(&sim) / (exact.k / exact.rho_dust);
     let mut rec = BoxRecorder {
         exact,
         discrete: ExactBox {
-            k: k * rate_factor,
+            k: exact.k * rate_factor,
             ..exact
         },
-        dv0: (v_dust[0] - v_gas[0]).abs(),
+        dv0: (exact.v_dust0 - exact.v_gas0).abs(),
         p0: sim.total_momentum(),
         scale,
         max_err: 0.0,
