@@ -437,3 +437,11 @@ dustybox_parcel_dt_spread:
   value: 0.1
   source: "the parcel drag solves each grain's decay exactly over its step, so its DUSTYBOX error (against the continuum decay) does not fall with dt: measured 3.68e-4 at 5 and 3.90e-4 at 40 steps per decay time (6%), what is left being the SPH estimate of the gas velocity and eps at the grain on the lattice"
   reason: "a 10% band around a constant: a scheme first order in dt changes its error 8x over the same range (backward Euler here: 7.48e-3 to 1.52e-3)"
+multigrain_dustybox_velocity:
+  value: 1.0e-3
+  source: "issue 35's bar: the multigrain DUSTYBOX (three species, t_s over 100x, back-reaction on, the integrated coupling) within 1e-3 of |dv0| of the exact (N+1)-velocity solution (a matrix exponential) at dt / t_s,min = 0.1, 10 and 1000"
+  reason: "the cell solution is exact in time for a uniform mixture; what is left is the lattice's partition of each grain's mass among its gas neighbours and the round-off of the eigenbasis"
+multigrain_dustybox_momentum:
+  value: 1.0e-13
+  source: "issue 35's bar: total momentum conserved to 1e-13 of sum m |v|"
+  reason: "each dust-gas pair's impulse is given to both with opposite signs, so only round-off of the sums remains (~1e-16 per step)"

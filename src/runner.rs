@@ -259,6 +259,7 @@ pub fn initial_conditions(exp: &Experiment) -> InitialConditions {
             v_dust,
             dust_offset,
             grains,
+            ref more_species,
         } => DustyBox {
             cells,
             rho_gas,
@@ -268,6 +269,10 @@ pub fn initial_conditions(exp: &Experiment) -> InitialConditions {
             dust_offset,
             eta: exp.physics.eta,
             grains: grains.map_or(Grains::POINT, |g| grains_of(&g)),
+            more_species: more_species
+                .iter()
+                .map(|s| (grains_of(&s.grains), s.dust_to_gas, s.v_dust.into()))
+                .collect(),
         }
         .build(),
         SetupConfig::DustyWave { .. } => dusty_wave_of(exp).expect("validated dusty wave").build(),

@@ -4,6 +4,7 @@
 pub mod disk_model;
 pub mod drift;
 pub mod dustybox;
+pub mod dustybox_multi;
 pub mod dustywave;
 pub mod isothermal_riemann;
 pub mod settling;

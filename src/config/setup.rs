@@ -108,6 +108,10 @@ pub enum SetupConfig {
         /// Grain size and density (default point grains).
         #[serde(default)]
         grains: Option<GrainConfig>,
+        /// Further dust species beside the first (`grains`, `dust_to_gas`,
+        /// `v_dust`), each a lattice at the same sites (default none).
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        more_species: Vec<SpeciesConfig>,
     },
     /// Linear gas + dust wave, the least-damped eigenmode (see
     /// [`crate::setup::dusty_wave`]); needs a constant_k drag law.
@@ -198,6 +202,20 @@ pub enum SetupConfig {
         #[serde(default)]
         sampling: crate::setup::disk::Sampling,
     },
+}
+
+/// One more dust species of a box: its grains, its share of the dust and
+/// its velocity.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeciesConfig {
+    /// Grain radius and intrinsic density.
+    pub grains: GrainConfig,
+    /// This species' dust-to-gas mass ratio.
+    pub dust_to_gas: f64,
+    /// Its velocity, e.g. `[1e-3 code, 0 code, 0 code]` (default zero).
+    #[serde(default, with = "quantity::velocity3_code")]
+    pub v_dust: [f64; 3],
 }
 
 /// Grain radius and intrinsic density.

@@ -413,12 +413,29 @@ impl Experiment {
             if d.back_reaction
                 && d.coupling == Some(crate::simulation::drag_step::DragCoupling::Integrated)
             {
-                return Err(c.fail(
-                    "physics.drag.coupling",
-                    "integrated".into(),
-                    "operator_split with back_reaction: true (the integrated coupling moves \
-                     the dust only; give back_reaction: false for it)",
-                ));
+                // the integrated coupling's back-reaction solves each gas
+                // particle with its dust exactly over one shared step
+                if matches!(
+                    self.integrator.timesteps,
+                    crate::config::integrator::TimestepsConfig::Block { .. }
+                ) {
+                    return Err(c.fail(
+                        "integrator.timesteps.kind",
+                        "block".into(),
+                        "global with back_reaction: true and coupling: integrated (each gas \
+                         particle is integrated with the dust it carries over one step they \
+                         share; give coupling: operator_split for block timesteps)",
+                    ));
+                }
+                if d.scheme == crate::simulation::drag_step::DragScheme::Monaghan1997 {
+                    return Err(c.fail(
+                        "physics.drag.scheme",
+                        "monaghan1997".into(),
+                        "exponential or parcel with back_reaction: true and coupling: \
+                         integrated (the gas and its dust are integrated exactly; the \
+                         implicit pair scheme has no part in it)",
+                    ));
+                }
             }
             match d.subcycles {
                 Subcycles::Fixed { count } => {

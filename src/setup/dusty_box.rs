@@ -26,7 +26,7 @@ impl Grains {
 }
 
 /// Parameters of the box.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct DustyBox {
     /// Lattice cells per side, per phase.
     pub cells: usize,
@@ -44,6 +44,8 @@ pub struct DustyBox {
     pub eta: f64,
     /// The dust grains.
     pub grains: Grains,
+    /// Further species at the same sites: grains, dust-to-gas, velocity.
+    pub more_species: Vec<(Grains, f64, Vec3)>,
 }
 
 impl DustyBox {
@@ -59,15 +61,14 @@ impl DustyBox {
             p.push(Phase::Gas, x, self.v_gas, m_gas, h);
         }
         let off = if self.dust_offset { 0.5 * dx } else { 0.0 };
-        for x in lattice::cubic([off; 3], [n; 3], dx) {
-            p.push(
-                Phase::Dust,
-                domain.wrap(x),
-                self.v_dust,
-                m_gas * self.dust_to_gas,
-                h,
-            );
-            p.set_last_grain(self.grains.size, self.grains.density);
+        let first = (self.grains, self.dust_to_gas, self.v_dust);
+        for (grains, dust_to_gas, v) in
+            std::iter::once(first).chain(self.more_species.iter().copied())
+        {
+            for x in lattice::cubic([off; 3], [n; 3], dx) {
+                p.push(Phase::Dust, domain.wrap(x), v, m_gas * dust_to_gas, h);
+                p.set_last_grain(grains.size, grains.density);
+            }
         }
         InitialConditions {
             particles: p,

@@ -52,6 +52,27 @@ impl Simulation {
         // the external field acts on the gas and not on it (a uniform field
         // on the dust alone), with the sign of a grain acceleration
         let acc = self.acceleration_outside_drag();
+        if dp.back_reaction {
+            // gas and dust together, cell by cell, over the one step all
+            // share (block timesteps are refused with back-reaction here)
+            let step = dt.iter().copied().find(|&d| d > 0.0).unwrap_or(0.0);
+            debug_assert!(dt.iter().all(|&d| d == 0.0 || d == step));
+            let inc = self.drag_pairs.integrate_cells(p, acc, step);
+            self.stats.drag_substeps = 1;
+            let p = &mut self.particles;
+            for (i, (end, mean)) in inc.into_iter().enumerate() {
+                if end == Vec3::zeros() && mean == Vec3::zeros() {
+                    continue;
+                }
+                p.acc_drag[i] = end / step;
+                p.drag_dt[i] = step;
+                p.vel[i] += mean;
+                p.drag_close[i] = end - mean;
+                // no closing correction: the cell's gas is the grain's own
+                p.drag_target[i] = Vec3::repeat(f64::NAN);
+            }
+            return;
+        }
         let (steps, most) = self.drag_pairs.integrate(p, gas_vel, acc, dt, &dp);
         self.stats.drag_substeps = most;
         let p = &mut self.particles;

@@ -19,6 +19,7 @@ use crate::domain::Domain;
 use crate::kernel::{CubicSpline, Kernel};
 use crate::neighbours::NeighbourLists;
 use crate::particles::{Particles, Phase, Vec3, NO_REGIME};
+use crate::physics::drag::cell::{self, DustParcel};
 use crate::physics::drag::exponential_pair::ExponentialPair;
 use crate::physics::drag::implicit_monaghan_1997::ImplicitMonaghan1997;
 use crate::physics::drag::law::{self, Convention, GrainState};
@@ -336,7 +337,10 @@ impl DragPairs {
             .zip(per.par_iter())
             .with_min_len(16)
             .for_each(|(dst, (_, v))| dst.copy_from_slice(v));
-        let parcel_scheme = dp.scheme == DragScheme::Parcel;
+        // each grain's own rate (and eps), kept for the parcel scheme and for
+        // the integrated coupling's back-reaction (`integrate_cells`)
+        let parcel_scheme = dp.scheme == DragScheme::Parcel
+            || (dp.back_reaction && dp.coupling == DragCoupling::Integrated);
         let mut out = DragPairs {
             start,
             pairs,
@@ -746,6 +750,163 @@ impl DragPairs {
             out.into_iter().map(|(i, s, t, _)| (i, s, t)).collect(),
             most,
         )
+    }
+
+    /// [`DragCoupling::Integrated`] with back-reaction, over one step `dt`
+    /// shared by every particle: each gas particle and the dust it carries,
+    /// species by species, integrated exactly together
+    /// ([`crate::physics::drag::cell`]). A grain's mass is shared among its
+    /// gas neighbours by their weights in the gas density at the grain; a
+    /// species is the grains of one size and intrinsic density. Each grain
+    /// receives, from each of its gas neighbours, its share of that cell's
+    /// increment for its species, plus the decay of its own departure from
+    /// the species' mean there at the cell's rate; the gas receives the
+    /// opposite of every such share (momentum conserved pair by pair, to
+    /// round-off). `acc(j)` is the acceleration kicked outside the drag that
+    /// the two phases do not share (as for [`Self::integrate`]). Returns the
+    /// drag's increments of each particle's end and mean velocity over the
+    /// step (zero for particles outside any pair). Gathers in particle
+    /// order, by pair and by gas particle: independent of the thread count.
+    pub fn integrate_cells<A>(&self, p: &Particles, acc: A, dt: f64) -> Vec<(Vec3, Vec3)>
+    where
+        A: Fn(usize) -> Vec3 + Sync,
+    {
+        let n = self.start.len().saturating_sub(1);
+        let zero = (Vec3::zeros(), Vec3::zeros());
+        if self.pairs.is_empty() || dt <= 0.0 || self.gas_start.len() != n + 1 {
+            return vec![zero; n];
+        }
+        // the species: the distinct (size, density) of the grains with pairs
+        let key = |i: usize| (p.grain_size[i].to_bits(), p.grain_density[i].to_bits());
+        let mut keys: Vec<(u64, u64)> = (0..n)
+            .filter(|&i| self.start[i + 1] > self.start[i])
+            .map(key)
+            .collect();
+        keys.sort_unstable();
+        keys.dedup();
+        let n_sp = keys.len();
+        let species = |i: usize| keys.binary_search(&key(i)).unwrap_or(0);
+        // 1 / sum_b w_ib of each grain (0: none)
+        let inv_w: Vec<f64> = (0..n)
+            .into_par_iter()
+            .with_min_len(1024)
+            .map(|i| {
+                let w: f64 = self.pairs[self.start[i]..self.start[i + 1]]
+                    .iter()
+                    .map(|pr| pr.w)
+                    .sum();
+                if w > 0.0 {
+                    1.0 / w
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        // each gas particle's cell: its parcels (mean velocity and rate by
+        // species) and their increments
+        type Cell = Vec<(DustParcel, Vec3, Vec3)>;
+        let cells: Vec<Cell> = (0..n)
+            .into_par_iter()
+            .with_min_len(256)
+            .map(|b| {
+                let gp = &self.gas_pairs[self.gas_start[b]..self.gas_start[b + 1]];
+                if gp.is_empty() || p.phase[b] != Phase::Gas {
+                    return Vec::new();
+                }
+                let mut parcels = vec![
+                    DustParcel {
+                        mass_ratio: 0.0,
+                        rate: 0.0,
+                        vel: Vec3::zeros(),
+                        acc: Vec3::zeros(),
+                    };
+                    n_sp
+                ];
+                for &(i, k) in gp {
+                    let i = i as usize;
+                    let m = p.mass[i] * self.pairs[k as usize].w * inv_w[i];
+                    let d = &mut parcels[species(i)];
+                    d.mass_ratio += m;
+                    d.rate += m * self.parcel[i].0;
+                    d.vel += p.vel[i] * m;
+                    d.acc += acc(i) * m;
+                }
+                for d in &mut parcels {
+                    if d.mass_ratio > 0.0 {
+                        let inv = 1.0 / d.mass_ratio;
+                        d.rate *= inv;
+                        d.vel *= inv;
+                        d.acc *= inv;
+                        d.mass_ratio /= p.mass[b];
+                    }
+                }
+                let st = cell::cell_step(p.vel[b], acc(b), &parcels, dt);
+                parcels
+                    .into_iter()
+                    .zip(st.dust_end)
+                    .zip(st.dust_mean)
+                    .map(|((d, e), m)| (d, e, m))
+                    .collect()
+            })
+            .collect();
+        // each pair's part of the grain's velocity change (end, mean): the
+        // cell's increment times the pair's share w_ib / sum w; the gas
+        // particle takes m_i / m_b times its opposite
+        let per_pair: Vec<(Vec3, Vec3)> = {
+            let mut out = vec![zero; self.pairs.len()];
+            crate::slices::split_by_lengths(
+                &mut out,
+                (0..n).map(|i| self.start[i + 1] - self.start[i]),
+            )
+            .into_par_iter()
+            .enumerate()
+            .with_min_len(64)
+            .for_each(|(i, dst)| {
+                if dst.is_empty() {
+                    return;
+                }
+                let k_sp = species(i);
+                for (slot, pr) in dst
+                    .iter_mut()
+                    .zip(&self.pairs[self.start[i]..self.start[i + 1]])
+                {
+                    let (d, end, mean) = &cells[pr.gas as usize][k_sp];
+                    let share = pr.w * inv_w[i];
+                    // the grain's departure from its species' mean in this
+                    // cell decays at the cell's rate (its weighted sum over
+                    // the cell's grains is zero: no net impulse)
+                    let dev = p.vel[i] - d.vel;
+                    let [p0, p1, _, _] = slip::phi(-d.rate * dt);
+                    *slot = (
+                        (end + dev * (p0 - 1.0)) * share,
+                        (mean + dev * (p1 - 1.0)) * share,
+                    );
+                }
+            });
+            out
+        };
+        (0..n)
+            .into_par_iter()
+            .with_min_len(256)
+            .map(|j| {
+                if p.phase[j] == Phase::Dust {
+                    let (mut e, mut m) = zero;
+                    for (pe, pm) in &per_pair[self.start[j]..self.start[j + 1]] {
+                        e += pe;
+                        m += pm;
+                    }
+                    (e, m)
+                } else {
+                    let (mut e, mut m) = zero;
+                    for &(i, k) in &self.gas_pairs[self.gas_start[j]..self.gas_start[j + 1]] {
+                        let w = p.mass[i as usize] / p.mass[j];
+                        e -= per_pair[k as usize].0 * w;
+                        m -= per_pair[k as usize].1 * w;
+                    }
+                    (e, m)
+                }
+            })
+            .collect()
     }
 
     /// Dust particle i's drag step of `dt` with coupling `c` from `u0` by

@@ -238,10 +238,11 @@ impl fmt::Display for RunError {
                 f,
                 "back_reaction: true in an external field with grains whose stopping time is below their step: \
                  the {} grain of particle id {particle_id} has t_s/dt = {ts_over_dt:.3e} at step {step}. \
-                 The operator-split drag, the only coupling with back-reaction, moves such grains \
+                 The operator-split drag moves such grains \
                  several times faster than their terminal velocity (the settling column: 14x). \
-                 Use back_reaction: false (the integrated coupling holds grains with t_s << dt at \
-                 their terminal velocity), or a step below t_s (integrator.dt_max); refusing to run",
+                 Give coupling: integrated (with global timesteps and scheme: exponential, the gas \
+                 and its dust are integrated exactly together), back_reaction: false, or a step \
+                 below t_s (integrator.dt_max); refusing to run",
                 crate::units::grain_label(*grain_size)
             ),
             RunError::Observer(s) => write!(f, "observer failed: {s}"),

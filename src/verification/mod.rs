@@ -5,6 +5,7 @@ pub mod convergence;
 pub mod disk_drift;
 pub mod dust;
 pub mod figure;
+pub mod multigrain;
 pub mod stored_slip;
 
 use crate::analysis;

@@ -25,6 +25,7 @@ mod export_phantom;
 mod figure_data;
 mod force_direct;
 mod kernel;
+mod multigrain;
 mod neighbours;
 mod orbit;
 mod passive_dust;

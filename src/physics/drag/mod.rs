@@ -9,7 +9,10 @@
 //!   integrating one dust-gas pair over a step; one scheme per file.
 //! - [`slip`]: one grain against all its gas neighbours at once, the drag
 //!   integrated with the gas motion it couples to (no back-reaction).
+//! - [`cell`]: one gas particle and the dust of every species it carries,
+//!   integrated exactly together (the integrated coupling's back-reaction).
 
+pub mod cell;
 pub mod exponential_pair;
 pub mod implicit_monaghan_1997;
 pub mod law;
