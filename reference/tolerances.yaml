@@ -445,3 +445,11 @@ multigrain_dustybox_momentum:
   value: 1.0e-13
   source: "issue 35's bar: total momentum conserved to 1e-13 of sum m |v|"
   reason: "each dust-gas pair's impulse is given to both with opposite signs, so only round-off of the sums remains (~1e-16 per step)"
+settling_mixture_terminal:
+  value: 0.1
+  source: "issue 35's bar: the settling column with back-reaction, 10 um at dust-to-gas 1, within 10% of the mixture's terminal velocity (the median over grains at 0.3-1.5 H of each grain's slip against its massless tracer, over -t_s a_p (1 - exp(-(1 + eps) t / t_s)) / (1 + eps) with a_p = Omega^2 z)"
+  reason: "the relaxed SPH column holds its gas up to a few per cent of Omega^2 z, and the gas velocity at a grain carries the lattice's noise; the passive prediction is 2x off at dust-to-gas 1, far outside the band"
+settling_mixture_terminal_large_stokes:
+  value: 0.15
+  source: "the settling column with back-reaction, 1 mm grains (Omega t_s = 0.17-0.22 at the midplane) at dust-to-gas 0.01 and 1: measured 1.03-1.12 of the two-body slip at Omega t = 0.25, 1 and 3"
+  reason: "the two-body slip holds a_p and t_s fixed over the grain's path; at Omega t_s ~ 0.2 a grain falls 20-60% of its height over Omega t = 1-3, so the slip it carries lags the local prediction by O(Omega t_s); the passive prediction at dust-to-gas 1 is 2x off, outside the band"

@@ -759,8 +759,10 @@ impl DragPairs {
     /// gas neighbours by their weights in the gas density at the grain; a
     /// species is the grains of one size and intrinsic density. Each grain
     /// receives, from each of its gas neighbours, its share of that cell's
-    /// increment for its species, plus the decay of its own departure from
-    /// the species' mean there at the cell's rate; the gas receives the
+    /// increment for its species, plus the evolution of its own departure
+    /// from the species' mean there at its own rate (so that it keeps its
+    /// own terminal slip where its rate differs from the parcel's); the gas
+    /// receives the
     /// opposite of every such share (momentum conserved pair by pair, to
     /// round-off). `acc(j)` is the acceleration kicked outside the drag that
     /// the two phases do not share (as for [`Self::integrate`]). Returns the
@@ -804,7 +806,9 @@ impl DragPairs {
             .collect();
         // each gas particle's cell: its parcels (mean velocity and rate by
         // species) and their increments
-        type Cell = Vec<(DustParcel, Vec3, Vec3)>;
+        // (parcel, its end and mean increments, its slip against the gas at
+        // the step's start and end)
+        type Cell = Vec<(DustParcel, Vec3, Vec3, (Vec3, Vec3))>;
         let cells: Vec<Cell> = (0..n)
             .into_par_iter()
             .with_min_len(256)
@@ -840,12 +844,18 @@ impl DragPairs {
                         d.mass_ratio /= p.mass[b];
                     }
                 }
-                let st = cell::cell_step(p.vel[b], acc(b), &parcels, dt);
+                let (u0, a_g) = (p.vel[b], acc(b));
+                let st = cell::cell_step(u0, a_g, &parcels, dt);
+                let u1 = u0 + a_g * dt + st.gas_end;
                 parcels
                     .into_iter()
                     .zip(st.dust_end)
                     .zip(st.dust_mean)
-                    .map(|((d, e), m)| (d, e, m))
+                    .map(|((d, e), m)| {
+                        let s0 = d.vel - u0;
+                        let s1 = d.vel + d.acc * dt + e - u1;
+                        (d, e, m, (s0, s1))
+                    })
                     .collect()
             })
             .collect();
@@ -870,17 +880,26 @@ impl DragPairs {
                     .iter_mut()
                     .zip(&self.pairs[self.start[i]..self.start[i + 1]])
                 {
-                    let (d, end, mean) = &cells[pr.gas as usize][k_sp];
+                    let (d, end, mean, (s0, s1)) = &cells[pr.gas as usize][k_sp];
                     let share = pr.w * inv_w[i];
                     // the grain's departure from its species' mean in this
-                    // cell decays at the cell's rate (its weighted sum over
-                    // the cell's grains is zero: no net impulse)
+                    // cell, delta = v_i - V: with its own rate r against the
+                    // parcel's r_k, d delta/dt = -r delta - (r - r_k) s(t),
+                    // s the parcel's slip against the gas, taken linear over
+                    // the step between the cell solution's two ends. Where
+                    // the species' rates agree (a uniform mixture) this is
+                    // the decay of delta alone, whose weighted sum over the
+                    // cell's grains is zero; otherwise each grain keeps its
+                    // own terminal slip, s r_k / r, and the gas takes the
+                    // opposite of the difference, pair by pair
+                    let rate = self.parcel[i].0;
                     let dev = p.vel[i] - d.vel;
-                    let [p0, p1, _, _] = slip::phi(-d.rate * dt);
-                    *slot = (
-                        (end + dev * (p0 - 1.0)) * share,
-                        (mean + dev * (p1 - 1.0)) * share,
-                    );
+                    let c = rate - d.rate;
+                    let [q0, q1, q2, q3] = slip::phi(-rate * dt);
+                    let ds = s1 - s0;
+                    let dev_end = dev * (q0 - 1.0) - (s0 * q1 + ds * q2) * (c * dt);
+                    let dev_mean = dev * (q1 - 1.0) - (s0 * q2 + ds * q3) * (c * dt);
+                    *slot = ((end + dev_end) * share, (mean + dev_mean) * share);
                 }
             });
             out

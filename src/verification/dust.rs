@@ -699,19 +699,19 @@ pub fn damped_settling(z0: f64, t: f64, omega: f64, ts0: f64, h: f64) -> f64 {
     z
 }
 
-/// Relax the gas column, lay the dust on it, run the settling and compare the rms height of the dust that
-/// starts below `start_below_h` H (where Omega t_s < ~0.6 and the
-/// terminal-velocity solution holds) with the terminal-velocity settling of
-/// the same particles, every `sample_dt`. With `tracers`, every grain gets
-/// a twin 1000 times smaller at the same place (see
-/// [`SettlingResult::settled_relative`]).
-pub fn settling(
+/// The settling column's gas relaxed alone for `relax_orbits` orbits, and
+/// the dust laid on it at rest; with `tracers`, every grain gets a twin 1000
+/// times smaller at the same place, of `tracer_mass` times its mass (see
+/// [`SettlingResult::settled_relative`]). The gas relaxes under
+/// `relax_gravity` times the column's gravity (1 + eps: the pressure that
+/// holds up the mixture once the dust is laid on it).
+pub(crate) fn settling_start(
     exp: &Experiment,
     relax_orbits: f64,
-    start_below_h: f64,
-    sample_dt: f64,
     tracers: bool,
-) -> Result<SettlingResult, RunError> {
+    tracer_mass: f64,
+    relax_gravity: f64,
+) -> Result<SettlingStart, RunError> {
     let col = runner::settling_column_of(exp)
         .ok_or_else(|| RunError::Observer("not a settling column".into()))?;
     // 1. the gas column alone relaxes for `relax_orbits` orbits, its
@@ -729,6 +729,7 @@ pub fn settling(
     let mut params = runner::params_of(exp);
     params.drag = None;
     params.gas_damping_time = Some(1.0 / col.omega);
+    params.vertical_gravity_omega = Some(col.omega * relax_gravity.sqrt());
     let eos = runner::eos_of(&exp.physics.eos);
     let mut gas = Simulation::new(gp, ic.domain, eos, params, None);
     gas.initialise()?;
@@ -764,13 +765,52 @@ pub fn settling(
         let id = p.id[p.len() - 1];
         twin_of.insert(id, p.id[i]);
         if tracers {
-            p.push(Phase::Dust, x, Vec3::zeros(), m, h);
+            p.push(Phase::Dust, x, Vec3::zeros(), m * tracer_mass, h);
             p.set_last_grain(TRACER_SIZE * col.grains.size, col.grains.density);
             tracer_of.insert(id, p.id[p.len() - 1]);
         }
     }
     let mut sim = Simulation::new(p, ic.domain, eos, runner::params_of(exp), None);
     sim.initialise()?;
+    Ok(SettlingStart {
+        sim,
+        col,
+        twin_of,
+        tracer_of,
+    })
+}
+
+/// The settling column's start ([`settling_start`]): the relaxed gas with
+/// the dust laid on it at rest, each grain's gas twin and tracer by id.
+pub(crate) struct SettlingStart {
+    /// The simulation, initialised.
+    pub sim: Simulation,
+    /// The column.
+    pub col: crate::setup::settling_column::SettlingColumn,
+    /// Each grain's id -> the id of the gas particle it was laid on.
+    pub twin_of: std::collections::HashMap<u64, u64>,
+    /// Each grain's id -> its tracer's id (with tracers).
+    pub tracer_of: std::collections::HashMap<u64, u64>,
+}
+
+/// Relax the gas column, lay the dust on it ([`settling_start`]), run the
+/// settling and compare the rms height of the dust that starts below
+/// `start_below_h` H (where Omega t_s < ~0.6 and the terminal-velocity
+/// solution holds) with the terminal-velocity settling of the same
+/// particles, every `sample_dt`; with `tracers`, against them too.
+pub fn settling(
+    exp: &Experiment,
+    relax_orbits: f64,
+    start_below_h: f64,
+    sample_dt: f64,
+    tracers: bool,
+) -> Result<SettlingResult, RunError> {
+    let SettlingStart {
+        mut sim,
+        col,
+        twin_of,
+        tracer_of,
+    } = settling_start(exp, relax_orbits, tracers, 1.0, 1.0)?;
     let h = col.scale_height;
     let ts0 = col.grains.density * col.grains.size / (col.rho0() * col.sound_speed());
     let p = &sim.particles;

@@ -6,6 +6,7 @@ pub mod disk_drift;
 pub mod dust;
 pub mod figure;
 pub mod multigrain;
+pub mod settling_mixture;
 pub mod stored_slip;
 
 use crate::analysis;

@@ -70,6 +70,32 @@ fn dusty_runs_are_bitwise_identical_on_one_and_two_threads() {
     }
 }
 
+#[test]
+fn integrated_back_reaction_is_bitwise_identical_on_one_and_two_threads() {
+    // each gas particle's cell solved in parallel, each pair's share
+    // gathered by grain and by gas particle in a fixed order
+    use dustsph::simulation::drag_step::{DragCoupling, DragScheme};
+    let run = |threads: usize| {
+        on_threads(threads, || {
+            let mut e = experiment("experiments/verification/dustywave.yaml");
+            let d = e.physics.drag.as_mut().unwrap();
+            d.back_reaction = true;
+            d.coupling = Some(DragCoupling::Integrated);
+            d.scheme = DragScheme::Exponential;
+            let mut sim = runner::build(&e).unwrap();
+            sim.run_until(0.1, &mut []).unwrap();
+            sim
+        })
+    };
+    let (a, b) = (run(1), run(2));
+    assert!(a.step > 5);
+    assert_eq!(a.step, b.step);
+    assert!(
+        state_bits(&a) == state_bits(&b),
+        "1- and 2-thread runs differ"
+    );
+}
+
 /// The paper's dust stage (block steps, the integrated drag, a live star)
 /// on a short relaxation of the smoke disk: bitwise the same on one and two
 /// threads.

@@ -51,3 +51,69 @@ fn three_species_follow_the_exact_multigrain_box_at_any_step() {
         );
     }
 }
+
+/// The settling column with back-reaction for grains of `size_cm` at
+/// dust-to-gas `eps`, sampled at Omega t = 0.25, 1 and 3.
+fn mixture(
+    size_cm: f64,
+    eps: f64,
+) -> dustsph::verification::settling_mixture::MixtureSettlingResult {
+    use dustsph::config::SetupConfig;
+    let mut e = experiment("experiments/verification/settling_mixture.yaml");
+    if let SetupConfig::SettlingColumn {
+        grains,
+        dust_to_gas,
+        ..
+    } = &mut e.setup
+    {
+        grains.size = size_cm / dustsph::units::LENGTH_CM;
+        *dust_to_gas = eps;
+    }
+    let r = dustsph::verification::settling_mixture::mixture_settling(&e, 3.0, &[0.25, 1.0, 3.0])
+        .expect("run");
+    eprintln!(
+        "{size_cm:e} cm, eps {eps}: St_mid {:.3e}, Omega dt {:.3}, {} grains; slip / mixture's at Omega t {:?}: {:?}; / passive prediction: {:?}; a_p / Omega^2 z {:?}",
+        r.stokes_midplane, r.omega_dt, r.grains, r.omega_t, r.median_ratio, r.median_ratio_passive, r.support
+    );
+    r
+}
+
+#[test]
+fn small_grains_at_dust_to_gas_one_slip_at_the_mixtures_terminal_velocity() {
+    let bound = tol("settling_mixture_terminal");
+    let r = mixture(9.537434430138293e-4, 1.0);
+    for (wt, q) in r.omega_t.iter().zip(&r.median_ratio) {
+        assert!(
+            (q - 1.0).abs() < bound,
+            "Omega t {wt:.2}: slip / mixture's {q:.4}, bound {bound}"
+        );
+    }
+    // the prediction without back-reaction is twice the slip: the test
+    // tells the mixture from passive dust
+    for q in &r.median_ratio_passive {
+        assert!(
+            (q - 0.5).abs() < bound,
+            "slip / passive prediction {q:.4}, not 1/(1 + eps)"
+        );
+    }
+}
+
+#[test]
+fn the_mixture_settles_at_its_terminal_velocity_at_both_ratios_and_sizes() {
+    // 10 um at dust-to-gas 0.01 (the tolerance of the bar), 1 mm at 0.01
+    // and 1 (Omega t_s ~ 0.2: a wider band, see the tolerance)
+    let cases = [
+        (9.537434430138293e-4, 0.01, tol("settling_mixture_terminal")),
+        (0.1, 0.01, tol("settling_mixture_terminal_large_stokes")),
+        (0.1, 1.0, tol("settling_mixture_terminal_large_stokes")),
+    ];
+    for (size, eps, bound) in cases {
+        let r = mixture(size, eps);
+        for (wt, q) in r.omega_t.iter().zip(&r.median_ratio) {
+            assert!(
+                (q - 1.0).abs() < bound,
+                "{size} cm, eps {eps}, Omega t {wt:.2}: slip / mixture's {q:.4}, bound {bound}"
+            );
+        }
+    }
+}
