@@ -453,3 +453,7 @@ settling_mixture_terminal_large_stokes:
   value: 0.15
   source: "the settling column with back-reaction, 1 mm grains (Omega t_s = 0.17-0.22 at the midplane) at dust-to-gas 0.01 and 1: measured 1.03-1.12 of the two-body slip at Omega t = 0.25, 1 and 3"
   reason: "the two-body slip holds a_p and t_s fixed over the grain's path; at Omega t_s ~ 0.2 a grain falls 20-60% of its height over Omega t = 1-3, so the slip it carries lags the local prediction by O(Omega t_s); the passive prediction at dust-to-gas 1 is 2x off, outside the band"
+multigrain_dustywave_damping_vs_discrete:
+  value: 3.5e-2
+  source: "two-species DUSTYWAVE (Epstein grains with t_s = 0.994 and 0.0994, dust-to-gas 0.5 each, back-reaction on, the integrated coupling, 32 cells per wavelength, h from each phase's own neighbours) against the N-species dispersion relation (src/analytic/dustywave_multi.rs) with the discrete SPH sound speed: measured 2.61e-2 (1.29e-1 at 16 cells, 2.46e-3 at 64: order 2.3, then 3.4)"
+  reason: "measured + 30%, as the one-species damping tolerances. Against the continuum relation the damping errs 6.7e-2 at 32 (3.2e-2 at 64): the lattice stiffness (the gas 5.8% stiffer, the wave 3% fast) moves omega t_s and with it the damping; the speed takes the one-species tolerances dustywave_speed and dustywave_speed_vs_discrete (measured 3.06e-2 and 2.4e-4)"

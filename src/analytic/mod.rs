@@ -6,6 +6,7 @@ pub mod drift;
 pub mod dustybox;
 pub mod dustybox_multi;
 pub mod dustywave;
+pub mod dustywave_multi;
 pub mod isothermal_riemann;
 pub mod settling;
 pub mod stokes_decay;

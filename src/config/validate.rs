@@ -165,9 +165,32 @@ impl Experiment {
                 v_gas,
                 v_dust,
                 grains,
+                ref more_species,
                 ..
             } => {
                 c.count("setup.cells", cells, 5, 1024)?;
+                for (n, sp) in more_species.iter().enumerate() {
+                    let key = format!("setup.more_species[{n}]");
+                    c.range(
+                        &format!("{key}.dust_to_gas"),
+                        sp.dust_to_gas,
+                        0.0,
+                        inf,
+                        true,
+                    )?;
+                    c.grains(&format!("{key}.grains"), &sp.grains)?;
+                    for k in 0..3 {
+                        c.qrange(
+                            &format!("{key}.v_dust[{k}]"),
+                            sp.v_dust[k],
+                            -inf,
+                            inf,
+                            false,
+                            Dimension::Velocity,
+                            "code",
+                        )?;
+                    }
+                }
                 c.positive("setup.rho_gas", rho_gas, Dimension::Density, "code")?;
                 c.range("setup.dust_to_gas", dust_to_gas, 0.0, inf, true)?;
                 for k in 0..3 {

@@ -372,14 +372,24 @@ pub struct DustyWaveResult {
     pub panels: Vec<Panel>,
 }
 
-struct ModeRecorder {
+/// The gas-velocity Fourier mode at the box's wavenumber, after each step.
+#[derive(Default)]
+pub(crate) struct ModeRecorder {
     t: Vec<f64>,
     log_amp: Vec<f64>,
     phase: Vec<f64>,
 }
 
 impl ModeRecorder {
-    fn record(&mut self, sim: &Simulation) {
+    /// The mode's rate `s` fitted to the record: the slope of its log
+    /// amplitude (Re) and of its unwrapped phase (Im).
+    pub(crate) fn fitted_rate(&self) -> Complex<f64> {
+        let (damping, _) = analysis::linear_fit(&self.t, &self.log_amp);
+        let (omega, _) = analysis::linear_fit(&self.t, &analysis::unwrap_phase(&self.phase));
+        Complex::new(damping, omega)
+    }
+
+    pub(crate) fn record(&mut self, sim: &Simulation) {
         let p = &sim.particles;
         let gas: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas).collect();
         let x: Vec<f64> = gas.iter().map(|&i| p.pos[i][0]).collect();
@@ -427,9 +437,7 @@ pub fn dusty_wave(exp: &Experiment) -> Result<DustyWaveResult, RunError> {
     };
     rec.record(&sim);
     sim.run_until(exp.integrator.t_end, &mut [&mut rec])?;
-    let (damping, _) = analysis::linear_fit(&rec.t, &rec.log_amp);
-    let (omega, _) = analysis::linear_fit(&rec.t, &analysis::unwrap_phase(&rec.phase));
-    let measured = Complex::new(damping, omega);
+    let measured = rec.fitted_rate();
     let disc = Dispersion {
         sound_speed: sound_speed * stiffness.sqrt(),
         ..setup.dispersion()

@@ -203,3 +203,132 @@ pub fn multigrain_box(exp: &Experiment) -> Result<MultigrainBoxResult, RunError>
         )],
     })
 }
+
+/// Result of the multigrain DUSTYWAVE.
+#[derive(Debug, Clone)]
+pub struct MultigrainWaveResult {
+    /// Each species' stopping time as the drag law gives it in the run.
+    pub stopping_times: Vec<f64>,
+    /// The fitted rate of the gas-velocity mode.
+    pub measured: nalgebra::Complex<f64>,
+    /// The dispersion relation's least-damped travelling root.
+    pub exact: nalgebra::Complex<f64>,
+    /// The same with the discrete SPH sound speed (the lattice stiffness
+    /// measured from the initial pressure acceleration).
+    pub exact_discrete: nalgebra::Complex<f64>,
+    /// |Re s - Re s_exact| / |Re s_exact|.
+    pub damping_error: f64,
+    /// The same against the discrete-c relation.
+    pub damping_error_discrete: f64,
+    /// |Im s - Im s_exact| / |Im s_exact| (the phase speed).
+    pub speed_error: f64,
+    /// The same against the discrete-c relation.
+    pub speed_error_discrete: f64,
+}
+
+/// DUSTYWAVE with several species: the lattice, the gas, the sound speed,
+/// the physics and the run's length from `exp` (a `dusty_wave` setup,
+/// whose own single species is replaced), the species from `species`:
+/// (grain radius and intrinsic density, code units; dust-to-gas). The
+/// drag is `exp`'s, with the species' stopping times as its law gives them
+/// at the SPH gas density of the unperturbed lattice; the mode set up is the
+/// least-damped travelling root of the N-species relation
+/// ([`crate::analytic::dustywave_multi`]), and its rate is fitted to the
+/// gas-velocity mode as for one species.
+pub fn multigrain_wave(
+    exp: &Experiment,
+    species: &[(crate::setup::dusty_box::Grains, f64)],
+) -> Result<MultigrainWaveResult, RunError> {
+    use crate::analytic::dustywave_multi::MultiWave;
+    use crate::config::EosConfig;
+    use crate::setup::dusty_wave::{build_mode, DustyWave};
+    use nalgebra::Complex;
+    let bad = |m: &str| RunError::Observer(format!("the multigrain wave: {m}"));
+    let SetupConfig::DustyWave {
+        cells_per_wavelength,
+        cross_section,
+        amplitude,
+        rho_gas,
+        ..
+    } = exp.setup
+    else {
+        return Err(bad("needs a dusty_wave setup"));
+    };
+    let EosConfig::Isothermal { sound_speed } = exp.physics.eos else {
+        return Err(bad("needs an isothermal EOS"));
+    };
+    let lattice = (cells_per_wavelength, cross_section, exp.physics.eta);
+    let zero = Complex::new(0.0, 0.0);
+    let start = |gas: (Complex<f64>, Complex<f64>), dust: &[(Complex<f64>, Complex<f64>)]| {
+        let d: Vec<_> = species
+            .iter()
+            .zip(dust)
+            .map(|(&(g, eps), &(delta, v))| (eps, delta, v, g))
+            .collect();
+        let ic = build_mode(lattice, (rho_gas, gas.0, gas.1), &d);
+        let eos = runner::eos_of(&exp.physics.eos);
+        let mut sim = Simulation::new(ic.particles, ic.domain, eos, runner::params_of(exp), None);
+        sim.initialise().map(|_| sim)
+    };
+    // 1. the stopping times on the unperturbed lattice
+    let grains: Vec<(f64, f64)> = species.iter().map(|(g, _)| (g.size, g.density)).collect();
+    let still = start((zero, zero), &vec![(zero, zero); species.len()])?;
+    let kinds = species_of(&still, &grains)?;
+    let pairs = still.drag_pairs();
+    if pairs.parcel.is_empty() {
+        return Err(bad("needs back_reaction: true and coupling: integrated"));
+    }
+    let mut t_s = Vec::new();
+    for k in 0..species.len() {
+        let r: Vec<f64> = (0..kinds.len())
+            .filter(|&i| kinds[i] == k)
+            .map(|i| pairs.parcel[i].0)
+            .collect();
+        t_s.push(r.len() as f64 / r.iter().sum::<f64>());
+    }
+    let wave = MultiWave {
+        eps: species.iter().map(|s| s.1).collect(),
+        t_s: t_s.clone(),
+        sound_speed,
+        wavenumber: DustyWave::K,
+    };
+    let mode = wave
+        .travelling_mode(amplitude)
+        .ok_or_else(|| bad("no travelling mode"))?;
+    // 2. the mode, run and fitted
+    let dust: Vec<_> = mode
+        .dust_density
+        .iter()
+        .zip(&mode.dust_velocity)
+        .map(|(&d, &v)| (d, v))
+        .collect();
+    let mut sim = start((mode.gas_density, mode.gas_velocity), &dust)?;
+    let p = &sim.particles;
+    let gas: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas).collect();
+    let x: Vec<f64> = gas.iter().map(|&i| p.pos[i][0]).collect();
+    let ax: Vec<f64> = gas.iter().map(|&i| p.acc_hydro[i][0]).collect();
+    let (re, im) = crate::analysis::fourier_mode(&x, &ax, DustyWave::K);
+    let stiffness = 2.0 * (re * re + im * im).sqrt()
+        / (sound_speed * sound_speed * DustyWave::K * mode.gas_density.norm());
+    let mut rec = super::dust::ModeRecorder::default();
+    rec.record(&sim);
+    sim.run_until(exp.integrator.t_end, &mut [&mut rec])?;
+    let measured = rec.fitted_rate();
+    let disc = MultiWave {
+        sound_speed: sound_speed * stiffness.sqrt(),
+        ..wave.clone()
+    }
+    .travelling_mode(1.0)
+    .map_or(Complex::new(f64::NAN, f64::NAN), |m| m.s);
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    Ok(MultigrainWaveResult {
+        stopping_times: t_s,
+        measured,
+        exact: mode.s,
+        exact_discrete: disc,
+        damping_error: rel(measured.re, mode.s.re),
+        damping_error_discrete: rel(measured.re, disc.re),
+        speed_error: rel(measured.im, mode.s.im),
+        speed_error_discrete: rel(measured.im, disc.im),
+    })
+}

@@ -117,3 +117,82 @@ fn the_mixture_settles_at_its_terminal_velocity_at_both_ratios_and_sizes() {
         }
     }
 }
+
+/// The two-species wave at `cells` per wavelength: Epstein grains of
+/// 1 g/cm3 with t_s = rho_s s / (rho_g c_s) ~ 1 and ~0.1 (omega t_s ~ 5
+/// and 0.5) in the box's units, dust-to-gas 0.5 each, back-reaction on,
+/// the integrated coupling.
+fn two_species_wave(cells: usize) -> dustsph::verification::multigrain::MultigrainWaveResult {
+    use dustsph::config::{DragLawConfig, SetupConfig};
+    use dustsph::physics::drag::law::Convention;
+    use dustsph::setup::dusty_box::Grains;
+    use dustsph::simulation::drag_step::{DragCoupling, DragScheme};
+    use dustsph::units::{LENGTH_CM, MASS_G};
+    let mut e = experiment("experiments/verification/dustywave_parcel.yaml");
+    if let SetupConfig::DustyWave {
+        cells_per_wavelength,
+        ..
+    } = &mut e.setup
+    {
+        *cells_per_wavelength = cells;
+    }
+    let d = e.physics.drag.as_mut().unwrap();
+    d.law = DragLawConfig::Physical {
+        convention: Convention::Paper,
+        mean_molecular_weight: 2.0,
+        cross_section: 2e-15 / (LENGTH_CM * LENGTH_CM),
+    };
+    d.back_reaction = true;
+    d.coupling = Some(DragCoupling::Integrated);
+    d.scheme = DragScheme::Exponential;
+    let rho_s = LENGTH_CM.powi(3) / MASS_G;
+    let species = [
+        (
+            Grains {
+                size: 1.0 / rho_s,
+                density: rho_s,
+            },
+            0.5,
+        ),
+        (
+            Grains {
+                size: 0.1 / rho_s,
+                density: rho_s,
+            },
+            0.5,
+        ),
+    ];
+    let r = dustsph::verification::multigrain::multigrain_wave(&e, &species).expect("run");
+    eprintln!(
+        "{cells} cells, t_s {:?}: s measured {:.5}, exact {:.5}, discrete-c {:.5}; damping error {:.3e} ({:.3e} discrete), speed error {:.3e} ({:.3e} discrete)",
+        r.stopping_times, r.measured, r.exact, r.exact_discrete, r.damping_error, r.damping_error_discrete, r.speed_error, r.speed_error_discrete
+    );
+    r
+}
+
+#[test]
+fn two_species_dustywave_damps_and_travels_as_its_dispersion_relation() {
+    let (coarse, r) = (two_species_wave(16), two_species_wave(32));
+    assert!(r.stopping_times[0] / r.stopping_times[1] > 9.0);
+    let bd = tol("multigrain_dustywave_damping_vs_discrete");
+    let (bs, bs_disc) = (tol("dustywave_speed"), tol("dustywave_speed_vs_discrete"));
+    assert!(
+        r.damping_error_discrete < bd,
+        "damping error vs discrete c {:.3e} > {bd}",
+        r.damping_error_discrete
+    );
+    assert!(
+        r.speed_error < bs,
+        "speed error {:.3e} > {bs}",
+        r.speed_error
+    );
+    assert!(
+        r.speed_error_discrete < bs_disc,
+        "speed error vs discrete c {:.3e} > {bs_disc}",
+        r.speed_error_discrete
+    );
+    // the damping converges at second order, as the one-species wave's
+    let order = (coarse.damping_error_discrete / r.damping_error_discrete).log2();
+    let band = tol("convergence_order_smooth");
+    assert!(order > 2.0 - band, "damping order 16-32: {order:.2}");
+}
