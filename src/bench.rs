@@ -365,7 +365,7 @@ pub fn fused_phase(
     e.physics.h_from = crate::simulation::HFrom::OwnPhase;
     let species = points
         .iter()
-        .map(|r| r.experiment.add_dust.expect("filtered"))
+        .map(|r| r.experiment.add_dust.clone().expect("filtered"))
         .collect();
     e.add_dust = None;
     Ok((e, species))

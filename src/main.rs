@@ -148,6 +148,27 @@ enum Command {
         #[arg(long, default_value = "reports")]
         reports: PathBuf,
     },
+    /// Set a multigrain disk run (back-reaction on) beside its twin (the same
+    /// sizes without back-reaction, or as test particles): each size's rms
+    /// height, radial drift and surface density by radius, the midplane's
+    /// dust-to-gas ratio; a table (`<stem>.md`) and a figure (`<stem>.png/.svg`)
+    Multigrain {
+        /// The coupled run's directory (its initial.h5 and final.h5).
+        #[arg(long)]
+        coupled: PathBuf,
+        /// The twin run's directory.
+        #[arg(long)]
+        twin: PathBuf,
+        /// What the twin is, for the title (e.g. "back-reaction off").
+        #[arg(long, default_value = "its twin")]
+        twin_label: String,
+        /// Output directory.
+        #[arg(long, default_value = "reports/multigrain")]
+        out: PathBuf,
+        /// File stem of the table and figure.
+        #[arg(long, default_value = "multigrain")]
+        stem: String,
+    },
     /// Export a study for a batch system, or a snapshot for Phantom's tools.
     Export {
         #[command(subcommand)]
@@ -683,6 +704,20 @@ fn main() -> ExitCode {
                 )
             })
         }
+        Command::Multigrain {
+            coupled,
+            twin,
+            twin_label,
+            out,
+            stem,
+        } => dustsph::report::multigrain::write(&coupled, &twin, &twin_label, &out, &stem).map(
+            |(md, files)| {
+                print!("{md}");
+                for f in files {
+                    println!("wrote {}", f.display());
+                }
+            },
+        ),
         Command::Inspect { snapshot } => snapshot::inspect(&snapshot).map(|s| print!("{s}")),
         Command::Bench {
             study,

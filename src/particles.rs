@@ -247,3 +247,26 @@ impl Particles {
         self.mass.iter().sum()
     }
 }
+
+/// Each particle's dust species: 1, 2, ... by ascending grain radius, then
+/// intrinsic density, among the distinct (radius, density) of the dust in
+/// `p`; 0 for gas.
+pub fn dust_species(p: &Particles) -> Vec<u64> {
+    let key = |i: usize| (p.grain_size[i], p.grain_density[i]);
+    let mut keys: Vec<(f64, f64)> = (0..p.len())
+        .filter(|&i| p.phase[i] == Phase::Dust)
+        .map(key)
+        .collect();
+    keys.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    keys.dedup();
+    (0..p.len())
+        .map(|i| {
+            if p.phase[i] != Phase::Dust {
+                return 0;
+            }
+            let k = key(i);
+            keys.binary_search_by(|x| x.0.total_cmp(&k.0).then(x.1.total_cmp(&k.1)))
+                .map_or(0, |j| j as u64 + 1)
+        })
+        .collect()
+}

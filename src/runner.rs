@@ -47,6 +47,7 @@ pub fn params_of(exp: &Experiment) -> Params {
         drag: p.drag.map(|d| drag_params_of(&d)),
         h_from: p.h_from,
         dust_mode: p.dust_mode,
+        dust_density: p.dust_density,
         h_floor_scale_height: p.h_floor_scale_height,
         vertical_gravity_omega: settling_column_of(exp).map(|c| c.omega),
         gas_damping_time: None,
@@ -303,19 +304,26 @@ pub fn initial_conditions(exp: &Experiment) -> InitialConditions {
 
 /// Lay `a.per_gas` dust particles on top of every gas particle, with its
 /// velocity and smoothing length, holding `a.dust_to_gas` of the gas mass
-/// in total (the paper's protocol, sect. 4). New ids follow the largest
+/// in total (the paper's protocol, sect. 4); then as many of each of
+/// `a.more_species`, holding its own share. New ids follow the largest
 /// (see [`crate::particles::Particles::push`]).
 pub fn add_dust(p: &mut crate::particles::Particles, a: &AddDustConfig) {
     use crate::particles::Phase;
     let gas: Vec<usize> = (0..p.len()).filter(|&i| p.phase[i] == Phase::Gas).collect();
     let m_gas: f64 = gas.iter().map(|&i| p.mass[i]).sum();
-    let m = a.dust_to_gas * m_gas / (gas.len() * a.per_gas) as f64;
-    let g = grains_of(&a.grains);
-    for &i in &gas {
-        for _ in 0..a.per_gas {
-            let (x, v, h) = (p.pos[i], p.vel[i], p.h[i]);
-            p.push(Phase::Dust, x, v, m, h);
-            p.set_last_grain(g.size, g.density);
+    // the first species, then each of `more_species`, each on every gas
+    // particle in turn
+    let species = std::iter::once((a.grains, a.dust_to_gas))
+        .chain(a.more_species.iter().map(|s| (s.grains, s.dust_to_gas)));
+    for (grains, dust_to_gas) in species {
+        let m = dust_to_gas * m_gas / (gas.len() * a.per_gas) as f64;
+        let g = grains_of(&grains);
+        for &i in &gas {
+            for _ in 0..a.per_gas {
+                let (x, v, h) = (p.pos[i], p.vel[i], p.h[i]);
+                p.push(Phase::Dust, x, v, m, h);
+                p.set_last_grain(g.size, g.density);
+            }
         }
     }
 }
@@ -400,8 +408,8 @@ pub fn build_in(exp: &Experiment, runs: Option<&Path>) -> Result<Simulation, Run
         }
         _ => (initial_conditions(exp), config_star, 0.0),
     };
-    if let Some(a) = exp.add_dust {
-        add_dust(&mut ic.particles, &a);
+    if let Some(a) = &exp.add_dust {
+        add_dust(&mut ic.particles, a);
     }
     let mut sim = Simulation::new(
         ic.particles,

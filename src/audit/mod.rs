@@ -267,7 +267,7 @@ pub fn load_dust_run(run: &RunSpec, runs: &Path) -> Result<Option<DustRun>, Stri
         .iter()
         .min_by(|a, b| (a.0 - t_tr).abs().total_cmp(&(b.0 - t_tr).abs()))
         .ok_or("no outputs")?;
-    let size = run.experiment.add_dust.expect("dust").grains.size;
+    let size = run.experiment.add_dust.as_ref().expect("dust").grains.size;
     Ok(Some(DustRun {
         label: grain_label(size),
         size_cm: size * units::LENGTH_CM,
@@ -662,7 +662,7 @@ pub fn reduce(study: &Study, runs: &Path, dir: Option<&Path>) -> Result<StudyRed
         .iter()
         .filter(|r| r.experiment.add_dust.is_some())
     {
-        let label = grain_label(r.experiment.add_dust.expect("dust").grains.size);
+        let label = grain_label(r.experiment.add_dust.as_ref().expect("dust").grains.size);
         match (done(&r.id)?, load_dust_run(r, runs)?) {
             (Some(m), Some(d)) => {
                 let red = reduction::through_encoding(&reduction::measure_run(

@@ -32,8 +32,8 @@ pub use physics::{
     UniformFieldConfig,
 };
 pub use setup::{
-    AddDustConfig, GrainConfig, SetupConfig, GRAIN_DENSITY_MAX_G_CM3, GRAIN_SIZE_MAX_CM,
-    GRAIN_SIZE_MIN_CM, GRAIN_SIZE_RANGE,
+    AddDustConfig, DustSpeciesConfig, GrainConfig, SetupConfig, SpeciesConfig,
+    GRAIN_DENSITY_MAX_G_CM3, GRAIN_SIZE_MAX_CM, GRAIN_SIZE_MIN_CM, GRAIN_SIZE_RANGE,
 };
 
 /// A configuration error: where, which key, which value, what is allowed.

@@ -274,6 +274,15 @@ pub struct PhysicsConfig {
     /// particles; needs `h_from: own_phase` and `back_reaction: false`).
     #[serde(default)]
     pub dust_mode: crate::simulation::DustMode,
+    /// Which grains a grain's density and h count: `all_dust` (default:
+    /// every grain, the paper's one species) or `per_species` (its own
+    /// species only, one fluid per grain size, as multigrain runs need:
+    /// several species laid at one site would otherwise set each other's h).
+    #[serde(
+        default,
+        skip_serializing_if = "crate::simulation::DustDensity::is_all_dust"
+    )]
+    pub dust_density: crate::simulation::DustDensity,
     /// A uniform acceleration on one phase (default none).
     #[serde(default)]
     pub uniform_field: Option<UniformFieldConfig>,

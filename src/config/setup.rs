@@ -34,7 +34,7 @@ fn d_lattice() -> Lattice {
 }
 
 /// Dust particles laid on top of the gas particles, with their velocities.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AddDustConfig {
     /// Grain radius and intrinsic density.
@@ -44,6 +44,20 @@ pub struct AddDustConfig {
     /// Dust particles per gas particle (the paper: 1).
     #[serde(default = "d_one")]
     pub per_gas: usize,
+    /// Further species laid the same way, each with its grains and its own
+    /// dust-to-gas ratio (default none: one species, the paper's runs).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub more_species: Vec<DustSpeciesConfig>,
+}
+
+/// One more dust species laid on the gas: its grains and its share.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DustSpeciesConfig {
+    /// Grain radius and intrinsic density.
+    pub grains: GrainConfig,
+    /// This species' dust mass over the gas mass.
+    pub dust_to_gas: f64,
 }
 
 fn d_zmax() -> f64 {

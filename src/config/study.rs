@@ -138,7 +138,7 @@ pub struct Stage {
 }
 
 /// `add_dust` of a stage: as [`AddDustConfig`], the size optional.
-#[derive(Debug, Clone, Copy, Deserialize)]
+#[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StageDust {
     /// Grain size (or the matrix's `grain_size`) and density.
@@ -148,6 +148,10 @@ pub struct StageDust {
     /// Dust particles per gas particle (default 1).
     #[serde(default = "d_one")]
     pub per_gas: usize,
+    /// Further species, each with its grains and dust-to-gas ratio, laid
+    /// the same way (default none).
+    #[serde(default)]
+    pub more_species: Vec<crate::config::DustSpeciesConfig>,
 }
 
 /// Grains of a stage.
@@ -527,7 +531,10 @@ impl StudyFile {
         for name in &order {
             let st = &self.stages[name];
             let ov = prof.stages.get(name).cloned().unwrap_or_default();
-            let uses_matrix = st.add_dust.is_some_and(|d| d.grains.size.is_none());
+            let uses_matrix = st
+                .add_dust
+                .as_ref()
+                .is_some_and(|d| d.grains.size.is_none());
             if uses_matrix && matrix.is_none() {
                 return Err(invalid(
                     file,
@@ -605,7 +612,7 @@ impl StudyFile {
                 if let (Some(n), SetupConfig::Disk { n_gas, .. }) = (prof.n_gas, &mut setup) {
                     *n_gas = n;
                 }
-                let add_dust = st.add_dust.map(|d| AddDustConfig {
+                let add_dust = st.add_dust.as_ref().map(|d| AddDustConfig {
                     grains: GrainConfig {
                         size: d.grains.size.unwrap_or_else(|| {
                             matrix.as_ref().expect("checked").grain_size
@@ -615,6 +622,7 @@ impl StudyFile {
                     },
                     dust_to_gas: d.dust_to_gas,
                     per_gas: d.per_gas,
+                    more_species: d.more_species.clone(),
                 });
                 let point_text = point.filter(|_| uses_matrix).map(|k| {
                     let s = matrix.as_ref().expect("checked").grain_size[k];
@@ -626,8 +634,14 @@ impl StudyFile {
                             "{}_{}_{}",
                             self.name,
                             name,
-                            grain_label(add_dust.expect("matrix stage adds dust").grains.size)
-                                .replace(' ', "")
+                            grain_label(
+                                add_dust
+                                    .as_ref()
+                                    .expect("matrix stage adds dust")
+                                    .grains
+                                    .size
+                            )
+                            .replace(' ', "")
                         ),
                         None => format!("{}_{}", self.name, name),
                     },
@@ -705,6 +719,7 @@ pub fn only_matches(run: &RunSpec, filter: &str) -> Result<bool, String> {
                 && run
                     .experiment
                     .add_dust
+                    .as_ref()
                     .is_some_and(|a| (a.grains.size / want - 1.0).abs() < 1e-9))
         }
         other => Err(format!("--only `{other}`: allowed keys: grain_size, stage")),

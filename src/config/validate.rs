@@ -496,10 +496,21 @@ impl Experiment {
                 ));
             }
         }
-        if let Some(a) = self.add_dust {
+        if let Some(a) = &self.add_dust {
             c.range("add_dust.dust_to_gas", a.dust_to_gas, 0.0, 1e3, true)?;
             c.count("add_dust.per_gas", a.per_gas, 1, 1000)?;
             c.grains("add_dust.grains", &a.grains)?;
+            for (n, sp) in a.more_species.iter().enumerate() {
+                let key = format!("add_dust.more_species[{n}]");
+                c.range(
+                    &format!("{key}.dust_to_gas"),
+                    sp.dust_to_gas,
+                    0.0,
+                    1e3,
+                    true,
+                )?;
+                c.grains(&format!("{key}.grains"), &sp.grains)?;
+            }
         }
         if p.h_floor_scale_height
             && p.star.is_none()

@@ -108,6 +108,16 @@ pub const SCHEMA: &[Field] = &[
         extract: |p, ix| Column::F64(ix.iter().map(|&i| p.grain_size[i]).collect()),
     },
     Field {
+        name: "DustSpecies",
+        unit: "dimensionless",
+        cgs: one,
+        description: "Dust species: 1, 2, ... by ascending grain radius (then intrinsic density) among the dust of the snapshot, one per (GrainSize, GrainDensity); 0 for gas. Select one species with DustSpecies == k",
+        extract: |p, ix| {
+            let species = crate::particles::dust_species(p);
+            Column::U64(ix.iter().map(|&i| species[i]).collect())
+        },
+    },
+    Field {
         name: "GrainDensity",
         unit: "Msun / (100 AU)^3",
         cgs: units::density_g_cm3,

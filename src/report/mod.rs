@@ -6,6 +6,7 @@
 pub mod figure_data;
 pub mod figures;
 pub mod maps;
+pub mod multigrain;
 pub mod verification;
 
 use crate::audit::{self, fmt_measured, Audit, Status};

@@ -124,12 +124,15 @@ impl Simulation {
     }
 
     /// The species key of particle i in its density sums: with passive
-    /// dust a grain counts only the grains of its own size (so that species
-    /// sharing one gas do not set each other's h); 0 otherwise (the phase).
+    /// dust, or `dust_density: per_species`, a grain counts only the grains
+    /// of its own size (so that species sharing one gas do not set each
+    /// other's h); 0 otherwise (the phase).
     #[inline]
     pub(super) fn species_of(&self, i: usize) -> f64 {
         let p = &self.particles;
-        if self.params.dust_mode == DustMode::Passive && p.phase[i] == Phase::Dust {
+        let per_species = self.params.dust_mode == DustMode::Passive
+            || self.params.dust_density == super::DustDensity::PerSpecies;
+        if per_species && p.phase[i] == Phase::Dust {
             p.grain_size[i]
         } else {
             0.0

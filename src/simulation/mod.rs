@@ -65,6 +65,8 @@ pub struct Params {
     pub h_from: HFrom,
     /// Whether the dust acts on the gas and the star ([`DustMode`]).
     pub dust_mode: DustMode,
+    /// Which grains a grain's density counts ([`DustDensity`]).
+    pub dust_density: DustDensity,
     /// A uniform acceleration on one phase (test problems; not with a star).
     pub uniform_field: Option<(Phase, Vec3)>,
     /// The paper's h_code = max(H, h) with H = c_s / Omega_K (needs a star).
@@ -100,6 +102,24 @@ pub enum DustMode {
     Passive,
 }
 
+/// Which grains a grain's density and h count.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DustDensity {
+    /// Every grain (the paper's runs have one species).
+    #[default]
+    AllDust,
+    /// The grains of its own size only: each species its own fluid.
+    PerSpecies,
+}
+
+impl DustDensity {
+    /// True for the default (kept out of the config's text and run id).
+    pub fn is_all_dust(&self) -> bool {
+        *self == DustDensity::AllDust
+    }
+}
+
 /// Which neighbours set h.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -127,6 +147,7 @@ impl Default for Params {
             drag: None,
             h_from: HFrom::AllPhases,
             dust_mode: DustMode::Paper,
+            dust_density: DustDensity::AllDust,
             uniform_field: None,
             h_floor_scale_height: false,
             vertical_gravity_omega: None,

@@ -98,6 +98,7 @@ pub fn disk_drift(
 ) -> Result<DiskDriftResult, RunError> {
     let add = dust
         .add_dust
+        .clone()
         .ok_or_else(|| RunError::Setup("the dust stage adds no dust".into()))?;
     let mut gas = runner::build(relax)?;
     gas.run_until(relax.integrator.t_end, &mut [])?;
@@ -105,7 +106,7 @@ pub fn disk_drift(
     let n_gas = p.len();
     // the grains, then their tracers, each laid on the gas in its order
     for s in [size, TRACER_SIZE * size] {
-        let mut a = add;
+        let mut a = add.clone();
         a.grains.size = s;
         runner::add_dust(&mut p, &a);
     }

@@ -122,6 +122,7 @@ pub fn stored_slip(
 ) -> Result<Vec<StoredSlip>, RunError> {
     let add = dust
         .add_dust
+        .clone()
         .ok_or_else(|| RunError::Setup("the dust stage adds no dust".into()))?;
     let mut gas = runner::build(relax)?;
     gas.run_until(relax.integrator.t_end, &mut [])?;
@@ -129,7 +130,7 @@ pub fn stored_slip(
     let mut out = Vec::new();
     for &size in sizes {
         let mut p = gas.particles.clone();
-        let mut a = add;
+        let mut a = add.clone();
         a.grains.size = size;
         runner::add_dust(&mut p, &a);
         let mut sim = Simulation::new(

@@ -269,7 +269,7 @@ fn two_size_snapshot(dir: &Path) -> PathBuf {
         *n_gas = 400;
     }
     let mut sim = dustsph::runner::build(&e).unwrap();
-    let mut second = e.add_dust.unwrap();
+    let mut second = e.add_dust.clone().unwrap();
     second.grains.size = dustsph::units::cm_to_code(1.0);
     dustsph::runner::add_dust(&mut sim.particles, &second);
     sim.initialise().unwrap();

@@ -40,7 +40,7 @@ fn stages() -> (Experiment, Experiment) {
 /// The relaxed gas, then 200 yr of the dust stage's settings with `mode`
 /// (passive: h from each phase alone), with or without the stage's dust.
 fn run(gas: &Simulation, dust: &Experiment, mode: DustMode, with_dust: bool) -> Simulation {
-    let size = dust.add_dust.unwrap().grains.size * dustsph::units::LENGTH_CM;
+    let size = dust.add_dust.as_ref().unwrap().grains.size * dustsph::units::LENGTH_CM;
     let sizes: &[f64] = if with_dust { &[size] } else { &[] };
     species_run(gas, dust, mode, sizes).0
 }
@@ -200,7 +200,7 @@ fn species_run(
     let mut p = gas.particles.clone();
     let mut ids = Vec::new();
     for &a in sizes_cm {
-        let mut ad = e.add_dust.unwrap();
+        let mut ad = e.add_dust.clone().unwrap();
         ad.grains.size = a / dustsph::units::LENGTH_CM;
         let before = p.len();
         runner::add_dust(&mut p, &ad);
