@@ -38,6 +38,18 @@ pub struct Eigenmode {
     pub dust_velocity: Complex<f64>,
 }
 
+/// The least-damped root travelling in +x (Im s < 0, beyond round-off of
+/// the scale `kc`), None when every root is real (overdamped: no wave).
+pub fn least_damped_travelling(
+    roots: impl IntoIterator<Item = Complex<f64>>,
+    kc: f64,
+) -> Option<Complex<f64>> {
+    roots
+        .into_iter()
+        .filter(|s| s.im < -1e-12 * kc)
+        .max_by(|a, b| a.re.total_cmp(&b.re))
+}
+
 impl DustyWave {
     /// Coefficients (a2, a1, a0) of the monic cubic.
     fn coefficients(&self) -> (f64, f64, f64) {
@@ -78,11 +90,7 @@ impl DustyWave {
     /// scaled to a relative gas density amplitude `amplitude` (real).
     /// None when every root is real (overdamped: no wave).
     pub fn travelling_mode(&self, amplitude: f64) -> Option<Eigenmode> {
-        let s = self
-            .roots()
-            .into_iter()
-            .filter(|s| s.im < -1e-12 * self.wavenumber * self.sound_speed)
-            .max_by(|a, b| a.re.total_cmp(&b.re))?;
+        let s = least_damped_travelling(self.roots(), self.wavenumber * self.sound_speed)?;
         let i = Complex::new(0.0, 1.0);
         let k = self.wavenumber;
         let gas_density = Complex::new(amplitude, 0.0);

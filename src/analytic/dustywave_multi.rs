@@ -132,11 +132,10 @@ impl MultiWave {
     /// The least-damped mode travelling in +x (Im s < 0), scaled to a real
     /// relative gas density amplitude `amplitude`.
     pub fn travelling_mode(&self, amplitude: f64) -> Option<MultiMode> {
-        let s = self
-            .roots()
-            .into_iter()
-            .filter(|s| s.im < -1e-12 * self.wavenumber * self.sound_speed)
-            .max_by(|a, b| a.re.total_cmp(&b.re))?;
+        let s = super::dustywave::least_damped_travelling(
+            self.roots(),
+            self.wavenumber * self.sound_speed,
+        )?;
         let i = Complex::new(0.0, 1.0);
         let k = self.wavenumber;
         let gas_density = Complex::new(amplitude, 0.0);

@@ -28,7 +28,7 @@ pub struct SizeProfile {
     pub count: Vec<usize>,
     /// rms height at the end, AU, by the radius when laid.
     pub z_rms_au: Vec<f64>,
-    /// Mean radial displacement since laid, AU, by the radius when laid.
+    /// Median radial displacement since laid, AU, by the radius when laid.
     pub drift_au: Vec<f64>,
     /// Surface density at the end, g/cm^2, by the radius at the end.
     pub sigma_g_cm2: Vec<f64>,
@@ -96,19 +96,15 @@ pub fn measure(dir: &Path) -> Result<RunProfiles, String> {
     let sigma_cgs = units::MASS_G / units::LENGTH_CM.powi(2);
     let mut out = Vec::new();
     for &s in &sizes {
-        let (mut n, mut z2, mut dr, mut m) = (
-            vec![0usize; nb],
-            vec![0.0; nb],
-            vec![0.0; nb],
-            vec![0.0; nb],
-        );
+        let (mut n, mut z2, mut m) = (vec![0usize; nb], vec![0.0; nb], vec![0.0; nb]);
+        let mut dr: Vec<Vec<f64>> = vec![Vec::new(); nb];
         for i in (0..p1.len()).filter(|&i| p1.phase[i] == Phase::Dust && p1.grain_size[i] == s) {
             let (r, z) = cylindrical(p1.pos[i], star1);
             if let Some(&r0) = r_laid.get(&p1.id[i]) {
                 if let Some(b) = bin_of(&e, r0) {
                     n[b] += 1;
                     z2[b] += (z / au).powi(2);
-                    dr[b] += r / au - r0;
+                    dr[b].push(r / au - r0);
                 }
             }
             if let Some(b) = bin_of(&e, r / au) {
@@ -128,7 +124,13 @@ pub fn measure(dir: &Path) -> Result<RunProfiles, String> {
                 })
                 .collect(),
             drift_au: (0..nb)
-                .map(|b| if ok(b) { dr[b] / n[b] as f64 } else { f64::NAN })
+                .map(|b| {
+                    if ok(b) {
+                        crate::analysis::median(dr[b].clone())
+                    } else {
+                        f64::NAN
+                    }
+                })
                 .collect(),
             sigma_g_cm2: (0..nb).map(|b| m[b] / area(b) * sigma_cgs).collect(),
             count: n,
@@ -154,6 +156,18 @@ pub fn measure(dir: &Path) -> Result<RunProfiles, String> {
             .map(|b| if mg[b] > 0.0 { md[b] / mg[b] } else { f64::NAN })
             .collect(),
     })
+}
+
+/// A run directory as the report shows it: under the home directory as
+/// `~/...`, so that the text does not depend on who ran it.
+fn shown(dir: &Path) -> String {
+    match std::env::var_os("HOME").map(PathBuf::from) {
+        Some(home) => match dir.strip_prefix(&home) {
+            Ok(rest) => format!("~/{}", rest.display()),
+            Err(_) => dir.display().to_string(),
+        },
+        None => dir.display().to_string(),
+    }
 }
 
 fn label(size_cm: f64) -> String {
@@ -195,13 +209,13 @@ pub fn write(
         "# Multigrain disk: back-reaction on against {twin_label}\n\n\
          `{}` against `{}`, {:.0} yr after the dust was laid. Per grain size, by the radius \
          at which each grain was laid (radial bins of 1-300 AU, 12 logarithmic; a bin needs \
-         10 grains): the largest relative difference of the rms height z_rms, of the mean \
+         10 grains): the largest relative difference of the rms height z_rms, of the median \
          radial drift since laid, and of the surface density Sigma_d (by the radius at the \
          end), with the bin where it is largest.\n\n\
          | size | z_rms: largest difference (at R) | drift: largest difference (at R) | Sigma_d: largest difference (at R) | drift at 10-30 AU, coupled / twin [AU] |\n\
          | --- | --- | --- | --- | --- |\n",
-        coupled.display(),
-        twin.display(),
+        shown(coupled),
+        shown(twin),
         a.span_yr
     );
     for (sa, sb) in a.sizes.iter().zip(&b.sizes) {

@@ -651,7 +651,7 @@ fn every_resolved_config_parses_back_as_the_snapshot_stores_it() {
     use dustsph::config::study::Study;
     let dir = crate::common::root().join("experiments");
     let mut checked = 0;
-    for sub in ["verification", "paper"] {
+    for sub in ["verification", "paper", "multigrain"] {
         for entry in std::fs::read_dir(dir.join(sub)).unwrap() {
             let path = entry.unwrap().path();
             if path.extension().and_then(|e| e.to_str()) != Some("yaml") {

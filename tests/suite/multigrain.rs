@@ -196,3 +196,39 @@ fn two_species_dustywave_damps_and_travels_as_its_dispersion_relation() {
     let band = tol("convergence_order_smooth");
     assert!(order > 2.0 - band, "damping order 16-32: {order:.2}");
 }
+
+#[test]
+fn snapshots_name_each_particles_species_by_ascending_grain_size() {
+    use dustsph::io::snapshot::{self, Provenance};
+    let e = experiment("experiments/verification/dustybox_multigrain.yaml");
+    let sim = dustsph::runner::build(&e).unwrap();
+    let dir = std::env::temp_dir().join(format!("dustsph-species-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("s.h5");
+    snapshot::write(&path, &sim, &e, &Provenance::default()).unwrap();
+    let f = hdf5::File::open(&path).unwrap();
+    let dust = f.group("PartType3").unwrap();
+    let species: Vec<u64> = dust.dataset("DustSpecies").unwrap().read_raw().unwrap();
+    let size: Vec<f64> = dust.dataset("GrainSize").unwrap().read_raw().unwrap();
+    let gas: Vec<u64> = f
+        .group("PartType0")
+        .unwrap()
+        .dataset("DustSpecies")
+        .unwrap()
+        .read_raw()
+        .unwrap();
+    drop(f);
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(gas.iter().all(|&s| s == 0), "gas must be species 0");
+    // three species of 125 grains each, numbered 1-3 by ascending size
+    for k in 1..=3u64 {
+        let of: Vec<f64> = (0..species.len())
+            .filter(|&i| species[i] == k)
+            .map(|i| size[i])
+            .collect();
+        assert_eq!(of.len(), 125, "species {k}");
+        assert!(of.iter().all(|&s| s == of[0]), "species {k} mixes sizes");
+    }
+    let first = |k: u64| size[species.iter().position(|&s| s == k).unwrap()];
+    assert!(first(1) < first(2) && first(2) < first(3));
+}
