@@ -101,13 +101,31 @@ impl Simulation {
     /// Remove particles inside the accretion radius, adding their mass and
     /// momentum to the star (in index order, so deterministically).
     pub(super) fn accrete(&mut self) {
+        self.accrete_also(None);
+    }
+
+    /// Mark the particles inside the star's accretion radius now in `hit`
+    /// (global steps: each drift of the star's sub-cycles, so that a grain
+    /// that plunges through the radius within one step is accreted at the
+    /// step's end instead of being slung out by the unresolved pericentre).
+    pub(super) fn mark_accreted(&self, hit: &mut [bool]) {
+        let Some(star) = self.star else { return };
+        let r2acc = star.accretion_radius * star.accretion_radius;
+        for (h, x) in hit.iter_mut().zip(&self.particles.pos) {
+            *h |= (x - star.pos).norm_squared() < r2acc;
+        }
+    }
+
+    /// [`Self::accrete`], also taking the particles marked in `hit`.
+    pub(super) fn accrete_also(&mut self, hit: Option<&[bool]>) {
         let Some(mut star) = self.star else { return };
         let r2acc = star.accretion_radius * star.accretion_radius;
         let p = &self.particles;
         let keep: Vec<bool> = p
             .pos
             .iter()
-            .map(|x| (x - star.pos).norm_squared() >= r2acc)
+            .enumerate()
+            .map(|(i, x)| (x - star.pos).norm_squared() >= r2acc && !hit.is_some_and(|h| h[i]))
             .collect();
         if keep.iter().all(|&k| k) {
             return;
