@@ -297,9 +297,36 @@ pub fn report(exp: &Experiment) -> Result<String, String> {
                 r.l1_density, r.l1_velocity, r.compared
             )
         }
+        SetupConfig::DustyBox {
+            ref more_species, ..
+        } if !more_species.is_empty() => {
+            let r = multigrain::multigrain_box(exp).map_err(e)?;
+            format!(
+                "multigrain dustybox: {} species, t_s {:?}, dt/t_s,min {:.3e}, {} steps: max |v - v_exact|/|dv0| {:.3e}, max |dP|/sum m|v| {:.3e}",
+                r.stopping_times.len(),
+                r.stopping_times.iter().map(|t| format!("{t:.3e}")).collect::<Vec<_>>(),
+                r.dt_over_ts_min,
+                r.steps,
+                r.max_velocity_error,
+                r.momentum_drift
+            )
+        }
         SetupConfig::DustyBox { .. }
         | SetupConfig::DustyWave { .. }
         | SetupConfig::DustyShock { .. } => dust::report(exp).map_err(e)?,
+        SetupConfig::SettlingColumn { .. } if exp.physics.drag.is_some_and(|d| d.back_reaction) => {
+            let r = settling_mixture::mixture_settling(exp, 3.0, &[0.25, 1.0, 3.0]).map_err(e)?;
+            format!(
+                "settling with back-reaction (St_mid {:.3e}, dust-to-gas {}, {} grains, Omega dt {:.3}): slip / the mixture's at Omega t {:?}: {:?} (the passive prediction: {:?})",
+                r.stokes_midplane,
+                r.dust_to_gas,
+                r.grains,
+                r.omega_dt,
+                r.omega_t,
+                r.median_ratio.iter().map(|q| format!("{q:.4}")).collect::<Vec<_>>(),
+                r.median_ratio_passive.iter().map(|q| format!("{q:.4}")).collect::<Vec<_>>()
+            )
+        }
         SetupConfig::Snapshot { .. } => {
             return Err("a run from a snapshot has no verification; use `dustsph run`".into())
         }
