@@ -804,7 +804,32 @@ impl DragPairs {
                 }
             })
             .collect();
-        // each gas particle's cell: its parcels (mean velocity and rate by
+        // each grain's slip against the gas velocity interpolated at it,
+        // sum_b w_b v_b / sum_b w_b: a cell's parcel carries the mean slip
+        // of its grains, added to its gas particle's own velocity, and a
+        // grain's departure from its parcel is a departure in slip. A
+        // flow whose grains move with the gas at their own positions (a
+        // shear, a rotation) then has no departure to damp: damping the
+        // grains' spread of velocity about each cell's mean instead erased
+        // the flow's variation across a kernel at every step, a non-central
+        // exchange that took 3% of a Keplerian disk's angular momentum in
+        // 400 yr (reports/issue35/global_step_flinging.txt)
+        let slip0: Vec<Vec3> = (0..n)
+            .into_par_iter()
+            .with_min_len(1024)
+            .map(|i| {
+                let pairs = &self.pairs[self.start[i]..self.start[i + 1]];
+                if pairs.is_empty() || inv_w[i] == 0.0 {
+                    return Vec3::zeros();
+                }
+                let mut wv = Vec3::zeros();
+                for pr in pairs {
+                    wv += p.vel[pr.gas as usize] * pr.w;
+                }
+                p.vel[i] - wv * inv_w[i]
+            })
+            .collect();
+        // each gas particle's cell: its parcels (mean slip and rate by
         // species) and their increments
         // (parcel, its end and mean increments, its slip against the gas at
         // the step's start and end)
@@ -832,14 +857,16 @@ impl DragPairs {
                     let d = &mut parcels[species(i)];
                     d.mass_ratio += m;
                     d.rate += m * self.parcel[i].0;
-                    d.vel += p.vel[i] * m;
+                    d.vel += slip0[i] * m;
                     d.acc += acc(i) * m;
                 }
                 for d in &mut parcels {
                     if d.mass_ratio > 0.0 {
                         let inv = 1.0 / d.mass_ratio;
                         d.rate *= inv;
-                        d.vel *= inv;
+                        // the parcel: the gas particle's velocity plus the
+                        // mean slip of its grains
+                        d.vel = p.vel[b] + d.vel * inv;
                         d.acc *= inv;
                         d.mass_ratio /= p.mass[b];
                     }
@@ -882,8 +909,8 @@ impl DragPairs {
                 {
                     let (d, end, mean, (s0, s1)) = &cells[pr.gas as usize][k_sp];
                     let share = pr.w * inv_w[i];
-                    // the grain's departure from its species' mean in this
-                    // cell, delta = v_i - V: with its own rate r against the
+                    // the grain's departure from its species' mean slip in
+                    // this cell, delta = (v_i - u(x_i)) - (V - u_b): with its own rate r against the
                     // parcel's r_k, d delta/dt = -r delta - (r - r_k) s(t),
                     // s the parcel's slip against the gas, taken linear over
                     // the step between the cell solution's two ends. Where
@@ -893,7 +920,7 @@ impl DragPairs {
                     // own terminal slip, s r_k / r, and the gas takes the
                     // opposite of the difference, pair by pair
                     let rate = self.parcel[i].0;
-                    let dev = p.vel[i] - d.vel;
+                    let dev = slip0[i] - (d.vel - p.vel[pr.gas as usize]);
                     let c = rate - d.rate;
                     let [q0, q1, q2, q3] = slip::phi(-rate * dt);
                     let ds = s1 - s0;
