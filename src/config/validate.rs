@@ -87,6 +87,19 @@ impl Check<'_> {
         ))
     }
     /// Grain size and density within the drag law's range.
+    /// One further dust species `key` (`...more_species[n]`): its
+    /// dust-to-gas ratio in (0, `max`] and its grains.
+    fn species(
+        &self,
+        key: &str,
+        dust_to_gas: f64,
+        max: f64,
+        g: &GrainConfig,
+    ) -> Result<(), ConfigError> {
+        self.range(&format!("{key}.dust_to_gas"), dust_to_gas, 0.0, max, true)?;
+        self.grains(&format!("{key}.grains"), g)
+    }
+
     fn grains(&self, key: &str, g: &GrainConfig) -> Result<(), ConfigError> {
         let s_cm = g.size * crate::units::LENGTH_CM;
         if !(s_cm.is_finite() && (GRAIN_SIZE_MIN_CM..=GRAIN_SIZE_MAX_CM).contains(&s_cm)) {
@@ -171,14 +184,7 @@ impl Experiment {
                 c.count("setup.cells", cells, 5, 1024)?;
                 for (n, sp) in more_species.iter().enumerate() {
                     let key = format!("setup.more_species[{n}]");
-                    c.range(
-                        &format!("{key}.dust_to_gas"),
-                        sp.dust_to_gas,
-                        0.0,
-                        inf,
-                        true,
-                    )?;
-                    c.grains(&format!("{key}.grains"), &sp.grains)?;
+                    c.species(&key, sp.dust_to_gas, inf, &sp.grains)?;
                     for k in 0..3 {
                         c.qrange(
                             &format!("{key}.v_dust[{k}]"),
@@ -501,15 +507,12 @@ impl Experiment {
             c.count("add_dust.per_gas", a.per_gas, 1, 1000)?;
             c.grains("add_dust.grains", &a.grains)?;
             for (n, sp) in a.more_species.iter().enumerate() {
-                let key = format!("add_dust.more_species[{n}]");
-                c.range(
-                    &format!("{key}.dust_to_gas"),
+                c.species(
+                    &format!("add_dust.more_species[{n}]"),
                     sp.dust_to_gas,
-                    0.0,
                     1e3,
-                    true,
+                    &sp.grains,
                 )?;
-                c.grains(&format!("{key}.grains"), &sp.grains)?;
             }
         }
         if p.h_floor_scale_height

@@ -388,20 +388,13 @@ fn convergence_text(c: &Convergence, s: &Study) -> String {
     let tol = crate::tolerances::tol;
     let verdict = |ok: bool| if ok { "pass" } else { "FAIL" };
     let line = match s.judge {
-        Judge::Fitted(name) => {
-            let p = c.order(0);
+        Judge::Fitted(name) | Judge::Observed(name) => {
+            let (kind, p) = match s.judge {
+                Judge::Fitted(_) => ("fitted", c.order(0)),
+                _ => ("observed", c.observed_order(0)),
+            };
             format!(
-                "Bar: fitted order of {} within {} of {}: {p:.2}, {}.",
-                c.quantities[0],
-                tol(name),
-                s.expected,
-                verdict((p - s.expected).abs() < tol(name))
-            )
-        }
-        Judge::Observed(name) => {
-            let p = c.observed_order(0);
-            format!(
-                "Bar: observed order of {} within {} of {}: {p:.2}, {}.",
+                "Bar: {kind} order of {} within {} of {}: {p:.2}, {}.",
                 c.quantities[0],
                 tol(name),
                 s.expected,

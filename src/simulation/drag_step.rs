@@ -486,11 +486,7 @@ impl DragPairs {
                 if dt <= 0.0 {
                     return (Vec3::zeros(), 0.0);
                 }
-                let (mut w_sum, mut wv) = (0.0, Vec3::zeros());
-                for pr in pairs {
-                    w_sum += pr.w;
-                    wv += v[pr.gas as usize] * pr.w;
-                }
+                let (w_sum, wv) = weighted_gas_velocity(pairs, v);
                 if w_sum <= 0.0 {
                     return (Vec3::zeros(), 0.0);
                 }
@@ -760,11 +756,10 @@ impl DragPairs {
     /// species is the grains of one size and intrinsic density. Each grain
     /// receives, from each of its gas neighbours, its share of that cell's
     /// increment for its species, plus the evolution of its own departure
-    /// from the species' mean there at its own rate (so that it keeps its
-    /// own terminal slip where its rate differs from the parcel's); the gas
-    /// receives the
-    /// opposite of every such share (momentum conserved pair by pair, to
-    /// round-off). `acc(j)` is the acceleration kicked outside the drag that
+    /// from the species' mean slip there at its own rate (so that it keeps
+    /// its own terminal slip where its rate differs from the parcel's); the
+    /// gas receives the opposite of every such share (momentum conserved
+    /// pair by pair, to round-off). `acc(j)` is the acceleration kicked outside the drag that
     /// the two phases do not share (as for [`Self::integrate`]). Returns the
     /// drag's increments of each particle's end and mean velocity over the
     /// step (zero for particles outside any pair). Gathers in particle
@@ -778,57 +773,34 @@ impl DragPairs {
         if self.pairs.is_empty() || dt <= 0.0 || self.gas_start.len() != n + 1 {
             return vec![zero; n];
         }
-        // the species: the distinct (size, density) of the grains with pairs
-        let key = |i: usize| (p.grain_size[i].to_bits(), p.grain_density[i].to_bits());
-        let mut keys: Vec<(u64, u64)> = (0..n)
-            .filter(|&i| self.start[i + 1] > self.start[i])
-            .map(key)
-            .collect();
-        keys.sort_unstable();
-        keys.dedup();
-        let n_sp = keys.len();
-        let species = |i: usize| keys.binary_search(&key(i)).unwrap_or(0);
-        // 1 / sum_b w_ib of each grain (0: none)
-        let inv_w: Vec<f64> = (0..n)
+        // the species (1..N by grain radius; one parcel slot each) and,
+        // per grain, 1 / sum_b w_ib (0: none) and its slip against the gas
+        // velocity interpolated at it, sum_b w_b v_b / sum_b w_b. A cell's
+        // parcel carries the mean slip of its grains, added to its gas
+        // particle's own velocity, and a grain's departure from its parcel
+        // is a departure in slip: a flow whose grains move with the gas at
+        // their own positions (a shear, a rotation) then has no departure
+        // to damp. Damping the grains' spread of velocity about each cell's
+        // mean instead erased the flow's variation across a kernel at every
+        // step, a non-central exchange that took 3% of a Keplerian disk's
+        // angular momentum in 400 yr (reports/issue35/global_step_flinging.txt)
+        let kinds = crate::particles::dust_species(p);
+        let n_sp = kinds.iter().copied().max().unwrap_or(0) as usize;
+        let species = |i: usize| kinds[i].saturating_sub(1) as usize;
+        let (inv_w, slip0): (Vec<f64>, Vec<Vec3>) = (0..n)
             .into_par_iter()
             .with_min_len(1024)
             .map(|i| {
-                let w: f64 = self.pairs[self.start[i]..self.start[i + 1]]
-                    .iter()
-                    .map(|pr| pr.w)
-                    .sum();
+                let (w, wv) =
+                    weighted_gas_velocity(&self.pairs[self.start[i]..self.start[i + 1]], &p.vel);
                 if w > 0.0 {
-                    1.0 / w
+                    let inv = 1.0 / w;
+                    (inv, p.vel[i] - wv * inv)
                 } else {
-                    0.0
+                    (0.0, Vec3::zeros())
                 }
             })
-            .collect();
-        // each grain's slip against the gas velocity interpolated at it,
-        // sum_b w_b v_b / sum_b w_b: a cell's parcel carries the mean slip
-        // of its grains, added to its gas particle's own velocity, and a
-        // grain's departure from its parcel is a departure in slip. A
-        // flow whose grains move with the gas at their own positions (a
-        // shear, a rotation) then has no departure to damp: damping the
-        // grains' spread of velocity about each cell's mean instead erased
-        // the flow's variation across a kernel at every step, a non-central
-        // exchange that took 3% of a Keplerian disk's angular momentum in
-        // 400 yr (reports/issue35/global_step_flinging.txt)
-        let slip0: Vec<Vec3> = (0..n)
-            .into_par_iter()
-            .with_min_len(1024)
-            .map(|i| {
-                let pairs = &self.pairs[self.start[i]..self.start[i + 1]];
-                if pairs.is_empty() || inv_w[i] == 0.0 {
-                    return Vec3::zeros();
-                }
-                let mut wv = Vec3::zeros();
-                for pr in pairs {
-                    wv += p.vel[pr.gas as usize] * pr.w;
-                }
-                p.vel[i] - wv * inv_w[i]
-            })
-            .collect();
+            .unzip();
         // each gas particle's cell: its parcels (mean slip and rate by
         // species) and their increments
         // (parcel, its end and mean increments, its slip against the gas at
@@ -910,8 +882,8 @@ impl DragPairs {
                     let (d, end, mean, (s0, s1)) = &cells[pr.gas as usize][k_sp];
                     let share = pr.w * inv_w[i];
                     // the grain's departure from its species' mean slip in
-                    // this cell, delta = (v_i - u(x_i)) - (V - u_b): with its own rate r against the
-                    // parcel's r_k, d delta/dt = -r delta - (r - r_k) s(t),
+                    // this cell, delta = (v_i - u(x_i)) - (V - u_b): with
+                    // its own rate r against the parcel's r_k, d delta/dt = -r delta - (r - r_k) s(t),
                     // s the parcel's slip against the gas, taken linear over
                     // the step between the cell solution's two ends. Where
                     // the species' rates agree (a uniform mixture) this is
@@ -1174,6 +1146,19 @@ where
     let a_rel = a_to - gas_acc(i);
     c.relax_to(v_to, a_rel);
     (c, v_to, a_rel)
+}
+
+/// The sum of a grain's pair weights `w` and of `w v` over its gas
+/// neighbours' velocities `v`, in pair order: the SPH gas velocity at the
+/// grain is their ratio.
+#[inline]
+fn weighted_gas_velocity(pairs: &[DragPair], v: &[Vec3]) -> (f64, Vec3) {
+    let (mut w_sum, mut wv) = (0.0, Vec3::zeros());
+    for pr in pairs {
+        w_sum += pr.w;
+        wv += v[pr.gas as usize] * pr.w;
+    }
+    (w_sum, wv)
 }
 
 /// A pair's drag-kernel weight `W` (over the gas mass), with the grain's

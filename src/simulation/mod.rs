@@ -773,17 +773,17 @@ impl Simulation {
         leapfrog::kick(&mut self.particles.vel, &self.particles.acc_hydro, half);
         let (n_sub, ds) = self.star_subcycle_dt(dt);
         self.stats.star_subcycles = n_sub;
-        let mut hit = vec![false; if n_sub > 1 { self.particles.len() } else { 0 }];
+        // a particle inside the accretion radius after any of the
+        // sub-cycles' drifts is accreted at their end
+        let mut hit = vec![false; self.particles.len()];
         for _ in 0..n_sub {
             self.kick_ext(0.5 * ds);
             self.drift(ds);
-            if n_sub > 1 {
-                self.mark_accreted(&mut hit);
-            }
+            self.mark_accreted(&mut hit);
             self.compute_ext();
             self.kick_ext(0.5 * ds);
         }
-        self.accrete_also((n_sub > 1).then_some(&hit[..]));
+        self.accrete_marked(&hit);
         self.check_finite()?;
         leapfrog::predict(
             &mut self.vel_pred,

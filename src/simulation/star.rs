@@ -101,13 +101,16 @@ impl Simulation {
     /// Remove particles inside the accretion radius, adding their mass and
     /// momentum to the star (in index order, so deterministically).
     pub(super) fn accrete(&mut self) {
-        self.accrete_also(None);
+        let mut inside = vec![false; self.particles.len()];
+        self.mark_accreted(&mut inside);
+        self.accrete_marked(&inside);
     }
 
     /// Mark the particles inside the star's accretion radius now in `hit`
-    /// (global steps: each drift of the star's sub-cycles, so that a grain
-    /// that plunges through the radius within one step is accreted at the
-    /// step's end instead of being slung out by the unresolved pericentre).
+    /// (on global steps after each drift of the star's sub-cycles, so that
+    /// a grain that plunges through the radius within one step is accreted
+    /// at the step's end instead of being slung out by the unresolved
+    /// pericentre).
     pub(super) fn mark_accreted(&self, hit: &mut [bool]) {
         let Some(star) = self.star else { return };
         let r2acc = star.accretion_radius * star.accretion_radius;
@@ -116,17 +119,11 @@ impl Simulation {
         }
     }
 
-    /// [`Self::accrete`], also taking the particles marked in `hit`.
-    pub(super) fn accrete_also(&mut self, hit: Option<&[bool]>) {
+    /// Accrete the particles marked in `hit` ([`Self::mark_accreted`]).
+    pub(super) fn accrete_marked(&mut self, hit: &[bool]) {
         let Some(mut star) = self.star else { return };
-        let r2acc = star.accretion_radius * star.accretion_radius;
         let p = &self.particles;
-        let keep: Vec<bool> = p
-            .pos
-            .iter()
-            .enumerate()
-            .map(|(i, x)| (x - star.pos).norm_squared() >= r2acc && !hit.is_some_and(|h| h[i]))
-            .collect();
+        let keep: Vec<bool> = hit.iter().map(|&h| !h).collect();
         if keep.iter().all(|&k| k) {
             return;
         }

@@ -48,6 +48,40 @@ fn species_of(sim: &Simulation, grains: &[(f64, f64)]) -> Result<Vec<usize>, Run
         .collect()
 }
 
+/// Each species' stopping time, `1 / (mean single-grain rate)` of its
+/// grains as the drag law gives it at the simulation's last evaluation, and
+/// the largest relative spread of the rate within a species. Needs the
+/// integrated coupling's back-reaction (which keeps each grain's rate).
+fn species_stopping_times(
+    sim: &Simulation,
+    grains: &[(f64, f64)],
+) -> Result<(Vec<f64>, f64), RunError> {
+    let kinds = species_of(sim, grains)?;
+    let pairs = sim.drag_pairs();
+    if pairs.parcel.is_empty() {
+        return Err(RunError::Observer(
+            "the multigrain verification needs back_reaction: true and coupling: integrated".into(),
+        ));
+    }
+    let mut rates: Vec<Vec<f64>> = vec![Vec::new(); grains.len()];
+    for (i, &k) in kinds.iter().enumerate() {
+        if k != usize::MAX {
+            rates[k].push(pairs.parcel[i].0);
+        }
+    }
+    let mut t_s = Vec::new();
+    let mut spread: f64 = 0.0;
+    for r in &rates {
+        let mean = r.iter().sum::<f64>() / r.len() as f64;
+        let (lo, hi) = r
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+        spread = spread.max((hi - lo) / mean);
+        t_s.push(1.0 / mean);
+    }
+    Ok((t_s, spread))
+}
+
 struct Recorder {
     exact: [MultiBox; 3],
     grains: Vec<(f64, f64)>,
@@ -116,28 +150,7 @@ pub fn multigrain_box(exp: &Experiment) -> Result<MultigrainBoxResult, RunError>
     }
     let n_sp = eps.len();
     let mut sim = runner::build(exp)?;
-    let species = species_of(&sim, &grains)?;
-    // each species' rate as the drag law gives it at the first evaluation
-    let pairs = sim.drag_pairs();
-    if pairs.parcel.is_empty() {
-        return Err(bad("needs back_reaction: true and coupling: integrated"));
-    }
-    let mut rates: Vec<Vec<f64>> = vec![Vec::new(); n_sp];
-    for (i, &s) in species.iter().enumerate() {
-        if s != usize::MAX {
-            rates[s].push(pairs.parcel[i].0);
-        }
-    }
-    let mut t_s = Vec::new();
-    let mut spread: f64 = 0.0;
-    for r in &rates {
-        let mean = r.iter().sum::<f64>() / r.len() as f64;
-        let (lo, hi) = r
-            .iter()
-            .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
-        spread = spread.max((hi - lo) / mean);
-        t_s.push(1.0 / mean);
-    }
+    let (t_s, spread) = species_stopping_times(&sim, &grains)?;
     let exact: [MultiBox; 3] = std::array::from_fn(|d| MultiBox {
         eps: eps.clone(),
         t_s: t_s.clone(),
@@ -273,19 +286,7 @@ pub fn multigrain_wave(
     // 1. the stopping times on the unperturbed lattice
     let grains: Vec<(f64, f64)> = species.iter().map(|(g, _)| (g.size, g.density)).collect();
     let still = start((zero, zero), &vec![(zero, zero); species.len()])?;
-    let kinds = species_of(&still, &grains)?;
-    let pairs = still.drag_pairs();
-    if pairs.parcel.is_empty() {
-        return Err(bad("needs back_reaction: true and coupling: integrated"));
-    }
-    let mut t_s = Vec::new();
-    for k in 0..species.len() {
-        let r: Vec<f64> = (0..kinds.len())
-            .filter(|&i| kinds[i] == k)
-            .map(|i| pairs.parcel[i].0)
-            .collect();
-        t_s.push(r.len() as f64 / r.iter().sum::<f64>());
-    }
+    let (t_s, _) = species_stopping_times(&still, &grains)?;
     let wave = MultiWave {
         eps: species.iter().map(|s| s.1).collect(),
         t_s: t_s.clone(),
